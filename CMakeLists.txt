@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(blunt VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BLUNT_WERROR "Treat warnings as errors (CI builds)" ON)
+option(BLUNT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(BLUNT_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+add_library(gmsh::gmsh UNKNOWN IMPORTED)
+set_target_properties(gmsh::gmsh PROPERTIES IMPORTED_LOCATION "${GMSH_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${GMSH_INCLUDE_DIR}")
+
+# Version and git hash for the provenance block of report.json.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE BLUNT_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT BLUNT_GIT_HASH)
+  set(BLUNT_GIT_HASH "unknown")
+endif()
+configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/blunt_version.hpp @ONLY)
+
+add_library(blunt_options INTERFACE)
+target_include_directories(blunt_options INTERFACE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_compile_options(blunt_options INTERFACE -Wall -Wextra $<$<BOOL:${BLUNT_WERROR}>:-Werror>)
+# g++ 12 at -O3 reports a false -Wrestrict inside std::string concatenation (GCC bug 105651).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(blunt_options INTERFACE -Wno-restrict)
+endif()
+target_link_libraries(blunt_options INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+add_subdirectory(model)
+add_subdirectory(injury)
+add_subdirectory(render)
+add_subdirectory(app)
+
+if(BLUNT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BLUNT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,130 @@
+// Top level of a case file: syntax, the order in which sections are read (so that every
+// cross-reference points backwards), and duplicate names.
+#include "app/case_file.hpp"
+
+#include "app/case_sections.hpp"
+#include "app/toml_reader.hpp"
+
+#include <toml++/toml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace blunt {
+namespace {
+
+toml::table parse_toml(const std::string& text, const std::string& path) {
+  try {
+    return toml::parse(text, std::string_view(path));
+  } catch (const toml::parse_error& e) {
+    const toml::source_position pos = e.source().begin;
+    throw InputError({path, static_cast<int>(pos.line), ""},
+                     "TOML syntax error at column " + std::to_string(pos.column) + ": " +
+                         std::string(e.description()),
+                     "correct the syntax on that line (TOML reference: https://toml.io); note "
+                     "that inline tables { ... } must stay on one line");
+  }
+}
+
+// Names must be unique within one kind of entry (and fixes share one name space with prescribed
+// velocities, since histories refer to both as boundaries).
+class NameRegistry {
+public:
+  NameRegistry(std::string kind) : kind_(std::move(kind)) {}
+  void add(const std::string& name, const InputLocation& where) {
+    if (name.empty()) return;
+    const auto [it, inserted] = first_.emplace(name, where.line);
+    if (!inserted)
+      throw InputError(where, "duplicate " + kind_ + " name '" + name + "'",
+                       "rename one of them; the first is on line " + std::to_string(it->second));
+  }
+
+private:
+  std::string kind_;
+  std::map<std::string, int> first_;
+};
+
+InputLocation name_location(TableReader& t) { return t.where("name"); }
+
+[[noreturn]] void missing_section(TableReader& root, std::string_view key,
+                                  const std::string& fix) {
+  root.fail_missing(key, "missing required " + std::string(key == "run" ? "[run]" : "[[" +
+                                                       std::string(key) + "]]") + " section",
+            fix);
+}
+
+} // namespace
+
+Case parse_case_text(std::string text, const std::string& path) {
+  const toml::table doc = parse_toml(text, path);
+  const std::filesystem::path case_dir = std::filesystem::path(path).parent_path();
+
+  Case c;
+  c.file = path;
+  c.text = std::move(text);
+  TableReader root(doc, path, "");
+  c.title = root.string("title").value_or("");
+
+  std::optional<TableReader> run = root.table("run");
+  if (!run) missing_section(root, "run", "add a [run] table with at least end_time = \"1 ms\"");
+  c.run = read_run_section(*run);
+
+  NameRegistry material_names("material");
+  for (TableReader& t : root.tables("material")) {
+    c.materials.push_back(read_material(t));
+    material_names.add(c.materials.back().name, name_location(t));
+  }
+  if (c.materials.empty())
+    missing_section(root, "material",
+                    "add a [[material]] table with name, law, density and the law's parameters "
+                    "(`blunt help materials` lists them)");
+
+  NameRegistry part_names("part");
+  for (TableReader& t : root.tables("part")) {
+    c.parts.push_back(read_part(t, c, case_dir));
+    part_names.add(c.parts.back().name, name_location(t));
+  }
+  if (c.parts.empty())
+    missing_section(root, "part",
+                    "add a [[part]] table with name, material and a block = { ... } or "
+                    "mesh = { file = ... }");
+
+  NameRegistry boundary_names("fix or prescribed_velocity");
+  for (TableReader& t : root.tables("fix")) {
+    c.fixes.push_back(read_fix(t, c));
+    boundary_names.add(c.fixes.back().name, name_location(t));
+  }
+  for (TableReader& t : root.tables("initial_velocity"))
+    c.initial_velocities.push_back(read_velocity(t, c));
+  for (TableReader& t : root.tables("prescribed_velocity")) {
+    c.prescribed_velocities.push_back(read_velocity(t, c));
+    boundary_names.add(c.prescribed_velocities.back().name, name_location(t));
+  }
+  if (std::optional<TableReader> gravity = root.table("gravity")) c.gravity = read_gravity(*gravity);
+
+  NameRegistry history_names("history");
+  for (TableReader& t : root.tables("history")) {
+    c.histories.push_back(read_history(t, c));
+    history_names.add(c.histories.back().name, name_location(t));
+  }
+
+  root.check_unknown_keys();
+  return c;
+}
+
+Case read_case_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError({path, 0, ""}, "case file not found (or not a regular file)",
+                     "check the path; it is relative to the current directory");
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (!in)
+    throw InputError({path, 0, ""}, "cannot read the case file", "check its permissions");
+  return parse_case_text(bytes.str(), path);
+}
+
+} // namespace blunt

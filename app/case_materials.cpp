@@ -1,0 +1,128 @@
+// [[material]]: name, law, density, the law's parameters (declared by the registry), an optional
+// Prony series (viscoelastic = { G1, beta1, G2, beta2, ... }) and an optional failure criterion.
+#include "app/case_sections.hpp"
+#include "model/materials/law_registry.hpp"
+#include "app/suggest.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace blunt {
+namespace {
+
+const ParamSpec density_spec{"density", dim::density, 0, std::numeric_limits<double>::infinity(),
+                             false, true, std::nullopt, "mass density in the reference state"};
+
+std::vector<std::string> law_names() {
+  std::vector<std::string> names;
+  for (const LawDescription& law : law_catalogue()) names.emplace_back(law.name);
+  return names;
+}
+
+const LawDescription& resolve_law(TableReader& t, const std::string& name) {
+  if (const LawDescription* law = find_law(name)) return *law;
+  const std::vector<std::string> names = law_names();
+  const std::string suggestion = closest_match(name, names);
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  t.fail("law", "unknown material law '" + name + "'",
+         (suggestion.empty() ? "" : "did you mean '" + suggestion + "'? ") + "known laws: " +
+             known + "; `blunt help materials` lists their parameters");
+}
+
+// viscoelastic = { G1 = "0.631 kPa", beta1 = "0.28e-3 1/s", G2 = ..., beta2 = ... }. A term is
+// used when either of its keys is given, and then both are required: a forgotten beta_i would
+// otherwise default to 0 and silently turn a relaxing term into a permanent stiffness.
+std::vector<PronyTerm> read_prony(TableReader& v) {
+  std::vector<PronyTerm> terms;
+  const std::span<const ParamSpec> specs = prony_param_specs();
+  for (int i = 1;; ++i) {
+    const std::string gi = "G" + std::to_string(i), bi = "beta" + std::to_string(i);
+    const auto g_spec = std::find_if(specs.begin(), specs.end(),
+                                     [&](const ParamSpec& s) { return s.name == gi; });
+    const auto b_spec = std::find_if(specs.begin(), specs.end(),
+                                     [&](const ParamSpec& s) { return s.name == bi; });
+    if (g_spec == specs.end() || b_spec == specs.end()) break;
+    const bool has_g = v.has(gi), has_b = v.has(bi);
+    if (!has_g && !has_b) continue;
+    if (!has_g) v.fail_missing(gi, "Prony term " + std::to_string(i) + " has " + bi +
+                                       " but no " + gi, "add " + gi + " = \"0.631 kPa\"");
+    if (!has_b) v.fail_missing(bi, "Prony term " + std::to_string(i) + " has " + gi +
+                                       " but no " + bi, "add " + bi + " = \"100 1/s\"");
+    terms.push_back(PronyTerm{v.param(*g_spec), v.param(*b_spec)});
+  }
+  v.check_unknown_keys();
+  if (terms.empty())
+    v.fail_missing("G1", "the viscoelastic table has no Prony term",
+                   "write viscoelastic = { G1 = \"0.631 kPa\", beta1 = \"100 1/s\" }, "
+                   "numbering further terms 2, 3, ...");
+  return terms;
+}
+
+// failure = { plastic_strain = 0.02 } or { max_principal_strain = 0.3 }: exactly one.
+FailureCriterion read_failure(TableReader& f) {
+  FailureCriterion criterion;
+  std::string chosen;
+  for (const ParamSpec& spec : failure_param_specs()) {
+    if (!f.has(spec.name)) continue;
+    if (!chosen.empty())
+      f.fail(spec.name, "a failure table takes one criterion, got '" + chosen + "' and '" +
+                            std::string(spec.name) + "'",
+             "keep one of them");
+    chosen = spec.name;
+    criterion.threshold = f.param(spec);
+    criterion.kind = spec.name == "plastic_strain" ? FailureCriterion::Kind::plastic_strain
+                                                   : FailureCriterion::Kind::max_principal_strain;
+  }
+  f.check_unknown_keys();
+  if (chosen.empty())
+    f.fail("", "the failure table names no criterion",
+           "write failure = { plastic_strain = 0.02 } or failure = { max_principal_strain = 0.3 }");
+  return criterion;
+}
+
+// Relations between parameters (E_t < E, C10 + C01 > 0, ...) are checked by the law's factory;
+// running it here gives the error the material's file and line.
+void check_law_builds(TableReader& t, const MaterialCase& m) {
+  try {
+    (void)make_law(m.law, m.density, m.params, m.prony);
+  } catch (const std::invalid_argument& e) {
+    t.fail("", e.what(), "change the parameters of material '" + m.name +
+                             "'; `blunt help materials` lists each law's parameters and ranges");
+  }
+}
+
+} // namespace
+
+MaterialCase read_material(TableReader& t) {
+  MaterialCase m;
+  m.where = t.where();
+  m.name = t.required_string("name", "liver");
+  m.law = t.required_string("law", "elastic");
+  const LawDescription& law = resolve_law(t, m.law);
+  const bool rigid = m.law == "rigid";
+
+  m.density = t.param(density_spec);
+  for (const ParamSpec& spec : law.params) {
+    if (spec.name == "density") continue;  // read above: every law has one
+    m.params.emplace(std::string(spec.name), t.param(spec));
+  }
+  if (law.accepts_prony) {
+    if (std::optional<TableReader> v = t.table("viscoelastic")) m.prony = read_prony(*v);
+  } else if (t.contains("viscoelastic")) {
+    t.fail("viscoelastic", "law '" + m.law + "' takes no viscoelastic (Prony) terms",
+           "use a hyperelastic law (elastic or mooney_rivlin; see `blunt help materials`) or "
+           "remove viscoelastic");
+  }
+  if (!rigid) {
+    if (std::optional<TableReader> f = t.table("failure")) m.failure = read_failure(*f);
+  } else if (t.contains("failure")) {
+    t.fail("failure", "a rigid material cannot fail", "remove failure from this material");
+  }
+  t.check_unknown_keys();
+  if (!rigid) check_law_builds(t, m);
+  return m;
+}
+
+} // namespace blunt

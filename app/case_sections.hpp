@@ -1,0 +1,25 @@
+// Readers for the sections of a case file, one per kind of table. Each reads its table through
+// a TableReader, checks cross-references against what was read before it (parts after
+// materials, fixes after parts, histories after boundaries), and rejects unknown keys.
+#pragma once
+
+#include "app/toml_reader.hpp"
+#include "model/build/case.hpp"
+
+#include <filesystem>
+
+namespace blunt {
+
+RunCase read_run_section(TableReader& t);
+MaterialCase read_material(TableReader& t);
+PartCase read_part(TableReader& t, const Case& so_far, const std::filesystem::path& case_dir);
+FixCase read_fix(TableReader& t, const Case& so_far);
+VelocityCase read_velocity(TableReader& t, const Case& so_far);
+Vec3 read_gravity(TableReader& t);
+HistoryCase read_history(TableReader& t, const Case& so_far);
+
+// Shared by the readers above.
+NodeSelection read_node_selection(TableReader& t, const Case& so_far);
+std::array<bool, 3> read_dofs(TableReader& t);
+
+} // namespace blunt

@@ -1,0 +1,79 @@
+#include "app/cli.hpp"
+
+#include "app/commands.hpp"
+#include "app/help.hpp"
+
+#include "blunt_version.hpp"
+
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <iostream>
+
+namespace blunt {
+namespace {
+
+int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+               bool err_is_terminal) {
+  CLI::App app{"blunt: explicit finite elements for forensic blunt-impact biomechanics", "blunt"};
+  app.set_version_flag("--version", std::string(version_string) + " (" + git_hash + ")");
+  app.require_subcommand(1);
+
+  RunOptions run_options;
+  CLI::App* run = app.add_subcommand("run", "run a case and write its results");
+  run->add_option("case", run_options.case_path, "case file (TOML)")->required();
+  run->add_option("-o,--output", run_options.output_dir,
+                  "output directory (default: out/<case name>)");
+  run->add_option("--threads", run_options.threads, "OpenMP threads (0: all; default: the case's)")
+      ->check(CLI::NonNegativeNumber);
+  run->add_flag("-q,--quiet", run_options.quiet, "no progress line, no summary");
+
+  std::string check_path;
+  CLI::App* check = app.add_subcommand("check", "validate a case (parse and build) without running");
+  check->add_option("case", check_path, "case file (TOML)")->required();
+
+  std::string topic;
+  CLI::App* help = app.add_subcommand("help", "reference: `blunt help materials`");
+  help->add_option("topic", topic, "materials")->check(CLI::IsMember({"materials"}));
+
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  try {
+    app.parse(static_cast<int>(argv.size()), argv.data());
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e, out, err);  // prints help, version or the error
+    return code == 0 ? exit_code::ok : exit_code::usage;
+  }
+
+  if (run->parsed()) {
+    run_options.progress = err_is_terminal && !run_options.quiet;
+    return run_command(run_options, out, err);
+  }
+  if (check->parsed()) return check_command(check_path, out, err);
+  if (topic == "materials") {
+    print_materials_help(out);
+    return exit_code::ok;
+  }
+  out << "help topics:\n  blunt help materials   material laws and their parameters\n"
+         "\nsubcommands:\n  blunt run CASE.toml [-o DIR] [--threads N] [--quiet]\n"
+         "  blunt check CASE.toml\n";
+  return exit_code::ok;
+}
+
+} // namespace
+
+int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const bool terminal = &err == &std::cerr && isatty(STDERR_FILENO) == 1;
+  try {
+    return run_parsed(args.empty() ? std::vector<std::string>{"blunt"} : args, out, err, terminal);
+  } catch (const std::exception& e) {  // the commands catch what they expect; this is a bug
+    err << "blunt: internal error: " << e.what() << '\n';
+    return exit_code::failure;
+  }
+}
+
+int run_cli(int argc, char** argv) {
+  return run_cli(std::vector<std::string>(argv, argv + argc), std::cout, std::cerr);
+}
+
+} // namespace blunt

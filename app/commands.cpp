@@ -1,0 +1,125 @@
+// `blunt run` and `blunt check`. Order of a run: read and validate the case, check the output
+// directory, build the model (which validates the mesh) -- and only then write anything, into
+// "<dir>.partial", renamed to <dir> at the end. So bad input leaves no trace on disk.
+#include "app/commands.hpp"
+
+#include "app/case_file.hpp"
+#include "app/cli.hpp"
+#include "app/composite_observer.hpp"
+#include "app/frame_writer.hpp"
+#include "app/history_writer.hpp"
+#include "app/output_dir.hpp"
+#include "app/progress.hpp"
+#include "app/report.hpp"
+#include "model/solver/run.hpp"
+
+#include <filesystem>
+
+namespace blunt {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path default_output_dir(const std::string& case_path) {
+  return fs::path("out") / fs::path(case_path).stem();
+}
+
+// Bad input: the message already names file, line, key and fix.
+int report_input_error(const InputError& e, std::ostream& err) {
+  err << "error: " << e.what() << '\n';
+  return exit_code::input;
+}
+
+struct RunOutcome {
+  RunStatistics stats;
+  OutputFiles files;
+};
+
+RunOutcome run_with_writers(const Model& model, const fs::path& dir, bool progress,
+                            std::ostream& err) {
+  HistoryWriter histories((dir / "histories.csv").string());
+  FrameWriter frames((dir / "frames").string());
+  ProgressLine progress_line(err);
+  CompositeObserver observers;
+  observers.add(histories);
+  observers.add(frames);
+  if (progress) observers.add(progress_line);
+
+  RunOutcome outcome;
+  try {
+    outcome.stats = run_model(model, observers);
+  } catch (const SolverError& e) {  // an unstable run that threw instead of returning
+    outcome.stats.completed = false;
+    outcome.stats.stop_reason = e.what();
+  }
+  progress_line.finish();
+  histories.finish();
+  outcome.files = {"histories.csv", "frames/frames.pvd", frames.frames(), histories.rows()};
+  return outcome;
+}
+
+void print_summary(const fs::path& dir, const ModelSummary& model, const RunOutcome& r,
+                   std::ostream& out) {
+  out << (r.stats.completed ? "done" : "stopped") << ": " << r.stats.steps << " steps to t = "
+      << readable_time(r.stats.end_time) << " in " << r.stats.wall_seconds << " s ("
+      << model.elements << " elements, " << r.stats.ns_per_element_step
+      << " ns per element-step, " << r.stats.threads << " threads)\n"
+      << "results: " << dir.string() << "/ (report.json, histories.csv, "
+      << r.files.frame_count << " frames in frames/frames.pvd)\n";
+}
+
+} // namespace
+
+int run_command(const RunOptions& options, std::ostream& out, std::ostream& err) {
+  try {
+    Case c = read_case_file(options.case_path);
+    if (options.threads >= 0) c.run.threads = options.threads;
+    OutputDirectory dir(options.output_dir.empty() ? default_output_dir(options.case_path)
+                                                   : fs::path(options.output_dir));
+    dir.check_replaceable();
+    const std::shared_ptr<const Model> model = build_model(c);
+    const ModelSummary summary = summarize(*model);
+
+    const fs::path stage = dir.begin();
+    const RunOutcome outcome = run_with_writers(*model, stage, options.progress, err);
+    write_json_file((stage / "report.json").string(),
+                    make_report(c, summary, outcome.stats, outcome.files));
+    dir.commit();
+
+    if (!options.quiet) print_summary(dir.final_dir(), summary, outcome, out);
+    if (!outcome.stats.completed) {
+      err << "error: the run stopped before its end time: " << outcome.stats.stop_reason
+          << "\n  the frames up to the failure and report.json are in " << dir.final_dir().string()
+          << "/\n";
+      return exit_code::unstable;
+    }
+    return exit_code::ok;
+  } catch (const InputError& e) {
+    return report_input_error(e, err);
+  } catch (const SolverError& e) {
+    err << "error: " << e.what() << '\n';
+    return exit_code::unstable;
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << '\n';
+    return exit_code::failure;
+  }
+}
+
+int check_command(const std::string& case_path, std::ostream& out, std::ostream& err) {
+  try {
+    const Case c = read_case_file(case_path);
+    const std::shared_ptr<const Model> model = build_model(c);
+    const ModelSummary s = summarize(*model);
+    out << case_path << ": ok (" << c.materials.size() << " materials, " << c.parts.size()
+        << " parts, " << s.nodes << " nodes, " << s.elements << " elements, initial dt "
+        << readable_time(s.initial_dt) << ")\n";
+    return exit_code::ok;
+  } catch (const InputError& e) {
+    return report_input_error(e, err);
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << '\n';
+    return exit_code::failure;
+  }
+}
+
+} // namespace blunt

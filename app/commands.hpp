@@ -1,0 +1,24 @@
+// The subcommands behind the command line (app/cli.cpp parses, these do the work).
+#pragma once
+
+#include <ostream>
+#include <string>
+
+namespace blunt {
+
+struct RunOptions {
+  std::string case_path;
+  std::string output_dir;  // empty: out/<case-stem>
+  int threads = -1;        // < 0: as the case file says
+  bool quiet = false;      // no progress line and no summary on stdout
+  bool progress = false;   // stderr is a terminal: show the progress line
+};
+
+// Validates everything (case file, model, output directory) before writing anything, runs, and
+// writes histories.csv, frames/ and report.json. Returns an exit_code.
+int run_command(const RunOptions& options, std::ostream& out, std::ostream& err);
+
+// Parses the case and builds the model, without running or writing. Returns an exit_code.
+int check_command(const std::string& case_path, std::ostream& out, std::ostream& err);
+
+} // namespace blunt

@@ -1,0 +1,13 @@
+// SHA-256 (FIPS 180-4) of a byte string, for the case hash in report.json: the same value as
+// `sha256sum case.toml`, so anyone can check which input produced a result.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace blunt {
+
+// Lower-case hexadecimal digest, 64 characters.
+std::string sha256_hex(std::string_view bytes);
+
+} // namespace blunt

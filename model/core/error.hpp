@@ -1,0 +1,44 @@
+// Error types. An InputError is raised before step 0 and carries the place in the input that is
+// wrong (file, line, key) and the fix; a SolverError is raised during a run (inverted element,
+// NaN, energy blow-up) and names the element, part and time.
+#pragma once
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace blunt {
+
+struct InputLocation {
+  std::string file;  // path of the case or mesh file, as given by the user
+  int line = 0;      // 1-based; 0 when unknown
+  std::string key;   // dotted key path, e.g. "material[2].E"
+};
+
+class InputError : public std::runtime_error {
+public:
+  InputError(InputLocation where, const std::string& what, const std::string& fix)
+      : std::runtime_error(format(where, what, fix)), where_(std::move(where)) {}
+  const InputLocation& where() const { return where_; }
+
+private:
+  static std::string format(const InputLocation& w, const std::string& what,
+                            const std::string& fix) {
+    // ostringstream rather than operator+ chains: g++ 12 issues a false -Wrestrict on those.
+    std::ostringstream s;
+    s << (w.file.empty() ? std::string("input") : w.file);
+    if (w.line > 0) s << ':' << w.line;
+    if (!w.key.empty()) s << ": key '" << w.key << '\'';
+    s << ": " << what;
+    if (!fix.empty()) s << "\n  fix: " << fix;
+    return s.str();
+  }
+  InputLocation where_;
+};
+
+class SolverError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+} // namespace blunt

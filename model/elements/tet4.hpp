@@ -1,0 +1,53 @@
+// Linear 4-node tetrahedron: reference shape-function gradients, deformation gradient,
+// characteristic length. Total Lagrangian: F = sum_a x_a (x) dN_a/dX, internal force
+// f_a = -V0 * P * dN_a/dX with P = J sigma F^-T (first Piola-Kirchhoff stress).
+#pragma once
+
+#include "model/core/types.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace blunt::tet4 {
+
+inline real signed_volume(const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& x3) {
+  return (x1 - x0).dot((x2 - x0).cross(x3 - x0)) / 6;
+}
+
+// Gradients of the four linear shape functions with respect to the reference coordinates.
+inline std::array<Vec3, 4> shape_gradients(const std::array<Vec3, 4>& X) {
+  Mat3 edges;
+  edges.col(0) = X[1] - X[0];
+  edges.col(1) = X[2] - X[0];
+  edges.col(2) = X[3] - X[0];
+  const Mat3 inv = edges.inverse();  // rows: gradients of N1, N2, N3
+  std::array<Vec3, 4> g;
+  g[1] = inv.row(0).transpose();
+  g[2] = inv.row(1).transpose();
+  g[3] = inv.row(2).transpose();
+  g[0] = -(g[1] + g[2] + g[3]);
+  return g;
+}
+
+// sum_a u_a (x) g_a for four nodal vectors u_a and shape gradients g_a.
+inline Mat3 nodal_gradient(const std::array<Vec3, 4>& u, const std::array<Vec3, 4>& g) {
+  Mat3 m = u[0] * g[0].transpose();
+  m.noalias() += u[1] * g[1].transpose();
+  m.noalias() += u[2] * g[2].transpose();
+  m.noalias() += u[3] * g[3].transpose();
+  return m;
+}
+
+// Smallest altitude, the characteristic length LS-DYNA uses for tetrahedra: 3 V / max face area.
+inline real min_altitude(const std::array<Vec3, 4>& x, real volume) {
+  const Vec3 e01 = x[1] - x[0], e02 = x[2] - x[0], e03 = x[3] - x[0];
+  const Vec3 e12 = x[2] - x[1], e13 = x[3] - x[1];
+  const real a0 = e12.cross(e13).squaredNorm();  // face opposite node 0
+  const real a1 = e02.cross(e03).squaredNorm();
+  const real a2 = e01.cross(e03).squaredNorm();
+  const real a3 = e01.cross(e02).squaredNorm();
+  const real max_area = 0.5 * std::sqrt(std::max(std::max(a0, a1), std::max(a2, a3)));
+  return 3 * volume / max_area;
+}
+
+} // namespace blunt::tet4

@@ -1,0 +1,264 @@
+// VTK XML writers (format reference: "VTK File Formats", XML section, vtk.org). Uncompressed
+// inline binary is base64 of (UInt64 byte count + raw bytes) encoded as ONE stream: encoding the
+// header on its own would pad it with '=' in the middle of the data, which VTK cannot read.
+#include "model/io/vtu_writer.hpp"
+
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <stdexcept>
+#include <system_error>
+
+namespace blunt {
+namespace {
+
+static_assert(std::endian::native == std::endian::little ||
+              std::endian::native == std::endian::big);
+constexpr const char* kByteOrder =
+    std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
+constexpr std::uint8_t kVtkTetra = 10;
+
+// Writes through "<path>.tmp" and a rename, which is atomic on POSIX within one directory.
+void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& body) {
+  const std::string tmp = path + ".tmp";
+  std::error_code ec;
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot open '" + tmp + "' for writing");
+    body(out);
+    out.flush();
+    if (!out) {
+      std::filesystem::remove(tmp, ec);
+      throw std::runtime_error("error while writing '" + tmp + "' (disk full?)");
+    }
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    const std::string reason = ec.message();
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + reason);
+  }
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+    case '&':
+      out += "&amp;";
+      break;
+    case '<':
+      out += "&lt;";
+      break;
+    case '>':
+      out += "&gt;";
+      break;
+    case '"':
+      out += "&quot;";
+      break;
+    case '\'':
+      out += "&apos;";
+      break;
+    default:
+      out += c;
+    }
+  }
+  return out;
+}
+
+// Shortest text that reads back to the same double.
+std::string to_text(double v) {
+  if (std::isnan(v)) return "nan";
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, end);
+}
+
+class Base64Stream {
+public:
+  explicit Base64Stream(std::ostream& out) : out_(out) {}
+  void put(const void* data, std::size_t n) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) {
+      triple_[filled_++] = bytes[i];
+      if (filled_ == 3) emit(3);
+    }
+  }
+  void finish() {
+    if (filled_ > 0) emit(filled_);
+  }
+
+private:
+  void emit(int n) {
+    static constexpr char kAlphabet[] =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    for (int k = n; k < 3; ++k)
+      triple_[k] = 0;
+    const unsigned v = (triple_[0] << 16) | (triple_[1] << 8) | triple_[2];
+    char quad[4] = {kAlphabet[(v >> 18) & 63], kAlphabet[(v >> 12) & 63],
+                    n > 1 ? kAlphabet[(v >> 6) & 63] : '=', n > 2 ? kAlphabet[v & 63] : '='};
+    out_.write(quad, 4);
+    filled_ = 0;
+  }
+  std::ostream& out_;
+  unsigned char triple_[3] = {0, 0, 0};
+  int filled_ = 0;
+};
+
+template <typename T> constexpr const char* vtk_type_name() {
+  if constexpr (std::is_same_v<T, double>)
+    return "Float64";
+  else if constexpr (std::is_same_v<T, std::int64_t>)
+    return "Int64";
+  else if constexpr (std::is_same_v<T, std::int32_t>)
+    return "Int32";
+  else
+    return "UInt8";
+}
+
+// One <DataArray> of `count` values of type T; value(i) gives the i-th value in flat (tuple-major)
+// order. `extra` holds additional XML attributes (already escaped).
+template <typename T, typename Value>
+void write_array(std::ostream& out, VtuEncoding encoding, const std::string& name, int components,
+                 std::size_t count, const Value& value, const std::string& extra = "") {
+  out << "<DataArray type=\"" << vtk_type_name<T>() << "\" Name=\"" << xml_escape(name)
+      << "\" NumberOfComponents=\"" << components << "\"" << extra << " format=\""
+      << (encoding == VtuEncoding::base64 ? "binary" : "ascii") << "\">\n";
+  if (encoding == VtuEncoding::base64) {
+    Base64Stream b64(out);
+    const std::uint64_t bytes = count * sizeof(T);
+    b64.put(&bytes, sizeof bytes);
+    for (std::size_t i = 0; i < count; ++i) {
+      const T v = static_cast<T>(value(i));
+      b64.put(&v, sizeof v);
+    }
+    b64.finish();
+  } else {
+    for (std::size_t i = 0; i < count; ++i) {
+      if constexpr (std::is_same_v<T, double>)
+        out << to_text(static_cast<T>(value(i)));
+      else
+        out << static_cast<long long>(static_cast<T>(value(i)));
+      out << ((i + 1) % static_cast<std::size_t>(components) == 0 ? '\n' : ' ');
+    }
+  }
+  out << "\n</DataArray>\n";
+}
+
+void check_sizes(const FrameTopology& topo, const Frame& frame) {
+  const std::size_t n = topo.reference_positions.size(), m = topo.tets.size();
+  auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("write_vtu: " + what);
+  };
+  require(frame.positions.size() == n, "positions and reference positions differ in size");
+  require(frame.velocities.empty() || frame.velocities.size() == n,
+          "velocities and positions differ in size");
+  require(topo.tet_part.size() == m, "tet_part and tets differ in size");
+  for (const auto& tet : topo.tets)
+    for (index_t node : tet)
+      require(node >= 0 && static_cast<std::size_t>(node) < n, "tet node id out of range");
+  for (const auto& [name, values] : frame.element_fields)
+    require(values.size() == m && name != "part", "element field '" + name + "' is invalid");
+  for (const auto& [name, values] : frame.element_tensors)
+    require(values.size() == m && name != "part", "element tensor '" + name + "' is invalid");
+}
+
+void write_point_data(std::ostream& out, VtuEncoding enc, const FrameTopology& topo,
+                      const Frame& frame) {
+  const std::size_t n = frame.positions.size();
+  out << "<PointData Vectors=\"displacement\">\n";
+  write_array<double>(out, enc, "displacement", 3, 3 * n, [&](std::size_t i) {
+    return frame.positions[i / 3][i % 3] - topo.reference_positions[i / 3][i % 3];
+  });
+  if (!frame.velocities.empty())
+    write_array<double>(out, enc, "velocity", 3, 3 * n,
+                        [&](std::size_t i) { return frame.velocities[i / 3][i % 3]; });
+  out << "</PointData>\n";
+}
+
+void write_cell_data(std::ostream& out, VtuEncoding enc, const FrameTopology& topo,
+                     const Frame& frame) {
+  const std::size_t m = topo.tets.size();
+  out << "<CellData Scalars=\"part\">\n";
+  write_array<std::int32_t>(out, enc, "part", 1, m,
+                            [&](std::size_t i) { return topo.tet_part[i]; });
+  for (const auto& [name, values] : frame.element_fields)
+    write_array<double>(out, enc, name, 1, m, [&](std::size_t i) { return values[i]; });
+  const std::string component_names = " ComponentName0=\"XX\" ComponentName1=\"YY\" "
+                                      "ComponentName2=\"ZZ\" ComponentName3=\"XY\" "
+                                      "ComponentName4=\"YZ\" ComponentName5=\"XZ\"";
+  for (const auto& [name, values] : frame.element_tensors)
+    write_array<double>(
+        out, enc, name, 6, 6 * m, [&](std::size_t i) { return values[i / 6][i % 6]; },
+        component_names);
+  out << "</CellData>\n";
+}
+
+void write_cells(std::ostream& out, VtuEncoding enc, const FrameTopology& topo) {
+  const std::size_t m = topo.tets.size();
+  out << "<Cells>\n";
+  write_array<std::int64_t>(out, enc, "connectivity", 1, 4 * m,
+                            [&](std::size_t i) { return topo.tets[i / 4][i % 4]; });
+  write_array<std::int64_t>(out, enc, "offsets", 1, m,
+                            [](std::size_t i) { return static_cast<std::int64_t>(4 * (i + 1)); });
+  write_array<std::uint8_t>(out, enc, "types", 1, m, [](std::size_t) { return kVtkTetra; });
+  out << "</Cells>\n";
+}
+
+} // namespace
+
+void write_vtu(const std::string& path, const FrameTopology& topology, const Frame& frame,
+               VtuEncoding encoding) {
+  check_sizes(topology, frame);
+  write_atomically(path, [&](std::ostream& out) {
+    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+        << "byte_order=\"" << kByteOrder << "\" header_type=\"UInt64\">\n<UnstructuredGrid>\n"
+        << "<FieldData>\n";
+    write_array<double>(
+        out, encoding, "TimeValue", 1, 1, [&](std::size_t) { return frame.time; },
+        " NumberOfTuples=\"1\"");
+    out << "</FieldData>\n<Piece NumberOfPoints=\"" << frame.positions.size()
+        << "\" NumberOfCells=\"" << topology.tets.size() << "\">\n";
+    write_point_data(out, encoding, topology, frame);
+    write_cell_data(out, encoding, topology, frame);
+    out << "<Points>\n";
+    write_array<double>(out, encoding, "Points", 3, 3 * frame.positions.size(),
+                        [&](std::size_t i) { return frame.positions[i / 3][i % 3]; });
+    out << "</Points>\n";
+    write_cells(out, encoding, topology);
+    out << "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  });
+}
+
+PvdWriter::PvdWriter(std::string dir, std::string basename)
+    : dir_(std::move(dir)), basename_(std::move(basename)) {}
+
+std::string PvdWriter::path() const {
+  return (std::filesystem::path(dir_) / (basename_ + ".pvd")).string();
+}
+
+void PvdWriter::add(double time, const std::string& vtu_file_name) {
+  if (!std::isfinite(time) || (!entries_.empty() && time <= entries_.back().first))
+    throw std::invalid_argument("PvdWriter: time " + to_text(time) +
+                                " is not finite or not after the previous frame's");
+  entries_.emplace_back(time, vtu_file_name);
+  write();
+}
+
+void PvdWriter::write() const {
+  write_atomically(path(), [&](std::ostream& out) {
+    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\""
+        << kByteOrder << "\">\n<Collection>\n";
+    for (const auto& [time, file] : entries_)
+      out << "  <DataSet timestep=\"" << to_text(time) << "\" group=\"\" part=\"0\" file=\""
+          << xml_escape(file) << "\"/>\n";
+    out << "</Collection>\n</VTKFile>\n";
+  });
+}
+
+} // namespace blunt

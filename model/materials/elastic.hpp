@@ -1,0 +1,82 @@
+// ElasticLaw: isotropic elasticity as a compressible, decoupled neo-Hookean solid (case-file law
+// "elastic"; the counterpart of LS-DYNA *MAT_001 ELASTIC).
+//
+// Energy per reference volume (Holzapfel, Nonlinear Solid Mechanics, 2000, ch. 6, decoupled
+// volumetric-isochoric response; Simo & Hughes, Computational Inelasticity, 1998, ch. 9):
+//   W = mu/2 (Ibar1 - 3) + K/2 (J - 1)^2,   Ibar1 = tr(bbar),  bbar = J^(-2/3) F F^T
+//   mu = E / (2 (1 + nu)),  K = E / (3 (1 - 2 nu))
+// Cauchy stress:
+//   sigma = (mu / J) dev(bbar) + p(J_vol) I,   p(J) = K (J - 1)   (positive in tension)
+// The deviatoric part uses J = det F; the pressure uses LawInput::J_vol (det F on a plain tet,
+// the nodal-averaged Jacobian on the locking-free tet).
+//
+// Why hyperelastic and not hypoelastic: LS-DYNA MAT_001 integrates a Jaumann rate of a linear
+// law (LS-DYNA Theory Manual, material model 1). The hyperelastic form is path-independent,
+// conserves energy exactly in a closed elastic cycle, is objective by construction (it depends
+// on F only through bbar and J) and needs no incremental rotation; at small strain it equals
+// MAT_001.
+//
+// Parameters (SI): density rho0 [kg/m^3], E [Pa] > 0, nu [1] in (-1, 0.5).
+// State: none.
+// Wave speed: c = sqrt((K_t + 4/3 G_t) / rho), rho = rho0 / J, K_t = K J_vol,
+//   G_t = (mu / J) max(1, lambda_max(bbar)) (invariant bound), and never below the reference
+//   speed sqrt((K + 4/3 mu) / rho0).
+#pragma once
+
+#include "model/materials/law.hpp"
+#include "model/materials/tensor_ops.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace blunt {
+
+class ElasticLaw {
+public:
+  struct Params {
+    real density = 0;  // kg/m^3
+    real E = 0;        // Young's modulus, Pa
+    real nu = 0;       // Poisson's ratio
+  };
+  struct State {};
+
+  explicit ElasticLaw(const Params& p) : params_(p) {
+    if (!(p.density > 0)) throw std::invalid_argument("elastic: density must be positive.");
+    if (!(p.E > 0)) throw std::invalid_argument("elastic: Young's modulus E must be positive.");
+    if (!(p.nu > -1 && p.nu < 0.5))
+      throw std::invalid_argument("elastic: Poisson's ratio nu must lie in (-1, 0.5).");
+    mu_ = p.E / (2 * (1 + p.nu));
+    K_ = p.E / (3 * (1 - 2 * p.nu));
+    c_ref_ = std::sqrt((K_ + 4.0 / 3.0 * mu_) / p.density);
+  }
+
+  void update(const LawInput& in, State&, LawOutput& out) const {
+    const real J = in.F.determinant();
+    const Mat3 bbar = isochoric_factor(J) * (in.F * in.F.transpose());
+    const real I1 = bbar.trace();
+    const real p = pressure(in.J_vol);
+    out.cauchy = (mu_ / J) * deviator(bbar);
+    out.cauchy.diagonal().array() += p;
+    const real dJ = in.J_vol - 1;
+    out.stored_energy = 0.5 * mu_ * (I1 - 3) + 0.5 * K_ * dJ * dJ;
+    out.plastic_strain = 0;
+    out.dissipation_increment = 0;
+    const real G_t = mu_ / J * std::max(real(1), max_eigenvalue_bound(bbar));
+    const real c = std::sqrt((K_ * in.J_vol + 4.0 / 3.0 * G_t) * J / params_.density);
+    out.wave_speed = std::max(c, c_ref_);
+  }
+
+  real pressure(real J) const { return K_ * (J - 1); }
+  real reference_wave_speed() const { return c_ref_; }
+
+  const Params& params() const { return params_; }
+  real density() const { return params_.density; }
+  real shear_modulus() const { return mu_; }
+  real bulk_modulus() const { return K_; }
+
+private:
+  Params params_;
+  real mu_ = 0, K_ = 0, c_ref_ = 0;
+};
+
+} // namespace blunt

@@ -1,0 +1,57 @@
+// The catalogue of material laws by case-file name, the single declaration of every law
+// parameter (name, dimension, range, default, one-line description), and the factory that turns
+// validated parameter values into a law value.
+//
+// Case-file names: "elastic", "mooney_rivlin", "plastic_kinematic", "rigid". `density` is a
+// common key handled by the parser and is not in the parameter lists. Prony terms (`G1`..`G6`,
+// `beta1`..`beta6`) compose over the hyperelastic laws; failure keys (`plastic_strain`,
+// `max_principal_strain`) belong to any deformable law.
+#pragma once
+
+#include "model/materials/elastic.hpp"
+#include "model/materials/mooney_rivlin.hpp"
+#include "model/materials/param_spec.hpp"
+#include "model/materials/plastic_kinematic.hpp"
+#include "model/materials/prony_term.hpp"
+#include "model/materials/viscoelastic.hpp"
+
+#include <span>
+#include <string_view>
+#include <variant>
+
+namespace blunt {
+
+struct LawDescription {
+  std::string_view name;     // case-file name
+  std::string_view summary;  // one line
+  std::string_view source;   // paper / LS-DYNA equivalent
+  std::span<const ParamSpec> params;
+  bool accepts_prony = false;  // may carry Prony terms (hyperelastic laws)
+};
+
+// Every law, in the order `blunt help materials` lists them.
+std::span<const LawDescription> law_catalogue();
+
+// nullptr when no law has that name.
+const LawDescription* find_law(std::string_view name);
+
+// "G1".."G6" (pressure, >= 0, default 0) and "beta1".."beta6" (rate, >= 0, default 0).
+std::span<const ParamSpec> prony_param_specs();
+
+// "plastic_strain" and "max_principal_strain" (dimensionless, > 0). These keys are alternatives:
+// a material gives at most one of them, or none; there is no default threshold.
+std::span<const ParamSpec> failure_param_specs();
+
+using AnyLaw = std::variant<ElasticLaw, MooneyRivlinLaw, Viscoelastic<ElasticLaw>,
+                            Viscoelastic<MooneyRivlinLaw>, PlasticKinematicLaw>;
+
+// Builds the law `name` from SI values keyed by ParamSpec::name (missing optional keys take their
+// defaults). `prony` non-empty wraps a hyperelastic law in Viscoelastic<>. Throws
+// std::invalid_argument with one clear sentence for an unknown law or key, a missing or
+// out-of-range value, a cross-parameter violation (E_t >= E, C10 + C01 <= 0), Prony terms on a
+// law that takes none, or "rigid" (a rigid body, handled by the solver, has no law value); the
+// caller adds the file and line.
+AnyLaw make_law(std::string_view name, real density, const ParamValues& values,
+                std::span<const PronyTerm> prony);
+
+} // namespace blunt

@@ -1,0 +1,96 @@
+// MooneyRivlinLaw: second-order polynomial hyperelasticity, decoupled and nearly incompressible
+// (case-file law "mooney_rivlin"; LS-DYNA *MAT_077_H HYPERELASTIC_RUBBER with N = 0, i.e. the
+// Cij given directly; LS-DYNA Keyword User's Manual vol. II, MAT_077_H).
+//
+// Energy per reference volume (Holzapfel, Nonlinear Solid Mechanics, 2000, ch. 6):
+//   W = C10 (Ibar1 - 3) + C01 (Ibar2 - 3) + C20 (Ibar1 - 3)^2 + C02 (Ibar2 - 3)^2
+//     + C11 (Ibar1 - 3)(Ibar2 - 3) + K/2 (J - 1)^2
+//   bbar = J^(-2/3) F F^T,  Ibar1 = tr bbar,  Ibar2 = (Ibar1^2 - tr bbar^2) / 2
+//   K = 2 G0 (1 + nu) / (3 (1 - 2 nu)),  G0 = 2 (C10 + C01)
+//   (the small-strain relation K = E / (3 (1 - 2 nu)) with E = 2 G0 (1 + nu); MAT_077_H derives
+//   its bulk modulus from PR and the initial shear modulus in the same way)
+// Cauchy stress, with W1 = dW/dIbar1, W2 = dW/dIbar2:
+//   sigma = (2 / J) dev[(W1 + Ibar1 W2) bbar - W2 bbar^2] + p(J_vol) I,   p(J) = K (J - 1)
+//   W1 = C10 + 2 C20 (Ibar1 - 3) + C11 (Ibar2 - 3),  W2 = C01 + 2 C02 (Ibar2 - 3) + C11 (Ibar1 - 3)
+// The deviatoric part uses J = det F; the pressure uses LawInput::J_vol.
+//
+// Parameters (SI): density [kg/m^3], nu [1] in [0, 0.5), C10, C01, C20, C02, C11 [Pa] with
+// C10 + C01 > 0. State: none.
+// Wave speed: c = sqrt((K_t + 4/3 G_t) / rho), rho = rho0 / J, K_t = K J_vol and a conservative
+// current shear tangent G_t = [2 s (|W1| + s |W2|) + 3 (|W11| a^2 + 2 |W12| a b + |W22| b^2)] / J,
+// where s bounds the largest eigenvalue of bbar (invariant bound), a = |dev bbar|,
+// b = |dev(Ibar1 bbar - bbar^2)| and Wkl are the second derivatives of W. G_t = G0 at the
+// reference state, and c is never below the reference speed sqrt((K + 4/3 G0) / rho0).
+#pragma once
+
+#include "model/materials/law.hpp"
+#include "model/materials/tensor_ops.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace blunt {
+
+class MooneyRivlinLaw {
+public:
+  struct Params {
+    real density = 0;  // kg/m^3
+    real nu = 0;       // Poisson's ratio (sets the bulk modulus)
+    real C10 = 0, C01 = 0, C20 = 0, C02 = 0, C11 = 0;  // Pa
+  };
+  struct State {};
+
+  explicit MooneyRivlinLaw(const Params& p) : params_(p) {
+    if (!(p.density > 0)) throw std::invalid_argument("mooney_rivlin: density must be positive.");
+    if (!(p.nu >= 0 && p.nu < 0.5))
+      throw std::invalid_argument("mooney_rivlin: Poisson's ratio nu must lie in [0, 0.5).");
+    G0_ = 2 * (p.C10 + p.C01);
+    if (!(G0_ > 0))
+      throw std::invalid_argument("mooney_rivlin: C10 + C01 must be positive (it is half the "
+                                  "initial shear modulus).");
+    K_ = 2 * G0_ * (1 + p.nu) / (3 * (1 - 2 * p.nu));
+    c_ref_ = std::sqrt((K_ + 4.0 / 3.0 * G0_) / p.density);
+  }
+
+  void update(const LawInput& in, State&, LawOutput& out) const {
+    const Params& c = params_;
+    const real J = in.F.determinant();
+    const Mat3 bbar = isochoric_factor(J) * (in.F * in.F.transpose());
+    const Mat3 bbar2 = bbar * bbar;
+    const real I1 = bbar.trace();
+    const real I2 = 0.5 * (I1 * I1 - bbar2.trace());
+    const real d1 = I1 - 3, d2 = I2 - 3;
+    const real W1 = c.C10 + 2 * c.C20 * d1 + c.C11 * d2;
+    const real W2 = c.C01 + 2 * c.C02 * d2 + c.C11 * d1;
+    const Mat3 X = I1 * bbar - bbar2;  // tau = 2 dev(W1 bbar + W2 X); tr X = 2 Ibar2
+    out.cauchy = (2.0 / J) * deviator(W1 * bbar + W2 * X);
+    out.cauchy.diagonal().array() += pressure(in.J_vol);
+    const real dJ = in.J_vol - 1;
+    out.stored_energy = c.C10 * d1 + c.C01 * d2 + c.C20 * d1 * d1 + c.C02 * d2 * d2 +
+                        c.C11 * d1 * d2 + 0.5 * K_ * dJ * dJ;
+    out.plastic_strain = 0;
+    out.dissipation_increment = 0;
+
+    const real a2 = deviator_norm_squared(bbar), b2 = deviator_norm_squared(X);
+    const real s = std::max(real(1), I1 / 3 + std::sqrt(2.0 / 3.0 * a2));  // max_eigenvalue_bound
+    const real G_t = (2 * s * (std::abs(W1) + s * std::abs(W2)) +
+                      3 * (2 * std::abs(c.C20) * a2 + 2 * std::abs(c.C11) * std::sqrt(a2 * b2) +
+                           2 * std::abs(c.C02) * b2)) / J;
+    const real cw = std::sqrt((K_ * in.J_vol + 4.0 / 3.0 * G_t) * J / c.density);
+    out.wave_speed = std::max(cw, c_ref_);
+  }
+
+  real pressure(real J) const { return K_ * (J - 1); }
+  real reference_wave_speed() const { return c_ref_; }
+
+  const Params& params() const { return params_; }
+  real density() const { return params_.density; }
+  real shear_modulus() const { return G0_; }
+  real bulk_modulus() const { return K_; }
+
+private:
+  Params params_;
+  real G0_ = 0, K_ = 0, c_ref_ = 0;
+};
+
+} // namespace blunt

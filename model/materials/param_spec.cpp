@@ -1,0 +1,50 @@
+// Range checks and range text for ParamSpec (see param_spec.hpp).
+#include "model/materials/param_spec.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace blunt {
+
+namespace {
+
+std::string number_text(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+bool has_min(const ParamSpec& s) { return !(std::isinf(s.min) && s.min < 0); }
+bool has_max(const ParamSpec& s) { return !(std::isinf(s.max) && s.max > 0); }
+
+} // namespace
+
+std::string range_text(const ParamSpec& spec) {
+  const bool lo_closed = spec.min_inclusive && has_min(spec);
+  const bool hi_closed = spec.max_inclusive && has_max(spec);
+  // built by appending: GCC 12 gives a false -Wrestrict for "literal" + std::string chains
+  std::string s(lo_closed ? "[" : "(");
+  s.append(number_text(spec.min)).append(", ").append(number_text(spec.max));
+  s.append(hi_closed ? "]" : ")");
+  return s;
+}
+
+std::string range_violation(const ParamSpec& spec, double value) {
+  const std::string name(spec.name);
+  if (std::isnan(value)) return name + " is not a number.";
+  std::string why;
+  if (has_min(spec) && (spec.min_inclusive ? value < spec.min : value <= spec.min))
+    why = spec.min_inclusive ? "at least " + number_text(spec.min)
+                             : "greater than " + number_text(spec.min);
+  else if (has_max(spec) && (spec.max_inclusive ? value > spec.max : value >= spec.max))
+    why = spec.max_inclusive ? "at most " + number_text(spec.max)
+                             : "less than " + number_text(spec.max);
+  else if (std::isinf(value))
+    why = "finite";
+  if (why.empty()) return {};
+  return name + " = " + number_text(value) + " is out of range: it must be " + why +
+         " (allowed range " + range_text(spec) + ").";
+}
+
+} // namespace blunt

@@ -1,0 +1,134 @@
+// Viscoelastic<Base>: finite-strain linear viscoelasticity as a decorator over a hyperelastic
+// base law (case-file: any hyperelastic law with `G1`..`G6`, `beta1`..`beta6`). The structure is
+// FEBio's FEViscoElasticMaterial (Puso & Weiss 1998; FEBio Theory Manual, sec. "Viscoelasticity");
+// the constants are LS-DYNA's absolute Prony moduli G_i and decay constants beta_i
+// (MAT_077_H: S_v = int_0^t G(t - s) dE/ds ds with G(t) = sum_i G_i exp(-beta_i t)).
+//
+// With the Green-Lagrange strain E = (C - I)/2 and its deviator dev E = E - tr(E)/3 I, each term
+// keeps the history h_i = int_0^t exp(-beta_i (t - s)) d(dev E)/ds ds, updated exactly for a
+// strain rate constant over the step (Taylor, Pister & Goudreau 1970; Simo & Hughes 1998,
+// ch. 10):
+//   h_i^{n+1} = exp(-beta_i dt) h_i^n + g_i (dev E^{n+1} - dev E^n),
+//   g_i = (1 - exp(-beta_i dt)) / (beta_i dt)   (-> 1 as beta_i dt -> 0)
+//   S_v = sum_i 2 G_i h_i,   sigma = sigma_base + F S_v F^T / J
+// h_i is the strain of the spring of Maxwell arm i (spring 2 G_i), so the arm stores
+// G_i h_i:h_i and dissipates, over a step, G_i (h_i^n + h_i^{n+1}) : (Delta dev E - Delta h_i)
+// (midpoint stress times dashpot strain increment); under a held strain this telescopes exactly
+// to the loss of stored energy. Objective by construction: E and S_v are referential.
+//
+// Parameters: Base::Params + up to 6 terms {G_i [Pa] >= 0, beta_i [1/s] >= 0}.
+// State: Base::State, dev E at the end of the last step, h_i (symmetric, 6 components each).
+// Wave speed: the base's speed with the instantaneous viscous shear modulus sum_i G_i added,
+//   c^2 = c_base^2 + 4/3 sum_i G_i s^2 / rho0, s = max(1, lambda_max(C)) (invariant bound).
+#pragma once
+
+#include "model/materials/law.hpp"
+#include "model/materials/prony_term.hpp"
+#include "model/materials/tensor_ops.hpp"
+
+#include <array>
+#include <cmath>
+#include <span>
+#include <stdexcept>
+
+namespace blunt {
+
+template <class Base>
+class Viscoelastic {
+public:
+  static constexpr int max_terms = 6;
+
+  struct Params {
+    typename Base::Params base;
+    std::array<PronyTerm, max_terms> terms{};
+    int count = 0;  // number of terms used
+  };
+  struct State {
+    typename Base::State base{};
+    Sym6 dev_E_prev{};                  // dev E at t_n
+    std::array<Sym6, max_terms> h{};    // history of each term
+  };
+
+  explicit Viscoelastic(const Params& p) : base_(p.base), params_(p) {
+    if (p.count < 0 || p.count > max_terms)
+      throw std::invalid_argument("viscoelastic: at most 6 Prony terms are supported.");
+    real G_sum = 0;
+    for (int i = 0; i < p.count; ++i) {
+      if (!(p.terms[i].G >= 0) || !(p.terms[i].beta >= 0))
+        throw std::invalid_argument(
+            "viscoelastic: Prony moduli G_i and decay constants beta_i must be non-negative.");
+      G_sum += p.terms[i].G;
+    }
+    G_sum_ = G_sum;
+    const real c0 = base_.reference_wave_speed();
+    c_ref_ = std::sqrt(c0 * c0 + 4.0 / 3.0 * G_sum_ / base_.density());
+  }
+
+  Viscoelastic(const typename Base::Params& base, std::span<const PronyTerm> terms)
+      : Viscoelastic(make_params(base, terms)) {}
+
+  void update(const LawInput& in, State& s, LawOutput& out) const {
+    base_.update(in, s.base, out);
+    const Mat3 C = in.F.transpose() * in.F;
+    Mat3 E = 0.5 * C;
+    E.diagonal().array() -= 0.5;
+    const Sym6 e = to_sym6(deviator(E));
+    Sym6 de;
+    for (int k = 0; k < 6; ++k) de[k] = e[k] - s.dev_E_prev[k];
+
+    Sym6 S{};
+    real stored = 0, dissipated = 0;
+    for (int i = 0; i < params_.count; ++i) {
+      const real x = params_.terms[i].beta * in.dt;
+      const real em1 = std::expm1(-x);         // exp(-x) - 1, accurate for small x
+      const real decay = 1 + em1;
+      const real g = x > 0 ? -em1 / x : real(1);
+      const real Gi = params_.terms[i].G;
+      Sym6& h = s.h[i];
+      Sym6 h_mid, dashpot;
+      for (int k = 0; k < 6; ++k) {
+        const real h_new = decay * h[k] + g * de[k];
+        h_mid[k] = h[k] + h_new;
+        dashpot[k] = de[k] - (h_new - h[k]);
+        h[k] = h_new;
+        S[k] += 2 * Gi * h_new;
+      }
+      stored += Gi * ddot(h, h);
+      dissipated += Gi * ddot(h_mid, dashpot);
+    }
+    s.dev_E_prev = e;
+
+    const real J = in.F.determinant();
+    out.cauchy += (in.F * to_mat3(S) * in.F.transpose()) / J;
+    out.stored_energy += stored;
+    out.dissipation_increment += dissipated;
+    const real st = std::max(real(1), max_eigenvalue_bound(C));
+    const real c2 =
+        out.wave_speed * out.wave_speed + 4.0 / 3.0 * G_sum_ * st * st / base_.density();
+    out.wave_speed = std::max(std::sqrt(c2), c_ref_);
+  }
+
+  real pressure(real J) const { return base_.pressure(J); }
+  real reference_wave_speed() const { return c_ref_; }
+
+  const Base& base() const { return base_; }
+  const Params& params() const { return params_; }
+  real density() const { return base_.density(); }
+
+private:
+  static Params make_params(const typename Base::Params& base, std::span<const PronyTerm> terms) {
+    if (terms.size() > static_cast<std::size_t>(max_terms))
+      throw std::invalid_argument("viscoelastic: at most 6 Prony terms are supported.");
+    Params p;
+    p.base = base;
+    p.count = static_cast<int>(terms.size());
+    for (std::size_t i = 0; i < terms.size(); ++i) p.terms[i] = terms[i];
+    return p;
+  }
+
+  Base base_;
+  Params params_;
+  real G_sum_ = 0, c_ref_ = 0;
+};
+
+} // namespace blunt

@@ -1,0 +1,170 @@
+#include "model/solver/element_forces.hpp"
+
+#include "model/core/principal_strain.hpp"
+#include "model/elements/tet4.hpp"
+
+#include <cmath>
+
+namespace blunt {
+
+namespace {
+
+// Averaged nodal pressure tetrahedron (Bonet & Burton 1998, Commun. Numer. Meth. Engng 14:437):
+// each node's Jacobian is the ratio of current to reference volume of the (alive) elements of
+// the block around it, and an element's volumetric Jacobian is the mean of its nodes'. The
+// deviatoric response stays element-wise, so only the volumetric constraint is relaxed.
+void average_nodal_jacobians(const TetBlock& b, const std::vector<Vec3>& x, BlockState& s) {
+  const index_t n = b.size();
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+  for (index_t e = 0; e < n; ++e) {
+    const auto& c = b.nodes[e];
+    s.current_volume[e] = s.alive[e] ? tet4::signed_volume(x[c[0]], x[c[1]], x[c[2]], x[c[3]]) : 0;
+  }
+  const auto local_count = static_cast<index_t>(b.local_to_global.size());
+#pragma omp parallel for schedule(static) if (local_count >= parallel_threshold)
+  for (index_t a = 0; a < local_count; ++a) {
+    real v = 0, v0 = 0;
+    for (index_t k = b.local_node_elem_offsets[a]; k < b.local_node_elem_offsets[a + 1]; ++k) {
+      const index_t e = b.local_node_elems[k];
+      if (!s.alive[e]) continue;
+      v += s.current_volume[e];
+      v0 += b.volume0[e];
+    }
+    s.nodal_J[a] = v0 > 0 ? v / v0 : 1;
+  }
+}
+
+template <class Law, bool averaged_pressure>
+ElementPassResult block_kernel(const Law& law, std::vector<typename Law::State>& law_states,
+                               const TetBlock& b, const Material& mat, const SolverState& kin,
+                               const ElementPassSettings& set, BlockState& s,
+                               std::vector<Vec3>& corner_force) {
+  const index_t n = b.size();
+  const real q1_sq = set.bulk_quadratic * set.bulk_quadratic;
+  const real q2 = set.bulk_linear;
+  const FailureCriterion& failure = mat.failure;
+  real min_dt = std::numeric_limits<real>::infinity();
+  index_t inverted = std::numeric_limits<index_t>::max();
+  long failed = 0;
+  int non_finite = 0;
+
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold) \
+    reduction(min : min_dt, inverted) reduction(+ : failed) reduction(max : non_finite)
+  for (index_t e = 0; e < n; ++e) {
+    Vec3* cf = &corner_force[static_cast<size_t>(b.first_corner) + 4 * static_cast<size_t>(e)];
+    if (!s.alive[e]) {
+      cf[0] = cf[1] = cf[2] = cf[3] = Vec3::Zero();
+      continue;
+    }
+    const auto& conn = b.nodes[e];
+    const std::array<Vec3, 4> xa{kin.x[conn[0]], kin.x[conn[1]], kin.x[conn[2]], kin.x[conn[3]]};
+    const std::array<Vec3, 4> va{kin.v[conn[0]], kin.v[conn[1]], kin.v[conn[2]], kin.v[conn[3]]};
+    const std::array<Vec3, 4>& g0 = b.grad_N0[e];
+
+    const Mat3 F = tet4::nodal_gradient(xa, g0);
+    const real J = F.determinant();
+    if (!(J > 0)) {
+      inverted = std::min(inverted, e);
+      cf[0] = cf[1] = cf[2] = cf[3] = Vec3::Zero();
+      continue;
+    }
+    real J_vol = J;
+    if constexpr (averaged_pressure) {
+      const auto& loc = b.local_nodes[e];
+      J_vol = 0.25 * (s.nodal_J[loc[0]] + s.nodal_J[loc[1]] + s.nodal_J[loc[2]] + s.nodal_J[loc[3]]);
+    }
+
+    LawOutput out;
+    law.update(LawInput{F, s.F_prev[e], J_vol, set.dt}, law_states[e], out);
+    s.F_prev[e] = F;
+
+    const real V0 = b.volume0[e];
+    const real volume = V0 * J;
+    const Mat3 F_inv = F.inverse();
+
+    // Bulk viscosity (LS-DYNA theory manual, solid elements): for a compressing element,
+    // q = rho l (Q1^2 l d^2 - Q2 c d) with d = tr(D) < 0; the stable step shrinks to
+    // l / (Q + sqrt(Q^2 + c^2)), Q = Q2 c + Q1^2 l |d|.
+    const real scale = b.density_scale[e];
+    const real c = out.wave_speed / std::sqrt(scale);
+    const real div_v = (tet4::nodal_gradient(va, g0) * F_inv).trace();
+    const real l = tet4::min_altitude(xa, volume);
+    real q = 0, Q = 0;
+    if (div_v < 0) {
+      const real rho = mat.density * scale / J;
+      q = rho * l * (q1_sq * l * div_v * div_v - q2 * c * div_v);
+      Q = q2 * c + q1_sq * l * (-div_v);
+    }
+    min_dt = std::min(min_dt, l / (Q + std::sqrt(Q * Q + c * c)));
+    s.bulk_viscous_work[e] += q * (-div_v) * volume * set.dt;
+    s.dissipated[e] += out.dissipation_increment * V0;
+
+    if (failure.active()) {
+      const real mps = failure.kind == FailureCriterion::Kind::max_principal_strain
+                           ? max_principal_log_strain(F)
+                           : 0;
+      if (failure.failed(out, mps)) {
+        s.alive[e] = 0;
+        s.failed_now[e] = 1;
+        s.eroded_energy[e] = out.stored_energy * V0;
+        ++failed;
+        cf[0] = cf[1] = cf[2] = cf[3] = Vec3::Zero();
+        continue;
+      }
+    }
+
+    Mat3 sigma = out.cauchy;
+    sigma.diagonal().array() -= q;
+    if (!sigma.allFinite()) non_finite = 1;
+    const Mat3 A = -volume * sigma * F_inv.transpose();  // f_a = -v sigma grad_x N_a
+    cf[0] = A * g0[0];
+    cf[1] = A * g0[1];
+    cf[2] = A * g0[2];
+    cf[3] = A * g0[3];
+
+    if (set.store_outputs) {
+      s.cauchy[e] = {out.cauchy(0, 0), out.cauchy(1, 1), out.cauchy(2, 2),
+                     out.cauchy(0, 1), out.cauchy(1, 2), out.cauchy(0, 2)};
+      s.plastic_strain[e] = out.plastic_strain;
+    }
+  }
+  ElementPassResult r;
+  r.min_dt = min_dt;
+  r.inverted = inverted;
+  r.failed = failed;
+  r.non_finite = non_finite != 0;
+  return r;
+}
+
+} // namespace
+
+ElementPassResult compute_block_forces(const Model& model, int block_index,
+                                       const SolverState& kin, const ElementPassSettings& settings,
+                                       BlockState& s, std::vector<Vec3>& corner_force) {
+  const TetBlock& b = model.blocks[block_index];
+  const Material& mat = model.materials[b.material];
+  const bool averaged = b.formulation == Formulation::tet4_anp;
+  if (averaged) average_nodal_jacobians(b, kin.x, s);
+  ElementPassResult r = std::visit(
+      [&](const auto& law) {
+        using Law = std::decay_t<decltype(law)>;
+        auto& states = std::get<std::vector<typename Law::State>>(s.law_states);
+        return averaged
+                   ? block_kernel<Law, true>(law, states, b, mat, kin, settings, s, corner_force)
+                   : block_kernel<Law, false>(law, states, b, mat, kin, settings, s, corner_force);
+      },
+      *mat.law);
+  if (r.inverted != std::numeric_limits<index_t>::max()) r.inverted += model.block_tet_offset[block_index];
+  return r;
+}
+
+AnyLawStates make_law_states(const AnyLaw& law, index_t elements) {
+  return std::visit(
+      [&](const auto& l) -> AnyLawStates {
+        using Law = std::decay_t<decltype(l)>;
+        return std::vector<typename Law::State>(static_cast<size_t>(elements));
+      },
+      law);
+}
+
+} // namespace blunt

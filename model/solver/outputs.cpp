@@ -1,0 +1,143 @@
+#include "model/solver/outputs.hpp"
+
+#include "model/solver/rigid_bodies.hpp"
+
+#include <cmath>
+
+namespace blunt {
+
+namespace {
+
+Vec3 full_step_velocity(const Model& m, const SolverState& s, index_t n) {
+  const int rb = m.node_rigid_body[n];
+  if (rb < 0) return s.v_full[n];
+  const RigidBodyState& rs = s.rigid[rb];
+  return rs.velocity_full_step + rs.angular_velocity_full_step.cross(s.x[n] - rs.center);
+}
+
+void append_vec(std::vector<std::string>& cols, const std::string& prefix) {
+  for (const char* d : {"x", "y", "z"}) cols.push_back(prefix + d);
+}
+
+} // namespace
+
+std::vector<std::string> history_columns(const Model& model) {
+  std::vector<std::string> cols{"time",          "dt",           "kinetic_energy",
+                                "internal_energy", "dissipated_work", "bulk_viscous_work",
+                                "eroded_energy", "external_work", "added_mass",
+                                "eroded_mass",   "energy_error"};
+  for (const HistoryChannel& h : model.histories) {
+    switch (h.kind) {
+    case HistoryChannel::Kind::node:
+      append_vec(cols, h.name + ".u");
+      append_vec(cols, h.name + ".v");
+      break;
+    case HistoryChannel::Kind::part:
+      cols.push_back(h.name + ".kinetic_energy");
+      append_vec(cols, h.name + ".v");
+      append_vec(cols, h.name + ".f");
+      break;
+    case HistoryChannel::Kind::boundary: append_vec(cols, h.name + ".f"); break;
+    }
+  }
+  return cols;
+}
+
+std::vector<real> history_row(const Model& model, const SolverState& s, real dt,
+                              const EnergyReport& e, real energy_error) {
+  std::vector<real> row{s.time,         dt,         e.kinetic,  e.internal,      e.dissipated,
+                        e.bulk_viscous, e.eroded,   e.external_work, e.added_mass, e.eroded_mass,
+                        energy_error};
+  const auto push = [&](const Vec3& v) { row.insert(row.end(), {v.x(), v.y(), v.z()}); };
+  for (const HistoryChannel& h : model.histories) {
+    switch (h.kind) {
+    case HistoryChannel::Kind::node:
+      push(s.x[h.node] - model.x0[h.node]);
+      push(full_step_velocity(model, s, h.node));
+      break;
+    case HistoryChannel::Kind::part: {
+      const Part& part = model.parts[h.part];
+      real ke = 0, m = 0;
+      Vec3 p = Vec3::Zero(), f = Vec3::Zero();
+      if (part.rigid_body >= 0) {
+        const RigidBody& body = model.rigid_bodies[part.rigid_body];
+        const RigidBodyState& rs = s.rigid[part.rigid_body];
+        ke = rigid_kinetic_energy(body, rs);
+        m = body.mass;
+        p = body.mass * rs.velocity_full_step;
+        f = rs.force;
+      } else {
+        for (size_t b = 0; b < model.blocks.size(); ++b) {
+          if (model.blocks[b].part != h.part) continue;
+          for (const index_t n : model.blocks[b].local_to_global) {
+            const Vec3 v = full_step_velocity(model, s, n);
+            ke += 0.5 * s.mass[n] * v.squaredNorm();
+            m += s.mass[n];
+            p += s.mass[n] * v;
+            f += s.f_int[n];
+          }
+        }
+      }
+      row.push_back(ke);
+      push(m > 0 ? Vec3(p / m) : Vec3::Zero());
+      push(f);
+      break;
+    }
+    case HistoryChannel::Kind::boundary: {
+      Vec3 f = Vec3::Zero();
+      for (const index_t n : model.constraints[h.constraint].nodes) f += s.reaction[n];
+      push(f);
+      break;
+    }
+    }
+  }
+  return row;
+}
+
+Frame capture_frame(const Model& model, const SolverState& s) {
+  Frame fr;
+  fr.time = s.time;
+  fr.positions = s.x;
+  fr.velocities.resize(s.x.size());
+  for (size_t n = 0; n < s.x.size(); ++n)
+    fr.velocities[n] = full_step_velocity(model, s, static_cast<index_t>(n));
+  const size_t tets = model.topology.tets.size();
+  fr.deformation_gradients.assign(tets, Mat3::Identity());
+  auto& von_mises = fr.element_fields["von_mises"];
+  auto& pressure = fr.element_fields["pressure"];
+  auto& plastic = fr.element_fields["plastic_strain"];
+  auto& alive = fr.element_fields["alive"];
+  auto& stress = fr.element_tensors["cauchy_stress"];
+  von_mises.assign(tets, 0);
+  pressure.assign(tets, 0);
+  plastic.assign(tets, 0);
+  alive.assign(tets, 1);
+  stress.assign(tets, {0, 0, 0, 0, 0, 0});
+  for (size_t b = 0; b < model.blocks.size(); ++b) {
+    const BlockState& bs = s.blocks[b];
+    const index_t offset = model.block_tet_offset[b];
+    for (index_t e = 0; e < model.blocks[b].size(); ++e) {
+      const size_t t = static_cast<size_t>(offset + e);
+      if (!bs.alive[e]) {
+        alive[t] = 0;
+        continue;
+      }
+      fr.deformation_gradients[t] = bs.F_prev[e];
+      const auto& c = bs.cauchy[e];
+      stress[t] = c;
+      const real p = (c[0] + c[1] + c[2]) / 3;
+      pressure[t] = -p;  // positive in compression, as tissue pressure is reported
+      const real sxx = c[0] - p, syy = c[1] - p, szz = c[2] - p;
+      von_mises[t] = std::sqrt(1.5 * (sxx * sxx + syy * syy + szz * szz) +
+                               3 * (c[3] * c[3] + c[4] * c[4] + c[5] * c[5]));
+      plastic[t] = bs.plastic_strain[e];
+    }
+  }
+  for (const auto& [part, tet_ids] : model.rigid_tets) {
+    const Mat3& R = s.rigid[model.parts[part].rigid_body].rotation;
+    for (const index_t t : tet_ids) fr.deformation_gradients[t] = R;
+  }
+  return fr;
+}
+
+} // namespace blunt

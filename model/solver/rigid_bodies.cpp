@@ -1,0 +1,95 @@
+#include "model/solver/rigid_bodies.hpp"
+
+namespace blunt {
+
+namespace {
+
+Vec3 masked(Vec3 v, const std::array<bool, 3>& free) {
+  for (int d = 0; d < 3; ++d)
+    if (!free[d]) v[d] = 0;
+  return v;
+}
+
+Mat3 rotation_increment(const Vec3& omega, real dt) {
+  const real angle = omega.norm() * dt;
+  if (angle < 1e-300) return Mat3::Identity();
+  return Eigen::AngleAxis<real>(angle, omega.normalized()).toRotationMatrix();
+}
+
+// Angular velocity at the half step from the angular momentum there: omega = I(R_mid)^-1 L, with
+// the mid-step orientation found by fixed-point iteration (two passes are enough for the
+// rotation increments of an explicit step).
+Vec3 angular_velocity_from_momentum(const RigidBody& body, const RigidBodyState& rs, real dt) {
+  Vec3 omega = rs.angular_velocity;
+  for (int it = 0; it < 2; ++it) {
+    const Mat3 R_mid = rotation_increment(omega, 0.5 * dt) * rs.rotation;
+    omega = world_inertia(body, R_mid).ldlt().solve(rs.angular_momentum);
+    omega = masked(omega, body.free_rotation);
+  }
+  return omega;
+}
+
+} // namespace
+
+Mat3 world_inertia(const RigidBody& body, const Mat3& rotation) {
+  return rotation * body.inertia0 * rotation.transpose();
+}
+
+RigidBodyState initial_rigid_state(const RigidBody& body) {
+  RigidBodyState rs;
+  rs.center = body.center0;
+  rs.velocity = masked(body.velocity0, body.free_translation);
+  rs.angular_velocity = masked(body.angular_velocity0, body.free_rotation);
+  rs.angular_momentum = body.inertia0 * rs.angular_velocity;
+  rs.velocity_full_step = rs.velocity;
+  rs.angular_velocity_full_step = rs.angular_velocity;
+  return rs;
+}
+
+void advance_rigid_momenta(const Model& model, real dt_before, real dt_after, SolverState& s) {
+  const real dt_v = dt_before + dt_after;
+  for (size_t b = 0; b < model.rigid_bodies.size(); ++b) {
+    const RigidBody& body = model.rigid_bodies[b];
+    RigidBodyState& rs = s.rigid[b];
+    Vec3 force = body.mass * model.gravity;
+    Vec3 torque = Vec3::Zero();
+    for (const index_t n : body.nodes) {
+      force += s.f_int[n];
+      torque += (s.x[n] - rs.center).cross(s.f_int[n]);
+    }
+    force = masked(force, body.free_translation);
+    torque = masked(torque, body.free_rotation);
+    rs.force = force;
+    // Synchronous values at t_n, for energies and output.
+    rs.velocity_full_step = rs.velocity + dt_before * force / body.mass;
+    const Vec3 L_now = rs.angular_momentum + dt_before * torque;
+    rs.angular_velocity_full_step =
+        masked(world_inertia(body, rs.rotation).ldlt().solve(L_now), body.free_rotation);
+    // Leapfrog to t_{n+1/2}.
+    rs.velocity += dt_v * force / body.mass;
+    rs.angular_momentum += dt_v * torque;
+    rs.angular_velocity = angular_velocity_from_momentum(body, rs, 2 * dt_after);
+  }
+}
+
+void move_rigid_bodies(const Model& model, real dt, SolverState& s) {
+  for (size_t b = 0; b < model.rigid_bodies.size(); ++b) {
+    const RigidBody& body = model.rigid_bodies[b];
+    RigidBodyState& rs = s.rigid[b];
+    rs.center += dt * rs.velocity;
+    rs.rotation = rotation_increment(rs.angular_velocity, dt) * rs.rotation;
+    for (const index_t n : body.nodes) {
+      const Vec3 r = rs.rotation * (model.x0[n] - body.center0);
+      s.x[n] = rs.center + r;
+      s.v[n] = rs.velocity + rs.angular_velocity.cross(r);
+    }
+  }
+}
+
+real rigid_kinetic_energy(const RigidBody& body, const RigidBodyState& rs) {
+  const Vec3& w = rs.angular_velocity_full_step;
+  return 0.5 * body.mass * rs.velocity_full_step.squaredNorm() +
+         0.5 * w.dot(world_inertia(body, rs.rotation) * w);
+}
+
+} // namespace blunt

@@ -1,0 +1,53 @@
+// Entry points of the model library used by the app: build a Model from a Case, then run it.
+#pragma once
+
+#include "model/build/case.hpp"
+#include "model/solver/observer.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace blunt {
+
+struct Model;  // defined in model/build/model.hpp
+
+struct PartSummary {
+  std::string name;
+  std::string law;
+  std::string formulation;  // "tet4", "tet4_anp" or "rigid"
+  long elements = 0;
+  real volume = 0;          // m^3
+  real mass = 0;            // kg, physical (before mass scaling)
+  real added_mass = 0;      // kg, added by mass scaling
+};
+
+struct ModelSummary {
+  long nodes = 0;
+  long elements = 0;
+  real initial_dt = 0;      // s, stable step at t = 0 after the safety factor
+  std::vector<PartSummary> parts;
+};
+
+struct RunStatistics {
+  bool completed = false;     // false: stopped early, `stop_reason` says why
+  std::string stop_reason;
+  long steps = 0;
+  real end_time = 0;          // simulated time reached, s
+  real min_dt = 0, max_dt = 0;
+  double wall_seconds = 0;
+  double ns_per_element_step = 0;  // wall time / (elements * steps)
+  real energy_error = 0;      // final relative energy-balance error
+  int threads = 1;
+};
+
+// Builds and validates everything; throws InputError (file, line, key, fix) on bad input.
+std::shared_ptr<const Model> build_model(const Case& c);
+ModelSummary summarize(const Model& m);
+
+// Runs to the case's end time. Frames are pushed at the frame interval (first and last always),
+// history rows at the history interval. An unstable run (inverted element, NaN, energy blow-up)
+// pushes the frame at the time of failure, then returns with completed = false.
+RunStatistics run_model(const Model& m, Observer& observer);
+
+} // namespace blunt

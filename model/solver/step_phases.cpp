@@ -1,0 +1,125 @@
+#include "model/solver/step_phases.hpp"
+
+#include "model/solver/rigid_bodies.hpp"
+
+#include <algorithm>
+
+namespace blunt {
+
+SolverState initial_state(const Model& m) {
+  SolverState s;
+  const size_t n = m.x0.size();
+  s.x = m.x0;
+  s.v = m.v0;
+  s.v_full = m.v0;
+  s.f_int.assign(n, Vec3::Zero());
+  s.f_int_prev.assign(n, Vec3::Zero());
+  s.mass = m.mass;
+  s.node_work.assign(n, 0);
+  s.reaction.assign(n, Vec3::Zero());
+  s.corner_force.assign(static_cast<size_t>(m.corner_count), Vec3::Zero());
+  for (const TetBlock& b : m.blocks) {
+    BlockState bs;
+    const auto ne = static_cast<size_t>(b.size());
+    bs.law_states = make_law_states(*m.materials[b.material].law, b.size());
+    bs.F_prev.assign(ne, Mat3::Identity());
+    bs.alive.assign(ne, 1);
+    bs.dissipated.assign(ne, 0);
+    bs.bulk_viscous_work.assign(ne, 0);
+    bs.eroded_energy.assign(ne, 0);
+    bs.failed_now.assign(ne, 0);
+    bs.cauchy.assign(ne, {0, 0, 0, 0, 0, 0});
+    bs.plastic_strain.assign(ne, 0);
+    bs.current_volume.assign(ne, 0);
+    bs.nodal_J.assign(b.local_to_global.size(), 1);
+    s.blocks.push_back(std::move(bs));
+  }
+  for (const RigidBody& body : m.rigid_bodies) s.rigid.push_back(initial_rigid_state(body));
+  return s;
+}
+
+ElementPassResult compute_internal_forces(const Model& m, SolverState& s,
+                                          const ElementPassSettings& settings) {
+  ElementPassResult result;
+  for (size_t b = 0; b < m.blocks.size(); ++b)
+    result.merge(compute_block_forces(m, static_cast<int>(b), s, settings, s.blocks[b],
+                                      s.corner_force));
+  std::swap(s.f_int_prev, s.f_int);
+  const auto n = static_cast<index_t>(m.x0.size());
+  const real dt = settings.dt;
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+  for (index_t i = 0; i < n; ++i) {
+    Vec3 f = Vec3::Zero();
+    for (index_t k = m.node_corner_offsets[i]; k < m.node_corner_offsets[i + 1]; ++k)
+      f += s.corner_force[m.node_corners[k]];
+    s.f_int[i] = f;
+    s.node_work[i] -= 0.5 * dt * (s.f_int_prev[i] + f).dot(s.v[i]);
+  }
+  return result;
+}
+
+void erode_failed_elements(const Model& m, SolverState& s) {
+  for (size_t b = 0; b < m.blocks.size(); ++b) {
+    const TetBlock& block = m.blocks[b];
+    BlockState& bs = s.blocks[b];
+    const real density = m.materials[block.material].density;
+    for (index_t e = 0; e < block.size(); ++e) {
+      if (!bs.failed_now[e]) continue;
+      bs.failed_now[e] = 0;
+      const real dm = 0.25 * density * block.density_scale[e] * block.volume0[e];
+      for (const index_t n : block.nodes[e]) {
+        const real removed = std::min(dm, s.mass[n]);
+        s.mass[n] -= removed;
+        if (s.mass[n] < 1e-12 * dm) s.mass[n] = 0;  // orphan node: it flies on unloaded
+        s.energy.eroded_kinetic += 0.5 * removed * s.v[n].squaredNorm();
+      }
+      s.energy.eroded_mass += 4 * dm;
+    }
+  }
+}
+
+void update_velocities(const Model& m, real dt_before, real dt_after, SolverState& s) {
+  const real dt_v = dt_before + dt_after;
+  s.energy.external_work += s.energy.pending_external_work;
+  s.energy.pending_external_work = 0;
+  const auto n = static_cast<index_t>(m.x0.size());
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+  for (index_t i = 0; i < n; ++i) {
+    if (m.node_rigid_body[i] >= 0 || s.mass[i] <= 0) {
+      s.v_full[i] = s.v[i];
+      continue;
+    }
+    const Vec3 a = s.f_int[i] / s.mass[i] + m.gravity;
+    s.v_full[i] = s.v[i] + dt_before * a;
+    s.v[i] += dt_v * a;
+  }
+  advance_rigid_momenta(m, dt_before, dt_after, s);
+  const real t_half = s.time + dt_after;  // t_{n+1/2}
+  for (const NodeConstraint& c : m.constraints) {
+    const Vec3 target = c.velocity_at(t_half), target_now = c.velocity_at(s.time);
+    for (const index_t i : c.nodes) {
+      for (int d = 0; d < 3; ++d) {
+        if (!c.dofs[d]) continue;
+        const real free_velocity = s.v[i][d];
+        s.reaction[i][d] = s.mass[i] * (target[d] - free_velocity) / dt_v;
+        s.v[i][d] = target[d];
+        s.v_full[i][d] = target_now[d];
+        // The reaction's impulse spans t_n - dt_before .. t_n + dt_after: book the work of the
+        // first part now and the rest after t_n's outputs, so the balance is synchronous.
+        const real power = s.reaction[i][d] * target_now[d];
+        s.energy.external_work += power * dt_before;
+        s.energy.pending_external_work += power * dt_after;
+      }
+    }
+  }
+}
+
+void update_positions(const Model& m, real dt, SolverState& s) {
+  const auto n = static_cast<index_t>(m.x0.size());
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+  for (index_t i = 0; i < n; ++i)
+    if (m.node_rigid_body[i] < 0) s.x[i] += dt * s.v[i];
+  move_rigid_bodies(m, dt, s);
+}
+
+} // namespace blunt

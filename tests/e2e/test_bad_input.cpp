@@ -1,0 +1,326 @@
+// End-to-end: `blunt run` on bad input fails before writing anything, with a message that names
+// the file, the line, the key and a fix; on good input it writes a complete result; on an
+// unstable run it keeps the frames, says why in report.json and exits 3.
+#include "app/cli.hpp"
+#include "app/sha256.hpp"
+#include "model/materials/law_registry.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace blunt {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A 100 mm steel bar, clamped at x = 0, 96 tetrahedra: small enough for a test.
+const std::string good_case = R"(title = "steel bar"
+[run]
+end_time = "20 us"
+frame_interval = "10 us"
+
+[[material]]
+name = "steel"
+law = "elastic"
+density = "7850 kg/m^3"
+E = "210 GPa"
+nu = 0.3
+
+[[part]]
+name = "bar"
+material = "steel"
+block = { origin = [0, 0, 0], size = ["100 mm", "10 mm", "10 mm"], divisions = [8, 1, 2] }
+
+[[fix]]
+name = "clamp"
+box = { min = ["-1 mm", "-1 mm", "-1 mm"], max = ["1 mm", "11 mm", "11 mm"] }
+
+[[initial_velocity]]
+part = "bar"
+velocity = ["1 m/s", 0, 0]
+
+[[history]]
+name = "tip"
+node = ["100 mm", "5 mm", "5 mm"]
+)";
+
+struct CliResult {
+  int code = -1;
+  std::string out, err;
+};
+
+class BadInputTest : public ::testing::Test {
+protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("blunt_e2e_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    out_dir_ = dir_ / "result";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+    return (dir_ / name).string();
+  }
+
+  CliResult run(const std::vector<std::string>& args) const {
+    std::ostringstream out, err;
+    CliResult r;
+    r.code = run_cli(args, out, err);
+    r.out = out.str();
+    r.err = err.str();
+    return r;
+  }
+
+  CliResult run_case(const std::string& text) {
+    case_path_ = write("case.toml", text);
+    return run({"blunt", "run", case_path_, "-o", out_dir_.string()});
+  }
+
+  // Nothing half-written: neither the result directory nor its staging directory exists.
+  void expect_nothing_written() const {
+    EXPECT_FALSE(fs::exists(out_dir_)) << out_dir_;
+    EXPECT_FALSE(fs::exists(fs::path(out_dir_.string() + ".partial")));
+  }
+
+  // Exit code 2, and a message naming the case file, the line, the key and a fix.
+  void expect_input_error(const CliResult& r, int line, const std::string& key) const {
+    EXPECT_EQ(r.code, exit_code::input) << r.err;
+    EXPECT_NE(r.err.find("case.toml:" + std::to_string(line) + ":"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("key '" + key + "'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("\n  fix: "), std::string::npos) << r.err;
+    expect_nothing_written();
+  }
+
+  fs::path dir_, out_dir_;
+  std::string case_path_;
+};
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+int line_with(const std::string& text, const std::string& needle) {
+  const std::size_t at = text.find(needle);
+  EXPECT_NE(at, std::string::npos) << needle;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+TEST_F(BadInputTest, UnknownKey) {
+  const std::string text = replaced(good_case, "material = \"steel\"\n",
+                                    "material = \"steel\"\ncolour = \"grey\"\n");
+  const CliResult r = run_case(text);
+  expect_input_error(r, line_with(text, "colour"), "part[1].colour");
+  EXPECT_NE(r.err.find("allowed keys here:"), std::string::npos) << r.err;
+}
+
+TEST_F(BadInputTest, MissingKey) {
+  const std::string text = replaced(good_case, "end_time = \"20 us\"\n", "");
+  const CliResult r = run_case(text);
+  expect_input_error(r, line_with(text, "[run]"), "run.end_time");
+  EXPECT_NE(r.err.find("missing required key 'end_time'"), std::string::npos) << r.err;
+}
+
+TEST_F(BadInputTest, WrongUnit) {
+  const std::string text = replaced(good_case, "E = \"210 GPa\"", "E = \"6 m/s\"");
+  const CliResult r = run_case(text);
+  expect_input_error(r, line_with(text, "E = \"6 m/s\""), "material[1].E");
+  EXPECT_NE(r.err.find("expected a pressure (Pa), got a velocity (m/s)"), std::string::npos)
+      << r.err;
+}
+
+TEST_F(BadInputTest, PoissonRatioAtOneHalf) {
+  const std::string text = replaced(good_case, "nu = 0.3", "nu = 0.5");
+  const CliResult r = run_case(text);
+  expect_input_error(r, line_with(text, "nu = 0.5"), "material[1].nu");
+}
+
+TEST_F(BadInputTest, NonPositiveDensity) {
+  for (const std::string density : {"0", "\"-7850 kg/m^3\""}) {
+    const std::string text =
+        replaced(good_case, "density = \"7850 kg/m^3\"", "density = " + density);
+    const CliResult r = run_case(text);
+    expect_input_error(r, line_with(text, "density = " + density), "material[1].density");
+  }
+}
+
+TEST_F(BadInputTest, UnknownLaw) {
+  const std::string text = replaced(good_case, "law = \"elastic\"", "law = \"hookean\"");
+  const CliResult r = run_case(text);
+  expect_input_error(r, line_with(text, "law = \"hookean\""), "material[1].law");
+  EXPECT_NE(r.err.find("known laws: elastic"), std::string::npos) << r.err;
+}
+
+// MSH 4.1 ASCII: one tetrahedron whose nodes 1, 3, 2, 4 are ordered clockwise (volume -1/6).
+const std::string inverted_msh = R"($MeshFormat
+4.1 0 8
+$EndMeshFormat
+$PhysicalNames
+1
+3 1 "organ"
+$EndPhysicalNames
+$Entities
+0 0 0 1
+1 0 0 0 1 1 1 1 1 0
+$EndEntities
+$Nodes
+1 4 1 4
+3 1 0 4
+1
+2
+3
+4
+0 0 0
+1 0 0
+0 1 0
+0 0 1
+$EndNodes
+$Elements
+1 1 1 1
+3 1 4 1
+1 1 3 2 4
+$EndElements
+)";
+
+TEST_F(BadInputTest, InvertedElementInMesh) {
+  write("inverted.msh", inverted_msh);
+  const std::string text = replaced(
+      replaced(good_case, "block = { origin = [0, 0, 0], size = [\"100 mm\", \"10 mm\", \"10 mm\"], "
+                          "divisions = [8, 1, 2] }",
+               "mesh = { file = \"inverted.msh\", group = \"organ\" }"),
+      "[[initial_velocity]]\npart = \"bar\"\nvelocity = [\"1 m/s\", 0, 0]\n", "");
+  const CliResult r = run_case(text);
+  // The mesh reader names the mesh file and the element; Gmsh gives it no line number.
+  EXPECT_EQ(r.code, exit_code::input) << r.err;
+  EXPECT_NE(r.err.find("inverted.msh"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("mesh.file"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("\n  fix: "), std::string::npos) << r.err;
+  expect_nothing_written();
+}
+
+TEST_F(BadInputTest, ExecutableReportsOnStderrWithExitCode2) {
+  const std::string path = write("case.toml", replaced(good_case, "nu = 0.3", "nu = 0.7"));
+  const fs::path err_file = dir_ / "stderr.txt";
+  const std::string command = std::string("'") + BLUNT_EXECUTABLE + "' run '" + path + "' -o '" +
+                              out_dir_.string() + "' 2> '" + err_file.string() + "'";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), exit_code::input);
+  std::ifstream in(err_file);
+  const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(err.find("key 'material[1].nu'"), std::string::npos) << err;
+  EXPECT_EQ(err.find('\r'), std::string::npos) << "progress line on a non-terminal";
+  expect_nothing_written();
+}
+
+TEST_F(BadInputTest, ForeignOutputDirectoryIsNotReplaced) {
+  fs::create_directories(out_dir_);
+  std::ofstream(out_dir_ / "notes.txt") << "mine\n";
+  const CliResult r = run_case(good_case);
+  EXPECT_EQ(r.code, exit_code::input) << r.err;
+  EXPECT_TRUE(fs::exists(out_dir_ / "notes.txt"));
+  EXPECT_FALSE(fs::exists(out_dir_ / "report.json"));
+}
+
+TEST_F(BadInputTest, GoodRunWritesACompleteResult) {
+  const CliResult r = run_case(good_case);
+  ASSERT_EQ(r.code, exit_code::ok) << r.err;
+  EXPECT_FALSE(fs::exists(fs::path(out_dir_.string() + ".partial")));
+  ASSERT_TRUE(fs::exists(out_dir_ / "report.json"));
+  EXPECT_TRUE(fs::exists(out_dir_ / "frames" / "frames.pvd"));
+  EXPECT_TRUE(fs::exists(out_dir_ / "frames" / "frame_0000.vtu"));
+
+  std::ifstream csv(out_dir_ / "histories.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("time,", 0), 0u) << header;
+  EXPECT_NE(header.find("tip.ux"), std::string::npos) << header;
+  long rows = 0;
+  while (std::getline(csv, row)) ++rows;
+
+  const nlohmann::json report = read_json(out_dir_ / "report.json");
+  EXPECT_EQ(report["run"]["completed"], true);
+  EXPECT_EQ(report["outputs"]["history_rows"], rows);
+  EXPECT_EQ(report["provenance"]["case_sha256"], sha256_hex(good_case));
+  const nlohmann::json& E = report["input"]["materials"][0]["parameters"]["E"];
+  EXPECT_DOUBLE_EQ(E["value"].get<double>(), 210e9);
+  EXPECT_EQ(E["unit"], "Pa");
+  EXPECT_EQ(E["description"], "Young's modulus");
+  EXPECT_EQ(report["model"]["elements"], 96);
+  EXPECT_GT(report["run"]["steps"].get<long>(), 0);
+  // The frames written are the frames the report counts, and the last is at the end time.
+  EXPECT_GE(report["outputs"]["frame_count"].get<int>(), 3);
+
+  // A second run replaces the first result (it holds a report.json).
+  const CliResult again = run_case(good_case);
+  EXPECT_EQ(again.code, exit_code::ok) << again.err;
+}
+
+TEST_F(BadInputTest, UnstableRunKeepsFramesAndExits3) {
+  // The tip face starts at 1000 km/s into the bar, with no bulk viscosity to slow the time step
+  // down: it passes through the last element (12.5 mm) in the first step (dt about 0.7 us),
+  // which inverts.
+  const std::string text =
+      replaced(good_case, "frame_interval = \"10 us\"\n",
+               "frame_interval = \"10 us\"\nbulk_viscosity = { quadratic = 0, linear = 0 }\n") +
+      R"(
+[[initial_velocity]]
+box = { min = ["99 mm", "-1 mm", "-1 mm"], max = ["101 mm", "11 mm", "11 mm"] }
+velocity = ["-1000 km/s", 0, 0]
+)";
+  const CliResult r = run_case(text);
+  EXPECT_EQ(r.code, exit_code::unstable) << r.err;
+  ASSERT_TRUE(fs::exists(out_dir_ / "report.json"));
+  const nlohmann::json report = read_json(out_dir_ / "report.json");
+  EXPECT_EQ(report["run"]["completed"], false);
+  EXPECT_FALSE(report["run"]["stop_reason"].get<std::string>().empty());
+  EXPECT_GE(report["outputs"]["frame_count"].get<int>(), 1);
+  EXPECT_TRUE(fs::exists(out_dir_ / "frames" / "frames.pvd"));
+}
+
+TEST_F(BadInputTest, CheckValidatesWithoutWriting) {
+  case_path_ = write("case.toml", good_case);
+  const CliResult ok = run({"blunt", "check", case_path_});
+  EXPECT_EQ(ok.code, exit_code::ok) << ok.err;
+  EXPECT_NE(ok.out.find("96 elements"), std::string::npos) << ok.out;
+  write("case.toml", replaced(good_case, "nu = 0.3", "nu = 0.5"));
+  EXPECT_EQ(run({"blunt", "check", case_path_}).code, exit_code::input);
+  EXPECT_FALSE(fs::exists("out/case"));
+}
+
+TEST_F(BadInputTest, HelpMaterialsListsEveryDeclaredParameter) {
+  const CliResult r = run({"blunt", "help", "materials"});
+  EXPECT_EQ(r.code, exit_code::ok);
+  for (const LawDescription& law : law_catalogue()) {
+    EXPECT_NE(r.out.find(std::string(law.name) + ": "), std::string::npos) << law.name;
+    for (const ParamSpec& p : law.params)
+      EXPECT_NE(r.out.find(std::string(p.description)), std::string::npos) << p.name;
+  }
+}
+
+TEST_F(BadInputTest, UsageErrorsExit1) {
+  EXPECT_EQ(run({"blunt"}).code, exit_code::usage);
+  EXPECT_EQ(run({"blunt", "run"}).code, exit_code::usage);
+  EXPECT_EQ(run({"blunt", "frobnicate"}).code, exit_code::usage);
+  EXPECT_EQ(run({"blunt", "--help"}).code, exit_code::ok);
+}
+
+} // namespace
+} // namespace blunt

@@ -1,0 +1,82 @@
+// Small builders of Case values for solver tests (no TOML involved), and an observer that
+// keeps everything a run reports.
+#pragma once
+
+#include "model/build/model.hpp"
+#include "model/solver/run.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace blunt::testing {
+
+inline MaterialCase material(const std::string& name, const std::string& law, real density,
+                             ParamValues params) {
+  MaterialCase m;
+  m.name = name;
+  m.law = law;
+  m.density = density;
+  m.params = std::move(params);
+  m.where.file = "test";
+  return m;
+}
+
+inline PartCase block_part(const std::string& name, const std::string& material, Vec3 origin,
+                           Vec3 size, std::array<int, 3> divisions,
+                           Formulation f = Formulation::tet4) {
+  PartCase p;
+  p.name = name;
+  p.material = material;
+  p.formulation = f;
+  p.block = BlockSource{origin, size, divisions};
+  p.where.file = "test";
+  return p;
+}
+
+inline NodeSelection box(Vec3 lo, Vec3 hi) {
+  NodeSelection s;
+  s.kind = NodeSelection::Kind::box;
+  s.box_min = lo;
+  s.box_max = hi;
+  return s;
+}
+
+inline FixCase fix(const std::string& name, NodeSelection nodes, std::array<bool, 3> dofs) {
+  return FixCase{std::move(nodes), dofs, name};
+}
+
+inline VelocityCase velocity(const std::string& name, NodeSelection nodes, Vec3 v,
+                             std::array<bool, 3> dofs) {
+  return VelocityCase{std::move(nodes), v, dofs, name};
+}
+
+// Keeps the history table and the frames of a run.
+class RecordingObserver : public Observer {
+public:
+  void on_start(const FrameTopology& t, const std::vector<std::string>& columns) override {
+    topology = t;
+    this->columns = columns;
+  }
+  void on_history(std::span<const real> row) override { rows.emplace_back(row.begin(), row.end()); }
+  void on_frame(const Frame& f) override { frames.push_back(f); }
+
+  int column(const std::string& name) const {
+    for (size_t i = 0; i < columns.size(); ++i)
+      if (columns[i] == name) return static_cast<int>(i);
+    return -1;
+  }
+  std::vector<real> series(const std::string& name) const {
+    std::vector<real> out;
+    const int c = column(name);
+    for (const auto& r : rows) out.push_back(c >= 0 ? r[c] : std::nan(""));
+    return out;
+  }
+
+  FrameTopology topology;
+  std::vector<std::string> columns;
+  std::vector<std::vector<real>> rows;
+  std::vector<Frame> frames;
+};
+
+} // namespace blunt::testing

@@ -1,0 +1,252 @@
+// The law registry: names, parameter declarations, range checks and the factory, including every
+// material of the two seed studies (shared/data/validation/materials_seed_tables.md, in SI).
+#include "model/materials/law_registry.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <set>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace blunt {
+namespace {
+
+constexpr real MPa = 1e6, GPa = 1e9;
+
+const ParamSpec* spec_in(std::span<const ParamSpec> specs, std::string_view name) {
+  for (const ParamSpec& s : specs)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+// Every value is declared by the law and inside its range, then the factory accepts it.
+AnyLaw build(std::string_view law, real density, const ParamValues& v,
+             std::vector<PronyTerm> prony = {}) {
+  const LawDescription* d = find_law(law);
+  EXPECT_NE(d, nullptr) << law;
+  if (d)
+    for (const auto& [key, value] : v) {
+      const ParamSpec* s = spec_in(d->params, key);
+      EXPECT_NE(s, nullptr) << law << " lacks " << key;
+      if (s) {
+        EXPECT_EQ(range_violation(*s, value), "") << law << "." << key;
+      }
+    }
+  return make_law(law, density, v, prony);
+}
+
+void expect_failure_value(std::string_view key, real value) {
+  const ParamSpec* s = spec_in(failure_param_specs(), key);
+  ASSERT_NE(s, nullptr) << key;
+  EXPECT_EQ(range_violation(*s, value), "");
+}
+
+TEST(MaterialsRegistry, EveryLawNameIsFoundUnknownIsNot) {
+  for (std::string_view n : {"elastic", "mooney_rivlin", "plastic_kinematic", "rigid"}) {
+    const LawDescription* d = find_law(n);
+    ASSERT_NE(d, nullptr) << n;
+    EXPECT_EQ(d->name, n);
+    EXPECT_FALSE(d->summary.empty());
+    EXPECT_FALSE(d->source.empty());
+  }
+  EXPECT_EQ(law_catalogue().size(), 4u);
+  EXPECT_EQ(find_law("ogden"), nullptr);
+  EXPECT_EQ(find_law("Elastic"), nullptr);
+  EXPECT_EQ(find_law(""), nullptr);
+  EXPECT_TRUE(find_law("rigid")->params.empty());  // rigid: only density
+}
+
+TEST(MaterialsRegistry, SpecsAreWellFormed) {
+  std::vector<std::span<const ParamSpec>> lists{prony_param_specs(), failure_param_specs()};
+  for (const LawDescription& d : law_catalogue()) lists.push_back(d.params);
+  for (const auto& list : lists) {
+    std::set<std::string_view> names;
+    for (const ParamSpec& s : list) {
+      EXPECT_TRUE(names.insert(s.name).second) << "duplicate " << s.name;
+      EXPECT_FALSE(s.description.empty()) << s.name;
+      EXPECT_NE(s.name, "density");  // a common key handled by the parser
+      if (s.default_value) {
+        EXPECT_EQ(range_violation(s, *s.default_value), "") << s.name;
+      }
+    }
+  }
+  const auto* pk = find_law("plastic_kinematic");
+  EXPECT_EQ(spec_in(pk->params, "E")->dimension, dim::pressure);
+  EXPECT_EQ(spec_in(pk->params, "sigma_y")->dimension, dim::pressure);
+  EXPECT_EQ(spec_in(pk->params, "nu")->dimension, dim::none);
+  EXPECT_EQ(spec_in(pk->params, "C")->dimension, dim::rate);
+  EXPECT_FALSE(spec_in(pk->params, "E")->default_value.has_value());
+  EXPECT_EQ(spec_in(pk->params, "beta")->default_value, 0.0);
+  EXPECT_EQ(spec_in(pk->params, "C")->default_value, 0.0);
+  EXPECT_EQ(spec_in(pk->params, "P")->default_value, 1.0);
+  const auto* mr = find_law("mooney_rivlin");
+  for (const char* c : {"C20", "C02", "C11"}) EXPECT_EQ(spec_in(mr->params, c)->default_value, 0.0);
+  EXPECT_EQ(spec_in(mr->params, "C10")->dimension, dim::pressure);
+  EXPECT_EQ(prony_param_specs().size(), 12u);
+  for (int i = 1; i <= 6; ++i) {
+    const std::string n = std::to_string(i);
+    EXPECT_EQ(spec_in(prony_param_specs(), "G" + n)->dimension, dim::pressure);
+    EXPECT_EQ(spec_in(prony_param_specs(), "beta" + n)->dimension, dim::rate);
+    EXPECT_EQ(spec_in(prony_param_specs(), "G" + n)->default_value, 0.0);
+  }
+  EXPECT_EQ(spec_in(failure_param_specs(), "plastic_strain")->dimension, dim::none);
+  EXPECT_EQ(spec_in(failure_param_specs(), "max_principal_strain")->dimension, dim::none);
+}
+
+TEST(MaterialsRegistry, RangeTextAndViolations) {
+  const auto* el = find_law("elastic");
+  const ParamSpec& nu = *spec_in(el->params, "nu");
+  const ParamSpec& E = *spec_in(el->params, "E");
+  EXPECT_EQ(range_text(nu), "(-1, 0.5)");
+  EXPECT_EQ(range_text(E), "(0, inf)");
+  EXPECT_EQ(range_text(*spec_in(find_law("plastic_kinematic")->params, "beta")), "[0, 1]");
+  EXPECT_EQ(range_text(*spec_in(prony_param_specs(), "G1")), "[0, inf)");
+  EXPECT_EQ(range_text(*spec_in(find_law("mooney_rivlin")->params, "C11")), "(-inf, inf)");
+  EXPECT_EQ(range_violation(nu, 0.4999), "");
+  EXPECT_NE(range_violation(nu, 0.5).find("less than 0.5"), std::string::npos)
+      << range_violation(nu, 0.5);
+  EXPECT_NE(range_violation(nu, -1).find("greater than -1"), std::string::npos);
+  EXPECT_NE(range_violation(E, 0).find("E = 0"), std::string::npos) << range_violation(E, 0);
+  EXPECT_NE(range_violation(E, -5e6), "");
+  EXPECT_NE(range_violation(E, std::nan("")), "");
+  EXPECT_NE(range_violation(*spec_in(prony_param_specs(), "G2"), -1), "");
+  EXPECT_EQ(range_violation(*spec_in(prony_param_specs(), "G2"), 0), "");
+  EXPECT_NE(range_violation(*spec_in(failure_param_specs(), "plastic_strain"), 0), "");
+}
+
+// Seed 001 (whole-torso punch, Table 1).
+TEST(MaterialsRegistry, Seed001MaterialsAreExpressible) {
+  const AnyLaw cortical = build("plastic_kinematic", 2000,
+                                {{"E", 11.5 * GPa}, {"nu", 0.3}, {"sigma_y", 88 * MPa},
+                                 {"E_t", 1.15 * GPa}, {"beta", 0.1}, {"C", 2.5}, {"P", 7}});
+  ASSERT_TRUE(std::holds_alternative<PlasticKinematicLaw>(cortical));
+  const auto& c = std::get<PlasticKinematicLaw>(cortical);
+  EXPECT_EQ(c.params().sigma_y, 88 * MPa);
+  EXPECT_EQ(c.params().P, 7);
+  EXPECT_NEAR(c.shear_modulus(), 11.5 * GPa / 2.6, 1);
+  EXPECT_NEAR(c.plastic_modulus(), 11.5 * 1.15 / (11.5 - 1.15) * GPa, 1);
+  expect_failure_value("plastic_strain", 0.02);
+
+  const AnyLaw trabecular = build("plastic_kinematic", 1000,
+                                  {{"E", 40 * MPa}, {"nu", 0.45}, {"sigma_y", 2.2 * MPa},
+                                   {"E_t", 1 * MPa}, {"beta", 0.1}, {"C", 2.5}, {"P", 7}});
+  EXPECT_TRUE(std::holds_alternative<PlasticKinematicLaw>(trabecular));
+  expect_failure_value("plastic_strain", 0.03);
+
+  // sternum and vertebrae: no hardening given -> E_t = 0 (perfect plasticity), no rate effect
+  const AnyLaw sternum =
+      build("plastic_kinematic", 2000, {{"E", 9.86 * GPa}, {"nu", 0.3}, {"sigma_y", 66.7 * MPa}});
+  const auto& st = std::get<PlasticKinematicLaw>(sternum);
+  EXPECT_EQ(st.params().E_t, 0);
+  EXPECT_EQ(st.params().C, 0);
+  EXPECT_EQ(st.params().beta, 0);
+  EXPECT_TRUE(std::holds_alternative<PlasticKinematicLaw>(
+      build("plastic_kinematic", 2000, {{"E", 12 * GPa}, {"nu", 0.3}, {"sigma_y", 100 * MPa}})));
+
+  // soft tissue and the two organ lumps: elastic
+  for (const auto& [rho, E, nu] : {std::tuple{900.0, 0.5 * MPa, 0.43},
+                                   std::tuple{200.0, 5e3, 0.45}, std::tuple{1000.0, 13 * MPa, 0.4}}) {
+    const AnyLaw law = build("elastic", rho, {{"E", E}, {"nu", nu}});
+    ASSERT_TRUE(std::holds_alternative<ElasticLaw>(law));
+    const auto& e = std::get<ElasticLaw>(law);
+    const real G = E / (2 * (1 + nu)), K = E / (3 * (1 - 2 * nu));
+    EXPECT_NEAR(e.reference_wave_speed(), std::sqrt((K + 4 * G / 3) / rho), 1e-9);
+  }
+
+  // liver: 2nd-order Mooney-Rivlin
+  const AnyLaw liver = build("mooney_rivlin", 1040,
+                             {{"nu", 0.49}, {"C10", 6206}, {"C01", 6206}, {"C20", 3492},
+                              {"C02", 3492}, {"C11", 0}});
+  ASSERT_TRUE(std::holds_alternative<MooneyRivlinLaw>(liver));
+  EXPECT_NEAR(std::get<MooneyRivlinLaw>(liver).bulk_modulus(),
+              2 * 24824.0 * 1.49 / (3 * 0.02), 1e-6);
+  expect_failure_value("max_principal_strain", 0.3);
+
+  // fist: rigid, only density / mass
+  EXPECT_NE(find_law("rigid"), nullptr);
+}
+
+// Seed 000 (liver and kidney models): kidney cortex and liver parenchyma are MR + Prony.
+// The printed Prony constants are G0 = 3.77e-4 MPa (no decay constant given: a term with
+// beta = 0), G1 = 6.31e-4 MPa, beta1 = 0.28e-3 1/s, G2 = 7.11e-4 MPa, beta2 = 3e-3 1/s;
+// here they become G1..G3 / beta1..beta3.
+TEST(MaterialsRegistry, Seed000MaterialsAreExpressible) {
+  const std::vector<PronyTerm> prony{{3.77e-4 * MPa, 0}, {6.31e-4 * MPa, 0.28e-3},
+                                     {7.11e-4 * MPa, 3e-3}};
+  for (const PronyTerm& t : prony) {
+    EXPECT_EQ(range_violation(*spec_in(prony_param_specs(), "G1"), t.G), "");
+    EXPECT_EQ(range_violation(*spec_in(prony_param_specs(), "beta1"), t.beta), "");
+  }
+  const AnyLaw cortex = build("mooney_rivlin", 1000,
+                              {{"nu", 0.49999}, {"C10", 0.02824 * MPa}, {"C01", 0.02886 * MPa},
+                               {"C11", 0.002131 * MPa}, {"C20", 2.31e-4 * MPa},
+                               {"C02", 2.31e-4 * MPa}},
+                              prony);
+  ASSERT_TRUE(std::holds_alternative<Viscoelastic<MooneyRivlinLaw>>(cortex));
+  const auto& vc = std::get<Viscoelastic<MooneyRivlinLaw>>(cortex);
+  EXPECT_EQ(vc.params().count, 3);
+  EXPECT_EQ(vc.base().params().C11, 0.002131 * MPa);
+
+  const AnyLaw parenchyma = build("mooney_rivlin", 1100,
+                                  {{"nu", 0.4999}, {"C10", 0.0222 * MPa}, {"C01", 0.0214 * MPa},
+                                   {"C11", 0.02601 * MPa}, {"C20", 0.021245 * MPa},
+                                   {"C02", 0.02672 * MPa}},
+                                  prony);
+  EXPECT_TRUE(std::holds_alternative<Viscoelastic<MooneyRivlinLaw>>(parenchyma));
+  // blood: elastic, nu = 0.4999
+  EXPECT_TRUE(std::holds_alternative<ElasticLaw>(
+      build("elastic", 1100, {{"E", 3 * MPa}, {"nu", 0.4999}})));
+  // an elastic law with Prony terms
+  EXPECT_TRUE(std::holds_alternative<Viscoelastic<ElasticLaw>>(
+      build("elastic", 1100, {{"E", 3 * MPa}, {"nu", 0.4999}}, prony)));
+}
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MaterialsRegistry, FactoryRejectsWithClearMessages) {
+  const ParamValues bone{{"E", 11.5 * GPa}, {"nu", 0.3}, {"sigma_y", 88 * MPa}, {"E_t", 20 * GPa}};
+  const std::string et = message_of([&] { make_law("plastic_kinematic", 2000, bone, {}); });
+  EXPECT_NE(et.find("E_t"), std::string::npos) << et;
+  EXPECT_NE(et.find("smaller than E"), std::string::npos) << et;
+
+  const std::vector<PronyTerm> prony{{1000, 10}};
+  const ParamValues ok{{"E", 11.5 * GPa}, {"nu", 0.3}, {"sigma_y", 88 * MPa}};
+  const std::string pr = message_of([&] { make_law("plastic_kinematic", 2000, ok, prony); });
+  EXPECT_NE(pr.find("Prony"), std::string::npos) << pr;
+
+  EXPECT_NE(message_of([&] { make_law("ogden", 1000, {}, {}); }).find("unknown material law"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] { make_law("rigid", 8000, {}, {}); }).find("rigid"), std::string::npos);
+  const std::string unknown_key =
+      message_of([&] { make_law("elastic", 900, {{"E", 1e6}, {"nu", 0.3}, {"mu", 1}}, {}); });
+  EXPECT_NE(unknown_key.find("'mu'"), std::string::npos) << unknown_key;
+  const std::string missing = message_of([&] { make_law("elastic", 900, {{"E", 1e6}}, {}); });
+  EXPECT_NE(missing.find("'nu'"), std::string::npos) << missing;
+  const std::string range =
+      message_of([&] { make_law("elastic", 900, {{"E", 1e6}, {"nu", 0.5}}, {}); });
+  EXPECT_NE(range.find("nu"), std::string::npos) << range;
+  EXPECT_NE(message_of([&] { make_law("elastic", 0, {{"E", 1e6}, {"nu", 0.3}}, {}); }), "");
+  EXPECT_NE(message_of([&] {
+              make_law("mooney_rivlin", 1000, {{"nu", 0.49}, {"C10", -5}, {"C01", 2}}, {});
+            }),
+            "");
+  const std::vector<PronyTerm> seven(7, PronyTerm{100, 1});
+  EXPECT_NE(message_of([&] { make_law("elastic", 900, {{"E", 1e6}, {"nu", 0.3}}, seven); }), "");
+  // terms with G = 0 contribute nothing and are dropped
+  const std::vector<PronyTerm> zeros(6, PronyTerm{0, 0});
+  EXPECT_TRUE(std::holds_alternative<ElasticLaw>(
+      make_law("elastic", 900, {{"E", 1e6}, {"nu", 0.3}}, zeros)));
+}
+
+} // namespace
+} // namespace blunt
