@@ -17,13 +17,15 @@ const PartCase* find_part(const Case& c, const std::string& name) {
 
 std::string quoted_list(const std::vector<std::string>& names) {
   std::string s;
-  for (const std::string& n : names) s += (s.empty() ? "'" : ", '") + n + "'";
+  for (const std::string& n : names)
+    s += (s.empty() ? "'" : ", '") + n + "'";
   return s.empty() ? "(none)" : s;
 }
 
 std::vector<std::string> part_names(const Case& c) {
   std::vector<std::string> names;
-  for (const PartCase& p : c.parts) names.push_back(p.name);
+  for (const PartCase& p : c.parts)
+    names.push_back(p.name);
   return names;
 }
 
@@ -36,13 +38,17 @@ std::vector<std::string> boundary_names(const Case& c) {
   return names;
 }
 
+std::string plural(const std::string& noun) {
+  return noun.ends_with("y") ? noun.substr(0, noun.size() - 1) + "ies" : noun + "s";
+}
+
 [[noreturn]] void unknown_name(TableReader& t, std::string_view key, const std::string& kind,
                                const std::string& name, const std::vector<std::string>& known,
                                const std::string& how_to_add) {
   const std::string suggestion = closest_match(name, known);
   t.fail(key, "unknown " + kind + " '" + name + "'",
-         (suggestion.empty() ? "" : "did you mean '" + suggestion + "'? ") + "known " + kind +
-             "s: " + quoted_list(known) + "; " + how_to_add);
+         (suggestion.empty() ? "" : "did you mean '" + suggestion + "'? ") + "known " +
+             plural(kind) + ": " + quoted_list(known) + "; " + how_to_add);
 }
 
 std::string checked_part(TableReader& t, std::string_view key, const std::string& name,
@@ -59,7 +65,8 @@ constexpr std::array<std::string_view, 3> selection_keys{"part", "box", "node_se
 
 NodeSelection read_node_selection(TableReader& t, const Case& so_far) {
   int given = 0;
-  for (std::string_view key : selection_keys) given += t.has(key) ? 1 : 0;
+  for (std::string_view key : selection_keys)
+    given += t.has(key) ? 1 : 0;
   const std::string how =
       "select the nodes with one of part = \"name\", box = { min = [...], max = [...] } or "
       "node_set = \"physical group of the mesh\"";
@@ -142,18 +149,21 @@ HistoryCase read_history(TableReader& t, const Case& so_far) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
   });
   if (!name_ok)
-    t.fail("name", "history name '" + h.name + "' has characters that do not belong in a CSV "
-                   "column name",
+    t.fail("name",
+           "history name '" + h.name +
+               "' has characters that do not belong in a CSV "
+               "column name",
            "use letters, digits, '_', '-' and '.' only, e.g. name = \"tip_node\"");
 
   int given = 0;
-  for (std::string_view key : {"node", "part", "boundary"}) given += t.has(key) ? 1 : 0;
+  for (std::string_view key : {"node", "part", "boundary"})
+    given += t.has(key) ? 1 : 0;
   const std::string how = "record one thing: node = [x, y, z] (the nearest node), part = \"name\" "
                           "(energies, mean velocity) or boundary = \"name of a fix or "
                           "prescribed_velocity\" (reaction force)";
   if (given == 0) t.fail_missing("node", "history '" + h.name + "' records nothing", how);
-  if (given > 1) t.fail("", "history '" + h.name + "' names more than one of node, part, boundary",
-                        how);
+  if (given > 1)
+    t.fail("", "history '" + h.name + "' names more than one of node, part, boundary", how);
   if (std::optional<Vec3> point = t.vector("node", dim::length)) {
     h.kind = HistoryCase::Kind::node;
     h.point = *point;

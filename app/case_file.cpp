@@ -5,12 +5,11 @@
 #include "app/case_sections.hpp"
 #include "app/toml_reader.hpp"
 
-#include <toml++/toml.h>
-
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <toml++/toml.h>
 
 namespace blunt {
 namespace {
@@ -46,13 +45,16 @@ private:
   std::map<std::string, int> first_;
 };
 
-InputLocation name_location(TableReader& t) { return t.where("name"); }
+InputLocation name_location(TableReader& t) {
+  return t.where("name");
+}
 
-[[noreturn]] void missing_section(TableReader& root, std::string_view key,
-                                  const std::string& fix) {
-  root.fail_missing(key, "missing required " + std::string(key == "run" ? "[run]" : "[[" +
-                                                       std::string(key) + "]]") + " section",
-            fix);
+[[noreturn]] void missing_section(TableReader& root, std::string_view key, const std::string& fix) {
+  root.fail_missing(key,
+                    "missing required " +
+                        std::string(key == "run" ? "[run]" : "[[" + std::string(key) + "]]") +
+                        " section",
+                    fix);
 }
 
 } // namespace
@@ -102,7 +104,8 @@ Case parse_case_text(std::string text, const std::string& path) {
     c.prescribed_velocities.push_back(read_velocity(t, c));
     boundary_names.add(c.prescribed_velocities.back().name, name_location(t));
   }
-  if (std::optional<TableReader> gravity = root.table("gravity")) c.gravity = read_gravity(*gravity);
+  if (std::optional<TableReader> gravity = root.table("gravity"))
+    c.gravity = read_gravity(*gravity);
 
   NameRegistry history_names("history");
   for (TableReader& t : root.tables("history")) {
@@ -122,8 +125,7 @@ Case read_case_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream bytes;
   bytes << in.rdbuf();
-  if (!in)
-    throw InputError({path, 0, ""}, "cannot read the case file", "check its permissions");
+  if (!in) throw InputError({path, 0, ""}, "cannot read the case file", "check its permissions");
   return parse_case_text(bytes.str(), path);
 }
 

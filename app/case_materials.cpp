@@ -1,8 +1,8 @@
 // [[material]]: name, law, density, the law's parameters (declared by the registry), an optional
 // Prony series (viscoelastic = { G1, beta1, G2, beta2, ... }) and an optional failure criterion.
 #include "app/case_sections.hpp"
-#include "model/materials/law_registry.hpp"
 #include "app/suggest.hpp"
+#include "model/materials/law_registry.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -11,12 +11,19 @@
 namespace blunt {
 namespace {
 
-const ParamSpec density_spec{"density", dim::density, 0, std::numeric_limits<double>::infinity(),
-                             false, true, std::nullopt, "mass density in the reference state"};
+const ParamSpec density_spec{"density",
+                             dim::density,
+                             0,
+                             std::numeric_limits<double>::infinity(),
+                             false,
+                             true,
+                             std::nullopt,
+                             "mass density in the reference state"};
 
 std::vector<std::string> law_names() {
   std::vector<std::string> names;
-  for (const LawDescription& law : law_catalogue()) names.emplace_back(law.name);
+  for (const LawDescription& law : law_catalogue())
+    names.emplace_back(law.name);
   return names;
 }
 
@@ -25,10 +32,11 @@ const LawDescription& resolve_law(TableReader& t, const std::string& name) {
   const std::vector<std::string> names = law_names();
   const std::string suggestion = closest_match(name, names);
   std::string known;
-  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  for (const std::string& n : names)
+    known += (known.empty() ? "" : ", ") + n;
   t.fail("law", "unknown material law '" + name + "'",
-         (suggestion.empty() ? "" : "did you mean '" + suggestion + "'? ") + "known laws: " +
-             known + "; `blunt help materials` lists their parameters");
+         (suggestion.empty() ? "" : "did you mean '" + suggestion + "'? ") +
+             "known laws: " + known + "; `blunt help materials` lists their parameters");
 }
 
 // viscoelastic = { G1 = "0.631 kPa", beta1 = "0.28e-3 1/s", G2 = ..., beta2 = ... }. A term is
@@ -39,17 +47,19 @@ std::vector<PronyTerm> read_prony(TableReader& v) {
   const std::span<const ParamSpec> specs = prony_param_specs();
   for (int i = 1;; ++i) {
     const std::string gi = "G" + std::to_string(i), bi = "beta" + std::to_string(i);
-    const auto g_spec = std::find_if(specs.begin(), specs.end(),
-                                     [&](const ParamSpec& s) { return s.name == gi; });
-    const auto b_spec = std::find_if(specs.begin(), specs.end(),
-                                     [&](const ParamSpec& s) { return s.name == bi; });
+    const auto g_spec =
+        std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == gi; });
+    const auto b_spec =
+        std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == bi; });
     if (g_spec == specs.end() || b_spec == specs.end()) break;
     const bool has_g = v.has(gi), has_b = v.has(bi);
     if (!has_g && !has_b) continue;
-    if (!has_g) v.fail_missing(gi, "Prony term " + std::to_string(i) + " has " + bi +
-                                       " but no " + gi, "add " + gi + " = \"0.631 kPa\"");
-    if (!has_b) v.fail_missing(bi, "Prony term " + std::to_string(i) + " has " + gi +
-                                       " but no " + bi, "add " + bi + " = \"100 1/s\"");
+    if (!has_g)
+      v.fail_missing(gi, "Prony term " + std::to_string(i) + " has " + bi + " but no " + gi,
+                     "add " + gi + " = \"0.631 kPa\"");
+    if (!has_b)
+      v.fail_missing(bi, "Prony term " + std::to_string(i) + " has " + gi + " but no " + bi,
+                     "add " + bi + " = \"100 1/s\"");
     terms.push_back(PronyTerm{v.param(*g_spec), v.param(*b_spec)});
   }
   v.check_unknown_keys();
@@ -67,8 +77,9 @@ FailureCriterion read_failure(TableReader& f) {
   for (const ParamSpec& spec : failure_param_specs()) {
     if (!f.has(spec.name)) continue;
     if (!chosen.empty())
-      f.fail(spec.name, "a failure table takes one criterion, got '" + chosen + "' and '" +
-                            std::string(spec.name) + "'",
+      f.fail(spec.name,
+             "a failure table takes one criterion, got '" + chosen + "' and '" +
+                 std::string(spec.name) + "'",
              "keep one of them");
     chosen = spec.name;
     criterion.threshold = f.param(spec);
@@ -88,8 +99,9 @@ void check_law_builds(TableReader& t, const MaterialCase& m) {
   try {
     (void)make_law(m.law, m.density, m.params, m.prony);
   } catch (const std::invalid_argument& e) {
-    t.fail("", e.what(), "change the parameters of material '" + m.name +
-                             "'; `blunt help materials` lists each law's parameters and ranges");
+    t.fail("", e.what(),
+           "change the parameters of material '" + m.name +
+               "'; `blunt help materials` lists each law's parameters and ranges");
   }
 }
 
@@ -105,7 +117,7 @@ MaterialCase read_material(TableReader& t) {
 
   m.density = t.param(density_spec);
   for (const ParamSpec& spec : law.params) {
-    if (spec.name == "density") continue;  // read above: every law has one
+    if (spec.name == "density") continue; // read above: every law has one
     m.params.emplace(std::string(spec.name), t.param(spec));
   }
   if (law.accepts_prony) {

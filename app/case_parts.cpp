@@ -50,9 +50,9 @@ BlockSource read_block(TableReader& b) {
                    "add size = [\"100 mm\", \"10 mm\", \"10 mm\"] (edge lengths along x, y, z)");
   for (int i = 0; i < 3; ++i)
     if (!((*size)[i] > 0))
-      b.fail("size", "every edge length must be positive, got " +
-                         format_si((*size)[i], dim::length) + " along " +
-                         std::string(1, "xyz"[i]),
+      b.fail("size",
+             "every edge length must be positive, got " + format_si((*size)[i], dim::length) +
+                 " along " + std::string(1, "xyz"[i]),
              "give three positive lengths, e.g. size = [\"100 mm\", \"10 mm\", \"10 mm\"]");
   block.size = *size;
   const std::optional<std::array<int, 3>> divisions = b.int_triple("divisions");
@@ -87,6 +87,12 @@ MeshSource read_mesh(TableReader& m, const std::filesystem::path& case_dir) {
                (case_dir.empty() ? std::string() : " (" + case_dir.string() + ")"));
   mesh.file = resolved.lexically_normal().string();
   mesh.group = m.string("group").value_or("");
+  // The length of one file unit: scale = "1 mm" (or 0.001) for a mesh written in millimetres.
+  mesh.scale = m.quantity("scale", dim::length).value_or(1.0);
+  if (!(mesh.scale > 0))
+    m.fail("scale", "scale must be a positive length",
+           "give the length of one unit of the file's coordinates, e.g. scale = \"1 mm\" for a "
+           "mesh in millimetres (default: 1 m)");
   m.check_unknown_keys();
   return mesh;
 }
@@ -146,8 +152,9 @@ PartCase read_part(TableReader& t, const Case& so_far, const std::filesystem::pa
   if (rigid) {
     if (std::optional<TableReader> r = t.table("rigid")) p.rigid = read_rigid(*r);
   } else if (t.contains("rigid")) {
-    t.fail("rigid", "rigid = { ... } is only for parts of a rigid material, and material '" +
-                        material.name + "' has law '" + material.law + "'",
+    t.fail("rigid",
+           "rigid = { ... } is only for parts of a rigid material, and material '" + material.name +
+               "' has law '" + material.law + "'",
            "remove rigid from this part, or give it a material with law = \"rigid\"");
   }
   t.check_unknown_keys();

@@ -2,11 +2,12 @@
 #include "app/case_sections.hpp"
 #include "app/run_settings.hpp"
 
-
 namespace blunt {
 namespace {
 
-const ParamSpec& run_spec(std::string_view name) { return find_spec(run_param_specs(), name); }
+const ParamSpec& run_spec(std::string_view name) {
+  return find_spec(run_param_specs(), name);
+}
 
 } // namespace
 

@@ -2,13 +2,11 @@
 
 #include "app/commands.hpp"
 #include "app/help.hpp"
-
 #include "blunt_version.hpp"
 
 #include <CLI/CLI.hpp>
-#include <unistd.h>
-
 #include <iostream>
+#include <unistd.h>
 
 namespace blunt {
 namespace {
@@ -29,7 +27,8 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
   run->add_flag("-q,--quiet", run_options.quiet, "no progress line, no summary");
 
   std::string check_path;
-  CLI::App* check = app.add_subcommand("check", "validate a case (parse and build) without running");
+  CLI::App* check =
+      app.add_subcommand("check", "validate a case (parse and build) without running");
   check->add_option("case", check_path, "case file (TOML)")->required();
 
   std::string topic;
@@ -37,11 +36,12 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
   help->add_option("topic", topic, "materials")->check(CLI::IsMember({"materials"}));
 
   std::vector<const char*> argv;
-  for (const std::string& a : args) argv.push_back(a.c_str());
+  for (const std::string& a : args)
+    argv.push_back(a.c_str());
   try {
     app.parse(static_cast<int>(argv.size()), argv.data());
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e, out, err);  // prints help, version or the error
+    const int code = app.exit(e, out, err); // prints help, version or the error
     return code == 0 ? exit_code::ok : exit_code::usage;
   }
 
@@ -66,7 +66,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   const bool terminal = &err == &std::cerr && isatty(STDERR_FILENO) == 1;
   try {
     return run_parsed(args.empty() ? std::vector<std::string>{"blunt"} : args, out, err, terminal);
-  } catch (const std::exception& e) {  // the commands catch what they expect; this is a bug
+  } catch (const std::exception& e) { // the commands catch what they expect; this is a bug
     err << "blunt: internal error: " << e.what() << '\n';
     return exit_code::failure;
   }

@@ -48,7 +48,7 @@ RunOutcome run_with_writers(const Model& model, const fs::path& dir, bool progre
   RunOutcome outcome;
   try {
     outcome.stats = run_model(model, observers);
-  } catch (const SolverError& e) {  // an unstable run that threw instead of returning
+  } catch (const SolverError& e) { // an unstable run that threw instead of returning
     outcome.stats.completed = false;
     outcome.stats.stop_reason = e.what();
   }
@@ -60,12 +60,12 @@ RunOutcome run_with_writers(const Model& model, const fs::path& dir, bool progre
 
 void print_summary(const fs::path& dir, const ModelSummary& model, const RunOutcome& r,
                    std::ostream& out) {
-  out << (r.stats.completed ? "done" : "stopped") << ": " << r.stats.steps << " steps to t = "
-      << readable_time(r.stats.end_time) << " in " << r.stats.wall_seconds << " s ("
-      << model.elements << " elements, " << r.stats.ns_per_element_step
+  out << (r.stats.completed ? "done" : "stopped") << ": " << r.stats.steps
+      << " steps to t = " << readable_time(r.stats.end_time) << " in " << r.stats.wall_seconds
+      << " s (" << model.elements << " elements, " << r.stats.ns_per_element_step
       << " ns per element-step, " << r.stats.threads << " threads)\n"
-      << "results: " << dir.string() << "/ (report.json, histories.csv, "
-      << r.files.frame_count << " frames in frames/frames.pvd)\n";
+      << "results: " << dir.string() << "/ (report.json, histories.csv, " << r.files.frame_count
+      << " frames in frames/frames.pvd)\n";
 }
 
 } // namespace
@@ -81,10 +81,16 @@ int run_command(const RunOptions& options, std::ostream& out, std::ostream& err)
     const ModelSummary summary = summarize(*model);
 
     const fs::path stage = dir.begin();
-    const RunOutcome outcome = run_with_writers(*model, stage, options.progress, err);
-    write_json_file((stage / "report.json").string(),
-                    make_report(c, summary, outcome.stats, outcome.files));
-    dir.commit();
+    RunOutcome outcome;
+    try {
+      outcome = run_with_writers(*model, stage, options.progress, err);
+      write_json_file((stage / "report.json").string(),
+                      make_report(c, summary, outcome.stats, outcome.files));
+      dir.commit();
+    } catch (const std::exception& e) { // e.g. the disk filled up: say where the rest is
+      err << "error: " << e.what() << "\n  what was written is in " << stage.string() << "/\n";
+      return exit_code::failure;
+    }
 
     if (!options.quiet) print_summary(dir.final_dir(), summary, outcome, out);
     if (!outcome.stats.completed) {

@@ -8,10 +8,10 @@ namespace blunt {
 
 struct RunOptions {
   std::string case_path;
-  std::string output_dir;  // empty: out/<case-stem>
-  int threads = -1;        // < 0: as the case file says
-  bool quiet = false;      // no progress line and no summary on stdout
-  bool progress = false;   // stderr is a terminal: show the progress line
+  std::string output_dir; // empty: out/<case-stem>
+  int threads = -1;       // < 0: as the case file says
+  bool quiet = false;     // no progress line and no summary on stdout
+  bool progress = false;  // stderr is a terminal: show the progress line
 };
 
 // Validates everything (case file, model, output directory) before writing anything, runs, and

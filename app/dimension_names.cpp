@@ -9,8 +9,8 @@ namespace {
 
 struct DimensionWords {
   Dimension dimension;
-  std::string_view noun;     // with its article
-  std::string_view example;  // in a unit people use for tissue and impactors
+  std::string_view noun;    // with its article
+  std::string_view example; // in a unit people use for tissue and impactors
 };
 
 // rate and angular_velocity share 1/s; the first entry names it.

@@ -9,7 +9,7 @@ FrameWriter::FrameWriter(std::string dir) : dir_(std::move(dir)), pvd_(dir_, "fr
 
 void FrameWriter::on_start(const FrameTopology& topology, const std::vector<std::string>&) {
   std::filesystem::create_directories(dir_);
-  topology_ = topology;  // a copy: frames must not depend on the solver's lifetime
+  topology_ = topology; // a copy: frames must not depend on the solver's lifetime
 }
 
 void FrameWriter::on_frame(const Frame& frame) {

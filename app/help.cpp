@@ -29,7 +29,9 @@ void print_specs(std::ostream& out, std::span<const ParamSpec> specs) {
     range_w = std::max(range_w, range_text(s).size());
     default_w = std::max(default_w, default_text(s).size());
   }
-  const auto pad = [](std::string s, std::size_t w) { return s.append(w - std::min(w, s.size()), ' '); };
+  const auto pad = [](std::string s, std::size_t w) {
+    return s.append(w - std::min(w, s.size()), ' ');
+  };
   out << "    " << pad("key", name_w) << "  " << pad("unit", unit_w) << "  "
       << pad("range", range_w) << "  " << pad("default", default_w) << "  description\n";
   for (const ParamSpec& s : specs)

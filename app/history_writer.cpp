@@ -11,7 +11,8 @@ HistoryWriter::HistoryWriter(std::string path) : path_(std::move(path)) {}
 void HistoryWriter::on_start(const FrameTopology&, const std::vector<std::string>& columns) {
   out_.open(path_, std::ios::binary | std::ios::trunc);
   if (!out_) throw std::runtime_error("cannot open '" + path_ + "' for writing");
-  for (std::size_t i = 0; i < columns.size(); ++i) out_ << (i ? "," : "") << columns[i];
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    out_ << (i ? "," : "") << columns[i];
   out_ << '\n';
   columns_ = columns.size();
 }

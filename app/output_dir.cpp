@@ -23,7 +23,8 @@ bool path_exists(const fs::path& p) {
 
 bool is_blunt_result(const fs::path& p) {
   std::error_code ec;
-  return fs::is_directory(p, ec) && !fs::is_symlink(p, ec) && fs::is_regular_file(p / "report.json", ec);
+  return fs::is_directory(p, ec) && !fs::is_symlink(p, ec) &&
+         fs::is_regular_file(p / "report.json", ec);
 }
 
 bool is_blunt_staging(const fs::path& p) {
@@ -32,7 +33,7 @@ bool is_blunt_staging(const fs::path& p) {
 }
 
 [[noreturn]] void refuse(const fs::path& p, const std::string& why) {
-  throw InputError({p.string(), 0, "-o"}, why,
+  throw InputError({p.string(), 0, ""}, why,
                    "choose another output directory with -o, or move this one away; blunt "
                    "replaces only empty directories and its own earlier results");
 }
@@ -41,15 +42,15 @@ bool is_blunt_staging(const fs::path& p) {
 
 OutputDirectory::OutputDirectory(fs::path final_dir)
     : final_(final_dir.lexically_normal()), staging_(final_) {
-  if (!final_.has_filename()) final_ = final_.parent_path();  // "out/bar/" -> "out/bar"
+  if (!final_.has_filename()) final_ = final_.parent_path(); // "out/bar/" -> "out/bar"
   staging_ = final_;
   staging_ += ".partial";
 }
 
 void OutputDirectory::check_replaceable() const {
   if (final_.empty() || final_ == "." || final_ == "..")
-    refuse(final_, "the output directory must be a directory of its own, not '" +
-                       final_.string() + "'");
+    refuse(final_,
+           "the output directory must be a directory of its own, not '" + final_.string() + "'");
   if (path_exists(final_) && !is_empty_dir(final_) && !is_blunt_result(final_))
     refuse(final_, "the output directory exists and does not hold an earlier blunt result");
   if (path_exists(staging_) && !is_empty_dir(staging_) && !is_blunt_staging(staging_))
@@ -60,17 +61,18 @@ fs::path OutputDirectory::begin() {
   check_replaceable();
   if (path_exists(staging_)) fs::remove_all(staging_);
   fs::create_directories(staging_);
-  std::ofstream(staging_ / marker_name) << "blunt writes this run here; it becomes "
-                                        << final_.filename().string() << " when done\n";
+  std::ofstream(staging_ / marker_name)
+      << "blunt writes this run here; it becomes " << final_.filename().string() << " when done\n";
   return staging_;
 }
 
 void OutputDirectory::commit() {
   fs::remove(staging_ / marker_name);
   if (path_exists(final_)) {
-    if (!is_empty_dir(final_) && !is_blunt_result(final_))  // appeared while we ran
+    if (!is_empty_dir(final_) && !is_blunt_result(final_)) // appeared while we ran
       refuse(final_, "the output directory appeared during the run and is not a blunt result; "
-                     "the results are in " + staging_.string());
+                     "the results are in " +
+                         staging_.string());
     fs::remove_all(final_);
   }
   fs::rename(staging_, final_);

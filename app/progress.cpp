@@ -50,7 +50,7 @@ std::string progress_text(const Progress& p) {
 }
 
 void ProgressLine::on_progress(const Progress& p) {
-  out_ << '\r' << progress_text(p) << "\033[K" << std::flush;  // erase the rest of the old line
+  out_ << '\r' << progress_text(p) << "\033[K" << std::flush; // erase the rest of the old line
   shown_ = true;
 }
 

@@ -2,9 +2,8 @@
 
 #include "app/run_settings.hpp"
 #include "app/sha256.hpp"
-#include "model/materials/law_registry.hpp"
-
 #include "blunt_version.hpp"
+#include "model/materials/law_registry.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -16,8 +15,12 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
-json flags(const std::array<bool, 3>& f) { return json::array({f[0], f[1], f[2]}); }
+json vec(const Vec3& v) {
+  return json::array({v.x(), v.y(), v.z()});
+}
+json flags(const std::array<bool, 3>& f) {
+  return json::array({f[0], f[1], f[2]});
+}
 
 json value_with_unit(double value, Dimension d) {
   return {{"value", value}, {"unit", si_unit_name(d)}};
@@ -37,17 +40,18 @@ json spec_echo(const ParamSpec& spec, double value) {
 }
 
 const ParamSpec* find_in(std::span<const ParamSpec> specs, std::string_view name) {
-  const auto it = std::find_if(specs.begin(), specs.end(),
-                               [&](const ParamSpec& s) { return s.name == name; });
+  const auto it =
+      std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == name; });
   return it == specs.end() ? nullptr : &*it;
 }
 
 json material_echo(const MaterialCase& m) {
   json j{{"name", m.name},
          {"law", m.law},
-         {"density", {{"value", m.density},
-                      {"unit", si_unit_name(dim::density)},
-                      {"description", "mass density in the reference state"}}}};
+         {"density",
+          {{"value", m.density},
+           {"unit", si_unit_name(dim::density)},
+           {"description", "mass density in the reference state"}}}};
   json params = json::object();
   if (const LawDescription* law = find_law(m.law)) {
     j["law_summary"] = std::string(law->summary);
@@ -63,10 +67,10 @@ json material_echo(const MaterialCase& m) {
     const std::string n = std::to_string(i + 1);
     const ParamSpec* g = find_in(prony_param_specs(), "G" + n);
     const ParamSpec* b = find_in(prony_param_specs(), "beta" + n);
-    terms.push_back({{"G" + n, g ? spec_echo(*g, m.prony[i].G)
-                                 : value_with_unit(m.prony[i].G, dim::pressure)},
-                     {"beta" + n, b ? spec_echo(*b, m.prony[i].beta)
-                                    : value_with_unit(m.prony[i].beta, dim::rate)}});
+    terms.push_back(
+        {{"G" + n, g ? spec_echo(*g, m.prony[i].G) : value_with_unit(m.prony[i].G, dim::pressure)},
+         {"beta" + n,
+          b ? spec_echo(*b, m.prony[i].beta) : value_with_unit(m.prony[i].beta, dim::rate)}});
   }
   if (!terms.empty()) j["viscoelastic"] = terms;
   if (m.failure.active()) {
@@ -89,7 +93,10 @@ json part_echo(const PartCase& p, bool rigid) {
     j["block"] = {{"origin", vector_with_unit(p.block->origin, dim::length)},
                   {"size", vector_with_unit(p.block->size, dim::length)},
                   {"divisions", p.block->divisions}};
-  if (p.mesh) j["mesh"] = {{"file", p.mesh->file}, {"group", p.mesh->group}};
+  if (p.mesh)
+    j["mesh"] = {{"file", p.mesh->file},
+                 {"group", p.mesh->group},
+                 {"scale", value_with_unit(p.mesh->scale, dim::length)}};
   if (rigid) {
     const RigidCase& r = p.rigid;
     json rj{{"velocity", vector_with_unit(r.velocity, dim::velocity)},
@@ -107,11 +114,14 @@ json part_echo(const PartCase& p, bool rigid) {
 
 json selection_echo(const NodeSelection& s) {
   switch (s.kind) {
-  case NodeSelection::Kind::part: return {{"part", s.name}};
-  case NodeSelection::Kind::node_set: return {{"node_set", s.name}};
+  case NodeSelection::Kind::part:
+    return {{"part", s.name}};
+  case NodeSelection::Kind::node_set:
+    return {{"node_set", s.name}};
   case NodeSelection::Kind::box:
-    return {{"box", {{"min", vector_with_unit(s.box_min, dim::length)},
-                     {"max", vector_with_unit(s.box_max, dim::length)}}}};
+    return {{"box",
+             {{"min", vector_with_unit(s.box_min, dim::length)},
+              {"max", vector_with_unit(s.box_max, dim::length)}}}};
   }
   return {};
 }
@@ -127,9 +137,15 @@ json velocity_echo(const VelocityCase& v) {
 json history_echo(const HistoryCase& h) {
   json j{{"name", h.name}};
   switch (h.kind) {
-  case HistoryCase::Kind::node: j["node"] = vector_with_unit(h.point, dim::length); break;
-  case HistoryCase::Kind::part: j["part"] = h.target; break;
-  case HistoryCase::Kind::boundary: j["boundary"] = h.target; break;
+  case HistoryCase::Kind::node:
+    j["node"] = vector_with_unit(h.point, dim::length);
+    break;
+  case HistoryCase::Kind::part:
+    j["part"] = h.target;
+    break;
+  case HistoryCase::Kind::boundary:
+    j["boundary"] = h.target;
+    break;
   }
   return j;
 }
@@ -156,18 +172,23 @@ json run_echo(const RunCase& r) {
 json input_echo(const Case& c) {
   json j{{"case_file", c.file}, {"title", c.title}, {"run", run_echo(c.run)}};
   json materials = json::array(), parts = json::array(), fixes = json::array();
-  for (const MaterialCase& m : c.materials) materials.push_back(material_echo(m));
+  for (const MaterialCase& m : c.materials)
+    materials.push_back(material_echo(m));
   for (const PartCase& p : c.parts) {
     const auto m = std::find_if(c.materials.begin(), c.materials.end(),
                                 [&](const MaterialCase& x) { return x.name == p.material; });
     parts.push_back(part_echo(p, m != c.materials.end() && m->law == "rigid"));
   }
   for (const FixCase& f : c.fixes)
-    fixes.push_back({{"name", f.name}, {"nodes", selection_echo(f.nodes)}, {"dofs", flags(f.dofs)}});
+    fixes.push_back(
+        {{"name", f.name}, {"nodes", selection_echo(f.nodes)}, {"dofs", flags(f.dofs)}});
   json initial = json::array(), prescribed = json::array(), histories = json::array();
-  for (const VelocityCase& v : c.initial_velocities) initial.push_back(velocity_echo(v));
-  for (const VelocityCase& v : c.prescribed_velocities) prescribed.push_back(velocity_echo(v));
-  for (const HistoryCase& h : c.histories) histories.push_back(history_echo(h));
+  for (const VelocityCase& v : c.initial_velocities)
+    initial.push_back(velocity_echo(v));
+  for (const VelocityCase& v : c.prescribed_velocities)
+    prescribed.push_back(velocity_echo(v));
+  for (const HistoryCase& h : c.histories)
+    histories.push_back(history_echo(h));
   j["materials"] = materials;
   j["parts"] = parts;
   j["fixes"] = fixes;
@@ -202,6 +223,7 @@ json run_statistics_json(const RunStatistics& s) {
           {"min_dt", value_with_unit(s.min_dt, dim::time)},
           {"max_dt", value_with_unit(s.max_dt, dim::time)},
           {"wall_seconds", s.wall_seconds},
+          {"output_seconds", s.output_seconds},
           {"ns_per_element_step", s.ns_per_element_step},
           {"energy_error", s.energy_error},
           {"threads", s.threads}};
@@ -221,10 +243,11 @@ json make_report(const Case& c, const ModelSummary& model, const RunStatistics& 
           {"input", input_echo(c)},
           {"model", model_summary_json(model)},
           {"run", run_statistics_json(run)},
-          {"outputs", {{"histories", files.histories},
-                       {"history_rows", files.history_rows},
-                       {"frames", files.frames_pvd},
-                       {"frame_count", files.frame_count}}}};
+          {"outputs",
+           {{"histories", files.histories},
+            {"history_rows", files.history_rows},
+            {"frames", files.frames_pvd},
+            {"frame_count", files.frame_count}}}};
 }
 
 void write_json_file(const std::string& path, const json& report) {

@@ -7,13 +7,12 @@
 #include "model/solver/run.hpp"
 
 #include <nlohmann/json.hpp>
-
 #include <string>
 
 namespace blunt {
 
 struct OutputFiles {
-  std::string histories;  // relative to the output directory
+  std::string histories; // relative to the output directory
   std::string frames_pvd;
   int frame_count = 0;
   long history_rows = 0;
@@ -24,8 +23,8 @@ nlohmann::ordered_json model_summary_json(const ModelSummary& s);
 nlohmann::ordered_json run_statistics_json(const RunStatistics& s);
 nlohmann::ordered_json provenance_json(const Case& c);
 
-nlohmann::ordered_json make_report(const Case& c, const ModelSummary& model, const RunStatistics& run,
-                           const OutputFiles& files);
+nlohmann::ordered_json make_report(const Case& c, const ModelSummary& model,
+                                   const RunStatistics& run, const OutputFiles& files);
 
 // Writes `report` to `path` through a temporary file and a rename (never half a report).
 void write_json_file(const std::string& path, const nlohmann::ordered_json& report);

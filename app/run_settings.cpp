@@ -12,7 +12,8 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 
 // Defaults match RunCase in model/build/case.hpp.
 const std::array<ParamSpec, 5> run_specs{{
-    {"end_time", dim::time, 0, inf, false, true, std::nullopt, "simulated time at which the run ends"},
+    {"end_time", dim::time, 0, inf, false, true, std::nullopt,
+     "simulated time at which the run ends"},
     {"frame_interval", dim::time, 0, inf, true, true, 0.0,
      "time between frames (0: first and last frame only)"},
     {"history_interval", dim::time, 0, inf, true, true, 0.0,
@@ -24,14 +25,20 @@ const std::array<ParamSpec, 5> run_specs{{
 }};
 
 const std::array<ParamSpec, 2> viscosity_specs{{
-    {"quadratic", dim::none, 0, inf, true, true, 1.5, "quadratic bulk viscosity coefficient (LS-DYNA Q1)"},
-    {"linear", dim::none, 0, inf, true, true, 0.06, "linear bulk viscosity coefficient (LS-DYNA Q2)"},
+    {"quadratic", dim::none, 0, inf, true, true, 1.5,
+     "quadratic bulk viscosity coefficient (LS-DYNA Q1)"},
+    {"linear", dim::none, 0, inf, true, true, 0.06,
+     "linear bulk viscosity coefficient (LS-DYNA Q2)"},
 }};
 
 } // namespace
 
-std::span<const ParamSpec> run_param_specs() { return run_specs; }
-std::span<const ParamSpec> bulk_viscosity_specs() { return viscosity_specs; }
+std::span<const ParamSpec> run_param_specs() {
+  return run_specs;
+}
+std::span<const ParamSpec> bulk_viscosity_specs() {
+  return viscosity_specs;
+}
 
 const ParamSpec& find_spec(std::span<const ParamSpec> specs, std::string_view name) {
   for (const ParamSpec& s : specs)

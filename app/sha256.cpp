@@ -64,12 +64,15 @@ std::string sha256_hex(std::string_view bytes) {
       used = 0;
     }
   };
-  for (char c : bytes) push(static_cast<unsigned char>(c));
+  for (char c : bytes)
+    push(static_cast<unsigned char>(c));
   // Padding: a 1 bit, zeros up to 56 bytes mod 64, then the message length in bits (big endian).
   const std::uint64_t bits = static_cast<std::uint64_t>(bytes.size()) * 8;
   push(0x80);
-  while (used != 56) push(0);
-  for (int i = 7; i >= 0; --i) push(static_cast<unsigned char>(bits >> (8 * i)));
+  while (used != 56)
+    push(0);
+  for (int i = 7; i >= 0; --i)
+    push(static_cast<unsigned char>(bits >> (8 * i)));
 
   std::string hex;
   char digits[9];

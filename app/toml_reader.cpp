@@ -14,26 +14,39 @@ constexpr std::array<std::string_view, 3> axis_names{"x", "y", "z"};
 
 std::string join(const std::vector<std::string>& items) {
   std::string s;
-  for (const std::string& item : items) s += (s.empty() ? "" : ", ") + item;
+  for (const std::string& item : items)
+    s += (s.empty() ? "" : ", ") + item;
   return s;
 }
 
 } // namespace
 
-int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+int line_of(const toml::node& n) {
+  return static_cast<int>(n.source().begin.line);
+}
 
 std::string toml_type_name(const toml::node& n) {
   switch (n.type()) {
-  case toml::node_type::string: return "a string";
-  case toml::node_type::integer: return "an integer";
-  case toml::node_type::floating_point: return "a number";
-  case toml::node_type::boolean: return "a boolean";
-  case toml::node_type::table: return "a table";
-  case toml::node_type::array: return "an array";
-  case toml::node_type::date: return "a date";
-  case toml::node_type::time: return "a time of day";
-  case toml::node_type::date_time: return "a date-time";
-  case toml::node_type::none: break;
+  case toml::node_type::string:
+    return "a string";
+  case toml::node_type::integer:
+    return "an integer";
+  case toml::node_type::floating_point:
+    return "a number";
+  case toml::node_type::boolean:
+    return "a boolean";
+  case toml::node_type::table:
+    return "a table";
+  case toml::node_type::array:
+    return "an array";
+  case toml::node_type::date:
+    return "a date";
+  case toml::node_type::time:
+    return "a time of day";
+  case toml::node_type::date_time:
+    return "a date-time";
+  case toml::node_type::none:
+    break;
   }
   return "nothing";
 }
@@ -46,7 +59,9 @@ std::string TableReader::key_path(std::string_view key) const {
   return path_ + "." + std::string(key);
 }
 
-InputLocation TableReader::where() const { return {file_, line_of(*table_), path_}; }
+InputLocation TableReader::where() const {
+  return {file_, line_of(*table_), path_};
+}
 
 InputLocation TableReader::where(std::string_view key) const {
   const toml::node* n = table_->get(key);
@@ -69,7 +84,7 @@ void TableReader::fail_missing(std::string_view key, const std::string& what,
                          "' is missing)",
                      "did you mean '" + std::string(key) + "'? " + fix);
   }
-  throw InputError(where(key), what, fix);  // the table's line, the missing key's path
+  throw InputError(where(key), what, fix); // the table's line, the missing key's path
 }
 
 void TableReader::declare(std::string_view key) {
@@ -82,9 +97,13 @@ const toml::node* TableReader::node(std::string_view key) {
   return table_->get(key);
 }
 
-bool TableReader::has(std::string_view key) { return node(key) != nullptr; }
+bool TableReader::has(std::string_view key) {
+  return node(key) != nullptr;
+}
 
-bool TableReader::contains(std::string_view key) const { return table_->contains(key); }
+bool TableReader::contains(std::string_view key) const {
+  return table_->contains(key);
+}
 
 std::optional<std::string> TableReader::string(std::string_view key) {
   const toml::node* n = node(key);
@@ -99,7 +118,7 @@ std::string TableReader::required_string(std::string_view key, std::string_view 
   std::optional<std::string> s = string(key);
   if (!s)
     fail_missing(key, "missing required key '" + std::string(key) + "'",
-         "add " + std::string(key) + " = \"" + std::string(example) + "\" to this table");
+                 "add " + std::string(key) + " = \"" + std::string(example) + "\" to this table");
   if (s->empty())
     fail(key, "'" + std::string(key) + "' is empty",
          "give a non-empty string, e.g. " + std::string(key) + " = \"" + std::string(example) +
@@ -111,9 +130,9 @@ double TableReader::number(const toml::node& n, std::string_view key, Dimension 
                            std::string_view component) const {
   const std::string what_prefix =
       component.empty() ? std::string() : "component " + std::string(component) + ": ";
-  const std::string how = "write a plain number in " + si_unit_name(d) +
-                          (d == dim::none ? "" : " (SI), or a string with a unit such as " +
-                                                     example_value(d));
+  const std::string how =
+      "write a plain number in " + si_unit_name(d) +
+      (d == dim::none ? "" : " (SI), or a string with a unit such as " + example_value(d));
   if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
   if (const auto* f = n.as_floating_point()) {
     if (!std::isfinite(f->get()))
@@ -124,7 +143,7 @@ double TableReader::number(const toml::node& n, std::string_view key, Dimension 
     std::string error;
     const std::optional<Quantity> q = parse_quantity(s->get(), error);
     if (!q) fail(key, what_prefix + error, how);
-    const auto [value, dimension] = *q;  // not q->si_value: glibc defines si_value as a macro
+    const auto [value, dimension] = *q;
     if (dimension != d)
       fail(key,
            what_prefix + "expected " + describe_dimension(d) + ", got " +
@@ -146,17 +165,17 @@ double TableReader::param(const ParamSpec& spec) {
   if (!given) {
     if (spec.default_value) return *spec.default_value;
     fail_missing(spec.name,
-         "missing required key '" + std::string(spec.name) + "' (" +
-             std::string(spec.description) + ")",
-         "add " + std::string(spec.name) + " = " + example_value(spec.dimension) +
-             " (range " + range_text(spec) + " " + si_unit_name(spec.dimension) +
-             ") to this table");
+                 "missing required key '" + std::string(spec.name) + "' (" +
+                     std::string(spec.description) + ")",
+                 "add " + std::string(spec.name) + " = " + example_value(spec.dimension) +
+                     " (range " + range_text(spec) + " " + si_unit_name(spec.dimension) +
+                     ") to this table");
   }
   const std::string violation = range_violation(spec, *given);
   if (!violation.empty())
     fail(spec.name, violation,
-         "give " + std::string(spec.name) + " (" + std::string(spec.description) +
-             ") a value in " + range_text(spec) +
+         "give " + std::string(spec.name) + " (" + std::string(spec.description) + ") a value in " +
+             range_text(spec) +
              (spec.dimension == dim::none ? std::string() : " " + si_unit_name(spec.dimension)));
   return *given;
 }
@@ -175,14 +194,15 @@ std::optional<Vec3> TableReader::vector(std::string_view key, Dimension d) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
   const std::string fix = "write three components, e.g. " + std::string(key) + " = [" +
-                          example_value(d) + ", 0, 0] (plain numbers are in " +
-                          si_unit_name(d) + ")";
+                          example_value(d) + ", 0, 0] (plain numbers are in " + si_unit_name(d) +
+                          ")";
   const toml::array* a = n->as_array();
   if (!a) fail(key, "expected an array of 3 components, got " + toml_type_name(*n), fix);
   if (a->size() != 3)
     fail(key, "expected 3 components (x, y, z), got " + std::to_string(a->size()), fix);
   Vec3 v;
-  for (int i = 0; i < 3; ++i) v[i] = number(*a->get(i), key, d, axis_names[i]);
+  for (int i = 0; i < 3; ++i)
+    v[i] = number(*a->get(i), key, d, axis_names[i]);
   return v;
 }
 
@@ -197,8 +217,10 @@ std::optional<std::array<int, 3>> TableReader::int_triple(std::string_view key) 
   for (int i = 0; i < 3; ++i) {
     const toml::node& e = *a->get(i);
     if (!e.is_integer())
-      fail(key, "component " + std::string(axis_names[i]) + ": expected an integer, got " +
-                    toml_type_name(e), fix);
+      fail(key,
+           "component " + std::string(axis_names[i]) + ": expected an integer, got " +
+               toml_type_name(e),
+           fix);
     const long long value = e.as_integer()->get();
     if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max())
       fail(key, "component " + std::string(axis_names[i]) + " is out of range", fix);
@@ -219,8 +241,10 @@ std::optional<std::array<bool, 3>> TableReader::bool_triple(std::string_view key
   for (int i = 0; i < 3; ++i) {
     const toml::node& e = *a->get(i);
     if (!e.is_boolean())
-      fail(key, "component " + std::string(axis_names[i]) + ": expected true or false, got " +
-                    toml_type_name(e), fix);
+      fail(key,
+           "component " + std::string(axis_names[i]) + ": expected true or false, got " +
+               toml_type_name(e),
+           fix);
     out[i] = e.as_boolean()->get();
   }
   return out;
@@ -229,7 +253,8 @@ std::optional<std::array<bool, 3>> TableReader::bool_triple(std::string_view key
 std::optional<std::vector<std::string>> TableReader::string_list(std::string_view key) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
-  const std::string fix = "write an array of strings, e.g. " + std::string(key) + " = [\"x\", \"z\"]";
+  const std::string fix =
+      "write an array of strings, e.g. " + std::string(key) + " = [\"x\", \"z\"]";
   const toml::array* a = n->as_array();
   if (!a) fail(key, "expected an array of strings, got " + toml_type_name(*n), fix);
   std::vector<std::string> out;
@@ -268,7 +293,8 @@ std::vector<TableReader> TableReader::tables(std::string_view key) {
 
 std::vector<std::string> TableReader::keys() const {
   std::vector<std::string> out;
-  for (const auto& [key, value] : *table_) out.emplace_back(key.str());
+  for (const auto& [key, value] : *table_)
+    out.emplace_back(key.str());
   return out;
 }
 

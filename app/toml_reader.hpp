@@ -12,12 +12,11 @@
 #include "model/core/units.hpp"
 #include "model/materials/param_spec.hpp"
 
-#include <toml++/toml.h>
-
 #include <array>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <toml++/toml.h>
 #include <vector>
 
 namespace blunt {
@@ -28,8 +27,8 @@ public:
   TableReader(const toml::table& table, std::string file, std::string path);
 
   std::string key_path(std::string_view key) const;
-  InputLocation where() const;                      // the table itself
-  InputLocation where(std::string_view key) const;  // the key's line if present, else the table's
+  InputLocation where() const;                     // the table itself
+  InputLocation where(std::string_view key) const; // the key's line if present, else the table's
   [[noreturn]] void fail(std::string_view key, const std::string& what,
                          const std::string& fix) const;
   // For a required key that is absent. When a present key that nothing has asked for looks like
@@ -38,9 +37,9 @@ public:
   [[noreturn]] void fail_missing(std::string_view key, const std::string& what,
                                  const std::string& fix) const;
 
-  bool has(std::string_view key);      // declares `key`
-  bool contains(std::string_view key) const;  // does not declare it
-  void declare(std::string_view key);  // allowed here, read elsewhere (or only in some cases)
+  bool has(std::string_view key);            // declares `key`
+  bool contains(std::string_view key) const; // does not declare it
+  void declare(std::string_view key);        // allowed here, read elsewhere (or only in some cases)
 
   std::optional<std::string> string(std::string_view key);
   std::string required_string(std::string_view key, std::string_view example);
@@ -53,8 +52,8 @@ public:
   std::optional<std::array<int, 3>> int_triple(std::string_view key);
   std::optional<std::array<bool, 3>> bool_triple(std::string_view key);
   std::optional<std::vector<std::string>> string_list(std::string_view key);
-  std::optional<TableReader> table(std::string_view key);  // [key] or key = { ... }
-  std::vector<TableReader> tables(std::string_view key);   // [[key]]; empty when absent
+  std::optional<TableReader> table(std::string_view key); // [key] or key = { ... }
+  std::vector<TableReader> tables(std::string_view key);  // [[key]]; empty when absent
 
   // Keys present in the table, in file order (for numbered keys such as G1, beta1, G2, ...).
   std::vector<std::string> keys() const;
@@ -63,7 +62,7 @@ public:
   const std::string& file() const { return file_; }
 
 private:
-  const toml::node* node(std::string_view key);  // declares; nullptr when absent
+  const toml::node* node(std::string_view key); // declares; nullptr when absent
   double number(const toml::node& n, std::string_view key, Dimension d,
                 std::string_view component) const;
 

@@ -53,10 +53,10 @@ void run_steps(benchmark::State& st, const Case& c) {
   }
   st.counters["threads"] = threads;
   st.counters["elements"] = static_cast<double>(elements);
-  st.counters["ns_per_elem_step"] = benchmark::Counter(
-      static_cast<double>(elements) * static_cast<double>(st.iterations()),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  st.counters["ns_per_elem_step"] = st.counters["ns_per_elem_step"] * 1e9;
+  // Seconds per element per step (printed with an SI prefix, e.g. "85n" = 85 ns).
+  st.counters["per_elem_step"] = benchmark::Counter(
+      static_cast<double>(elements),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 const ParamValues elastic{{"E", 0.5e6}, {"nu", 0.43}};

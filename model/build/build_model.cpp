@@ -50,7 +50,16 @@ void mesh_part(const PartCase& pc, size_t part, std::map<std::string, FileMesh>&
   auto it = files.find(pc.mesh->file);
   if (it == files.end()) {
     FileMesh fm;
-    fm.mesh = read_msh(pc.mesh->file);
+    try {
+      fm.mesh = read_msh(pc.mesh->file, pc.mesh->scale);
+    } catch (const InputError& e) {
+      // Name both places: the case-file entry that asked for the mesh, and the mesh file.
+      InputLocation where = pc.where;
+      where.key = pc.where.key.empty() ? "mesh.file" : pc.where.key + ".mesh.file";
+      const std::string mesh_place =
+          e.where().file + (e.where().line > 0 ? ":" + std::to_string(e.where().line) : "");
+      throw InputError(where, mesh_place + ": " + e.problem(), e.fix());
+    }
     fm.global_node.assign(fm.mesh.nodes.size(), -1);
     it = files.emplace(pc.mesh->file, std::move(fm)).first;
   }
@@ -60,7 +69,8 @@ void mesh_part(const PartCase& pc, size_t part, std::map<std::string, FileMesh>&
     const auto g = std::find(fm.mesh.groups.begin(), fm.mesh.groups.end(), pc.mesh->group);
     if (g == fm.mesh.groups.end()) {
       std::string names;
-      for (const auto& n : fm.mesh.groups) names += (names.empty() ? "" : ", ") + n;
+      for (const auto& n : fm.mesh.groups)
+        if (!n.empty()) names += (names.empty() ? "" : ", ") + n;
       throw InputError(pc.where, "mesh file '" + pc.mesh->file + "' has no volume group '" +
                                      pc.mesh->group + "'",
                        "use one of: " + names);

@@ -38,6 +38,7 @@ struct BlockSource {  // a generated box of tetrahedra (each hexahedral cell spl
 struct MeshSource {   // tetrahedra of one 3D physical group of a Gmsh .msh file
   std::string file;   // resolved path
   std::string group;  // physical group name; empty: every tetrahedron in the file
+  real scale = 1;     // factor from the file's coordinates to metres (0.001 for a file in mm)
 };
 
 struct RigidCase {

@@ -18,8 +18,11 @@ struct InputLocation {
 class InputError : public std::runtime_error {
 public:
   InputError(InputLocation where, const std::string& what, const std::string& fix)
-      : std::runtime_error(format(where, what, fix)), where_(std::move(where)) {}
+      : std::runtime_error(format(where, what, fix)), where_(std::move(where)), problem_(what),
+        fix_(fix) {}
   const InputLocation& where() const { return where_; }
+  const std::string& problem() const { return problem_; }  // the sentence without the place
+  const std::string& fix() const { return fix_; }
 
 private:
   static std::string format(const InputLocation& w, const std::string& what,
@@ -34,6 +37,7 @@ private:
     return s.str();
   }
   InputLocation where_;
+  std::string problem_, fix_;
 };
 
 class SolverError : public std::runtime_error {

@@ -19,30 +19,25 @@ namespace {
 
 struct UnitSymbol {
   std::string_view symbol;
-  double factor;  // SI value of one unit
+  double factor; // SI value of one unit
   Dimension dimension;
 };
 
-constexpr Dimension power_dim{2, 1, -3};  // W
+constexpr Dimension power_dim{2, 1, -3}; // W
 
 // Prefixed units are listed one by one rather than parsed from prefix + base, so that "mm" is
 // never read as milli-metre-metre nor "min" as milli-inch. "u" and the micro signs mean 1e-6.
 constexpr auto unit_table = std::to_array<UnitSymbol>({
-    {"m", 1.0, dim::length},          {"cm", 1e-2, dim::length},
-    {"mm", 1e-3, dim::length},        {"um", 1e-6, dim::length},
-    {"\u00b5m", 1e-6, dim::length},   {"\u03bcm", 1e-6, dim::length},
-    {"km", 1e3, dim::length},         {"kg", 1.0, dim::mass},
-    {"g", 1e-3, dim::mass},           {"mg", 1e-6, dim::mass},
-    {"t", 1e3, dim::mass},            {"s", 1.0, dim::time},
-    {"ms", 1e-3, dim::time},          {"us", 1e-6, dim::time},
-    {"\u00b5s", 1e-6, dim::time},     {"\u03bcs", 1e-6, dim::time},
-    {"ns", 1e-9, dim::time},          {"Pa", 1.0, dim::pressure},
-    {"kPa", 1e3, dim::pressure},      {"MPa", 1e6, dim::pressure},
-    {"GPa", 1e9, dim::pressure},      {"N", 1.0, dim::force},
-    {"kN", 1e3, dim::force},          {"mN", 1e-3, dim::force},
-    {"J", 1.0, dim::energy},          {"kJ", 1e3, dim::energy},
-    {"mJ", 1e-3, dim::energy},        {"W", 1.0, power_dim},
-    {"Hz", 1.0, dim::rate},           {"kHz", 1e3, dim::rate},
+    {"m", 1.0, dim::length},      {"cm", 1e-2, dim::length},      {"mm", 1e-3, dim::length},
+    {"um", 1e-6, dim::length},    {"\u00b5m", 1e-6, dim::length}, {"\u03bcm", 1e-6, dim::length},
+    {"km", 1e3, dim::length},     {"kg", 1.0, dim::mass},         {"g", 1e-3, dim::mass},
+    {"mg", 1e-6, dim::mass},      {"t", 1e3, dim::mass},          {"s", 1.0, dim::time},
+    {"ms", 1e-3, dim::time},      {"us", 1e-6, dim::time},        {"\u00b5s", 1e-6, dim::time},
+    {"\u03bcs", 1e-6, dim::time}, {"ns", 1e-9, dim::time},        {"Pa", 1.0, dim::pressure},
+    {"kPa", 1e3, dim::pressure},  {"MPa", 1e6, dim::pressure},    {"GPa", 1e9, dim::pressure},
+    {"N", 1.0, dim::force},       {"kN", 1e3, dim::force},        {"mN", 1e-3, dim::force},
+    {"J", 1.0, dim::energy},      {"kJ", 1e3, dim::energy},       {"mJ", 1e-3, dim::energy},
+    {"W", 1.0, power_dim},        {"Hz", 1.0, dim::rate},         {"kHz", 1e3, dim::rate},
     {"rad", 1.0, dim::none},
 });
 
@@ -52,7 +47,9 @@ const UnitSymbol* find_symbol(std::string_view s) {
   return nullptr;
 }
 
-Dimension scaled(Dimension d, int p) { return {d.length * p, d.mass * p, d.time * p}; }
+Dimension scaled(Dimension d, int p) {
+  return {d.length * p, d.mass * p, d.time * p};
+}
 Dimension combined(Dimension a, Dimension b) {
   return {a.length + b.length, a.mass + b.mass, a.time + b.time};
 }
@@ -61,11 +58,14 @@ Dimension combined(Dimension a, Dimension b) {
 // std::pow need not be.
 double int_power(double x, int p) {
   double r = 1.0;
-  for (int i = 0; i < std::abs(p); ++i) r *= x;
+  for (int i = 0; i < std::abs(p); ++i)
+    r *= x;
   return p < 0 ? 1.0 / r : r;
 }
 
-bool is_space(char c) { return c == ' ' || c == '\t'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t';
+}
 bool is_symbol_char(char c) {
   // Letters plus the bytes of UTF-8 multi-byte sequences (the micro signs).
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || static_cast<unsigned char>(c) >= 0x80;
@@ -82,7 +82,7 @@ public:
     skip_spaces();
     if (at_end()) return true;
     if (peek() == '1' && (pos_ + 1 == text_.size() || !is_digit(text_[pos_ + 1]))) {
-      ++pos_;  // the "1" of "1/s": a unit-less numerator
+      ++pos_; // the "1" of "1/s": a unit-less numerator
       skip_spaces();
       if (at_end()) return true;
       if (peek() != '/') return fail("expected '/' after '1'");
@@ -116,7 +116,8 @@ public:
 private:
   bool parse_factor(double& factor, Dimension& dimension) {
     const std::size_t start = pos_;
-    while (!at_end() && is_symbol_char(peek())) ++pos_;
+    while (!at_end() && is_symbol_char(peek()))
+      ++pos_;
     const std::string_view symbol = text_.substr(start, pos_ - start);
     if (symbol.empty()) return fail("expected a unit symbol");
     const UnitSymbol* unit = find_symbol(symbol);
@@ -145,7 +146,8 @@ private:
   bool at_end() const { return pos_ >= text_.size(); }
   char peek() const { return text_[pos_]; }
   void skip_spaces() {
-    while (!at_end() && is_space(peek())) ++pos_;
+    while (!at_end() && is_space(peek()))
+      ++pos_;
   }
 
   std::string_view text_;
@@ -180,11 +182,11 @@ std::string si_unit_name(Dimension d) {
       {dim::force, "N"},
       {dim::energy, "J"},
       {dim::inertia, "kg*m^2"},
-      {Dimension{0, 1, -2}, "N/m"},       // stiffness
+      {Dimension{0, 1, -2}, "N/m"}, // stiffness
       {Dimension{2, 0, 0}, "m^2"},
       {Dimension{3, 0, 0}, "m^3"},
-      {Dimension{1, 1, -1}, "kg*m/s"},    // momentum
-      {Dimension{-1, 1, -1}, "Pa*s"},     // viscosity
+      {Dimension{1, 1, -1}, "kg*m/s"}, // momentum
+      {Dimension{-1, 1, -1}, "Pa*s"},  // viscosity
       {Dimension{0, 1, -1}, "kg/s"},
       {power_dim, "W"},
   });
@@ -207,9 +209,11 @@ std::string si_unit_name(Dimension d) {
 
 std::optional<Quantity> parse_quantity(std::string_view text, std::string& error) {
   std::size_t pos = 0;
-  while (pos < text.size() && is_space(text[pos])) ++pos;
+  while (pos < text.size() && is_space(text[pos]))
+    ++pos;
   std::size_t end = text.size();
-  while (end > pos && is_space(text[end - 1])) --end;
+  while (end > pos && is_space(text[end - 1]))
+    --end;
   text = text.substr(pos, end - pos);
   if (text.empty()) {
     error = "empty value: expected a number with an optional unit, e.g. \"11.5 GPa\"";

@@ -33,7 +33,7 @@ inline constexpr Dimension angular_velocity{0, 0, -1};
 std::string si_unit_name(Dimension d);
 
 struct Quantity {
-  double si_value = 0;
+  double value = 0;  // in SI units
   Dimension dimension;
 };
 

@@ -38,6 +38,21 @@ inline Mat3 nodal_gradient(const std::array<Vec3, 4>& u, const std::array<Vec3, 
   return m;
 }
 
+// Cofactor matrix J F^-T, without the division of an inverse.
+inline Mat3 cofactor(const Mat3& F) {
+  Mat3 c;
+  c(0, 0) = F(1, 1) * F(2, 2) - F(1, 2) * F(2, 1);
+  c(0, 1) = F(1, 2) * F(2, 0) - F(1, 0) * F(2, 2);
+  c(0, 2) = F(1, 0) * F(2, 1) - F(1, 1) * F(2, 0);
+  c(1, 0) = F(0, 2) * F(2, 1) - F(0, 1) * F(2, 2);
+  c(1, 1) = F(0, 0) * F(2, 2) - F(0, 2) * F(2, 0);
+  c(1, 2) = F(0, 1) * F(2, 0) - F(0, 0) * F(2, 1);
+  c(2, 0) = F(0, 1) * F(1, 2) - F(0, 2) * F(1, 1);
+  c(2, 1) = F(0, 2) * F(1, 0) - F(0, 0) * F(1, 2);
+  c(2, 2) = F(0, 0) * F(1, 1) - F(0, 1) * F(1, 0);
+  return c;
+}
+
 // Smallest altitude, the characteristic length LS-DYNA uses for tetrahedra: 3 V / max face area.
 inline real min_altitude(const std::array<Vec3, 4>& x, real volume) {
   const Vec3 e01 = x[1] - x[0], e02 = x[2] - x[0], e03 = x[3] - x[0];

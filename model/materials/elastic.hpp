@@ -34,9 +34,9 @@ namespace blunt {
 class ElasticLaw {
 public:
   struct Params {
-    real density = 0;  // kg/m^3
-    real E = 0;        // Young's modulus, Pa
-    real nu = 0;       // Poisson's ratio
+    real density = 0; // kg/m^3
+    real E = 0;       // Young's modulus, Pa
+    real nu = 0;      // Poisson's ratio
   };
   struct State {};
 
@@ -47,23 +47,26 @@ public:
       throw std::invalid_argument("elastic: Poisson's ratio nu must lie in (-1, 0.5).");
     mu_ = p.E / (2 * (1 + p.nu));
     K_ = p.E / (3 * (1 - 2 * p.nu));
+    inv_density_ = 1 / p.density;
     c_ref_ = std::sqrt((K_ + 4.0 / 3.0 * mu_) / p.density);
   }
 
   void update(const LawInput& in, State&, LawOutput& out) const {
     const real J = in.F.determinant();
-    const Mat3 bbar = isochoric_factor(J) * (in.F * in.F.transpose());
-    const real I1 = bbar.trace();
-    const real p = pressure(in.J_vol);
-    out.cauchy = (mu_ / J) * deviator(bbar);
-    out.cauchy.diagonal().array() += p;
+    const real f = isochoric_factor(J);     // bbar = f b
+    const Sym6 b = left_cauchy_green(in.F); // independent of f: overlaps with the cube root
+    const real I1b = trace(b);
+    const real I1 = f * I1b;
+    assign_scaled_deviator_plus_pressure(b, mu_ * f / J, pressure(in.J_vol), out.cauchy);
     const real dJ = in.J_vol - 1;
     out.stored_energy = 0.5 * mu_ * (I1 - 3) + 0.5 * K_ * dJ * dJ;
     out.plastic_strain = 0;
     out.dissipation_increment = 0;
-    const real G_t = mu_ / J * std::max(real(1), max_eigenvalue_bound(bbar));
-    const real c = std::sqrt((K_ * in.J_vol + 4.0 / 3.0 * G_t) * J / params_.density);
-    out.wave_speed = std::max(c, c_ref_);
+    // c^2 = (K_t + 4/3 G_t) J / rho0 with K_t = K J_vol, G_t = mu s / J, s >= lambda_max(bbar)
+    const real dev2 = std::max(f * f * (ddot(b, b) - I1b * I1b * (1.0 / 3.0)), real(0));
+    const real s = std::max(real(1), I1 * (1.0 / 3.0) + std::sqrt(2.0 / 3.0 * dev2));
+    const real c2 = (K_ * in.J_vol * J + 4.0 / 3.0 * mu_ * s) * inv_density_;
+    out.wave_speed = std::sqrt(std::max(c2, c_ref_ * c_ref_));
   }
 
   real pressure(real J) const { return K_ * (J - 1); }
@@ -76,7 +79,7 @@ public:
 
 private:
   Params params_;
-  real mu_ = 0, K_ = 0, c_ref_ = 0;
+  real mu_ = 0, K_ = 0, inv_density_ = 0, c_ref_ = 0;
 };
 
 } // namespace blunt

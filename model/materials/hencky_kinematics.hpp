@@ -14,8 +14,8 @@
 namespace blunt {
 
 struct HenckyKinematics {
-  Mat3 log_U;  // Hencky strain ln U in the unrotated frame
-  Mat3 R;      // rotation of the polar decomposition F = R U
+  Mat3 log_U; // Hencky strain ln U in the unrotated frame
+  Mat3 R;     // rotation of the polar decomposition F = R U
 };
 
 inline HenckyKinematics hencky_kinematics(const Mat3& F) {

@@ -22,11 +22,11 @@
 namespace blunt {
 
 struct LawDescription {
-  std::string_view name;     // case-file name
-  std::string_view summary;  // one line
-  std::string_view source;   // paper / LS-DYNA equivalent
+  std::string_view name;    // case-file name
+  std::string_view summary; // one line
+  std::string_view source;  // paper / LS-DYNA equivalent
   std::span<const ParamSpec> params;
-  bool accepts_prony = false;  // may carry Prony terms (hyperelastic laws)
+  bool accepts_prony = false; // may carry Prony terms (hyperelastic laws)
 };
 
 // Every law, in the order `blunt help materials` lists them.

@@ -17,10 +17,12 @@
 // Parameters (SI): density [kg/m^3], nu [1] in [0, 0.5), C10, C01, C20, C02, C11 [Pa] with
 // C10 + C01 > 0. State: none.
 // Wave speed: c = sqrt((K_t + 4/3 G_t) / rho), rho = rho0 / J, K_t = K J_vol and a conservative
-// current shear tangent G_t = [2 s (|W1| + s |W2|) + 3 (|W11| a^2 + 2 |W12| a b + |W22| b^2)] / J,
-// where s bounds the largest eigenvalue of bbar (invariant bound), a = |dev bbar|,
-// b = |dev(Ibar1 bbar - bbar^2)| and Wkl are the second derivatives of W. G_t = G0 at the
-// reference state, and c is never below the reference speed sqrt((K + 4/3 G0) / rho0).
+// current shear tangent
+//   G_t = [2 s (|W1| + s |W2|) + 3 (|W11| a^2 + |W12| (a^2 + b^2) + |W22| b^2)] / J,
+// where s >= lambda_max(bbar) (invariant bound, see tensor_ops.hpp), a = |dev bbar|,
+// b = |dev(Ibar1 bbar - bbar^2)| and Wkl are the second derivatives of W (the Ibar1, Ibar2
+// directions of the Kirchhoff stress are 2 dev bbar and 2 dev(Ibar1 bbar - bbar^2)). G_t = G0 at
+// the reference state, and c is never below the reference speed sqrt((K + 4/3 G0) / rho0).
 #pragma once
 
 #include "model/materials/law.hpp"
@@ -34,9 +36,9 @@ namespace blunt {
 class MooneyRivlinLaw {
 public:
   struct Params {
-    real density = 0;  // kg/m^3
-    real nu = 0;       // Poisson's ratio (sets the bulk modulus)
-    real C10 = 0, C01 = 0, C20 = 0, C02 = 0, C11 = 0;  // Pa
+    real density = 0;                                 // kg/m^3
+    real nu = 0;                                      // Poisson's ratio (sets the bulk modulus)
+    real C10 = 0, C01 = 0, C20 = 0, C02 = 0, C11 = 0; // Pa
   };
   struct State {};
 
@@ -49,35 +51,48 @@ public:
       throw std::invalid_argument("mooney_rivlin: C10 + C01 must be positive (it is half the "
                                   "initial shear modulus).");
     K_ = 2 * G0_ * (1 + p.nu) / (3 * (1 - 2 * p.nu));
+    inv_density_ = 1 / p.density;
     c_ref_ = std::sqrt((K_ + 4.0 / 3.0 * G0_) / p.density);
   }
 
   void update(const LawInput& in, State&, LawOutput& out) const {
     const Params& c = params_;
     const real J = in.F.determinant();
-    const Mat3 bbar = isochoric_factor(J) * (in.F * in.F.transpose());
-    const Mat3 bbar2 = bbar * bbar;
-    const real I1 = bbar.trace();
-    const real I2 = 0.5 * (I1 * I1 - bbar2.trace());
+    const real f = isochoric_factor(J), f2 = f * f; // bbar = f b
+    // b and b^2 do not depend on f, so they overlap with the cube root
+    const Sym6 b = left_cauchy_green(in.F);
+    const Sym6 bb = square(b);
+    const real I1b = trace(b), tr_bb = trace(bb);
+    const real I1 = f * I1b;                        // Ibar1
+    const real I2 = 0.5 * f2 * (I1b * I1b - tr_bb); // Ibar2
     const real d1 = I1 - 3, d2 = I2 - 3;
     const real W1 = c.C10 + 2 * c.C20 * d1 + c.C11 * d2;
     const real W2 = c.C01 + 2 * c.C02 * d2 + c.C11 * d1;
-    const Mat3 X = I1 * bbar - bbar2;  // tau = 2 dev(W1 bbar + W2 X); tr X = 2 Ibar2
-    out.cauchy = (2.0 / J) * deviator(W1 * bbar + W2 * X);
-    out.cauchy.diagonal().array() += pressure(in.J_vol);
+    // (W1 + Ibar1 W2) bbar - W2 bbar^2 = f (W1 + Ibar1 W2) b - f^2 W2 b^2
+    const real kb = f * (W1 + I1 * W2), kbb = f2 * W2;
+    Sym6 A, X; // X = Ibar1 bbar - bbar^2, up to the factor f^2: X = I1b b - b^2
+    for (int k = 0; k < 6; ++k) {
+      A[k] = kb * b[k] - kbb * bb[k];
+      X[k] = I1b * b[k] - bb[k];
+    }
+    assign_scaled_deviator_plus_pressure(A, 2.0 / J, pressure(in.J_vol), out.cauchy);
     const real dJ = in.J_vol - 1;
     out.stored_energy = c.C10 * d1 + c.C01 * d2 + c.C20 * d1 * d1 + c.C02 * d2 * d2 +
                         c.C11 * d1 * d2 + 0.5 * K_ * dJ * dJ;
     out.plastic_strain = 0;
     out.dissipation_increment = 0;
 
-    const real a2 = deviator_norm_squared(bbar), b2 = deviator_norm_squared(X);
-    const real s = std::max(real(1), I1 / 3 + std::sqrt(2.0 / 3.0 * a2));  // max_eigenvalue_bound
-    const real G_t = (2 * s * (std::abs(W1) + s * std::abs(W2)) +
-                      3 * (2 * std::abs(c.C20) * a2 + 2 * std::abs(c.C11) * std::sqrt(a2 * b2) +
-                           2 * std::abs(c.C02) * b2)) / J;
-    const real cw = std::sqrt((K_ * in.J_vol + 4.0 / 3.0 * G_t) * J / c.density);
-    out.wave_speed = std::max(cw, c_ref_);
+    // c^2 = (K_t + 4/3 G_t) J / rho0 with K_t = K J_vol and G_t J = 2 s (|W1| + s |W2|)
+    //   + 3 (|W11| a^2 + |W12| (a^2 + b^2) + |W22| b^2)   (2 a b <= a^2 + b^2)
+    const real trX = trace(X);
+    const real a2 = std::max(f2 * (tr_bb - I1b * I1b * (1.0 / 3.0)), real(0)); // |dev bbar|^2
+    const real b2 = std::max(f2 * f2 * (ddot(X, X) - trX * trX * (1.0 / 3.0)), real(0));
+    const real s = std::max(real(1), I1 * (1.0 / 3.0) + std::sqrt(2.0 / 3.0 * a2)); // >= lambda_max
+    const real GJ =
+        2 * s * (std::abs(W1) + s * std::abs(W2)) +
+        3 * (2 * std::abs(c.C20) * a2 + std::abs(c.C11) * (a2 + b2) + 2 * std::abs(c.C02) * b2);
+    const real c2 = (K_ * in.J_vol * J + 4.0 / 3.0 * GJ) * inv_density_;
+    out.wave_speed = std::sqrt(std::max(c2, c_ref_ * c_ref_));
   }
 
   real pressure(real J) const { return K_ * (J - 1); }
@@ -90,7 +105,7 @@ public:
 
 private:
   Params params_;
-  real G0_ = 0, K_ = 0, c_ref_ = 0;
+  real G0_ = 0, K_ = 0, inv_density_ = 0, c_ref_ = 0;
 };
 
 } // namespace blunt

@@ -15,8 +15,12 @@ std::string number_text(double v) {
   return buf;
 }
 
-bool has_min(const ParamSpec& s) { return !(std::isinf(s.min) && s.min < 0); }
-bool has_max(const ParamSpec& s) { return !(std::isinf(s.max) && s.max > 0); }
+bool has_min(const ParamSpec& s) {
+  return !(std::isinf(s.min) && s.min < 0);
+}
+bool has_max(const ParamSpec& s) {
+  return !(std::isinf(s.max) && s.max > 0);
+}
 
 } // namespace
 

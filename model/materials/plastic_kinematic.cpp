@@ -36,10 +36,11 @@ PlasticKinematicLaw::PlasticKinematicLaw(const Params& p) : params_(p) {
   if (!(p.P > 0)) throw std::invalid_argument("plastic_kinematic: Cowper-Symonds P must be > 0.");
   G_ = p.E / (2 * (1 + p.nu));
   K_ = p.E / (3 * (1 - 2 * p.nu));
-  E_p_ = p.E_t;
+  E_p_ = p.E * p.E_t / (p.E - p.E_t);
   H_iso_ = p.beta * E_p_;
   H_kin_ = (1 - p.beta) * E_p_;
   inv_P_ = 1 / p.P;
+  inv_density_ = 1 / p.density;
   c_ref_ = std::sqrt((K_ + 4.0 / 3.0 * G_) / p.density);
 }
 

@@ -23,8 +23,9 @@
 //   eps_prev (Hencky strain at t_n), epbar (effective plastic strain).
 // Outputs: plastic_strain = epbar; dissipation_increment = dev(tau) : Delta eps_p per reference
 //   volume; stored_energy = K/2 ln(J_vol)^2 + G |dev eps_e|^2.
-// Wave speed: sqrt((K max(1, 1 - ln J_vol) + 4/3 G) / rho0) (the Hencky longitudinal tangent;
-//   the elastic bound is kept through yield).
+// Wave speed: sqrt((K + 4/3 G + max(0, -K ln J_vol) + |dev tau|) / rho0), an upper bound on the
+//   elastic (Hencky) acoustic tensor in the current state, kept through yield; equal to the
+//   reference speed sqrt((K + 4/3 G) / rho0) at the reference state.
 #pragma once
 
 #include "model/materials/hencky_kinematics.hpp"
@@ -38,14 +39,14 @@ namespace blunt {
 class PlasticKinematicLaw {
 public:
   struct Params {
-    real density = 0;  // kg/m^3
-    real E = 0;        // Young's modulus, Pa
-    real nu = 0;       // Poisson's ratio
-    real sigma_y = 0;  // initial yield stress, Pa
-    real E_t = 0;      // tangent modulus of the hardening branch, Pa
-    real beta = 0;     // hardening parameter: 0 kinematic, 1 isotropic
-    real C = 0;        // Cowper-Symonds rate constant, 1/s (0: no rate effect)
-    real P = 1;        // Cowper-Symonds exponent
+    real density = 0; // kg/m^3
+    real E = 0;       // Young's modulus, Pa
+    real nu = 0;      // Poisson's ratio
+    real sigma_y = 0; // initial yield stress, Pa
+    real E_t = 0;     // tangent modulus of the hardening branch, Pa
+    real beta = 0;    // hardening parameter: 0 kinematic, 1 isotropic
+    real C = 0;       // Cowper-Symonds rate constant, 1/s (0: no rate effect)
+    real P = 1;       // Cowper-Symonds exponent
   };
   struct State {
     Mat3 eps_p = Mat3::Zero();
@@ -54,13 +55,13 @@ public:
     real epbar = 0;
   };
 
-  explicit PlasticKinematicLaw(const Params& p);  // checks the parameters, throws invalid_argument
+  explicit PlasticKinematicLaw(const Params& p); // checks the parameters, throws invalid_argument
 
   void update(const LawInput& in, State& s, LawOutput& out) const {
     const HenckyKinematics k = hencky_kinematics(in.F);
     const Mat3 eps_dev = deviator(k.log_U);
 
-    real phi = 1;  // Cowper-Symonds factor
+    real phi = 1; // Cowper-Symonds factor
     if (params_.C > 0) {
       const Mat3 deps_dev = eps_dev - deviator(s.eps_prev);
       const real rate = std::sqrt(2.0 / 3.0 * ddot(deps_dev, deps_dev)) / in.dt;
@@ -68,7 +69,7 @@ public:
     }
     s.eps_prev = k.log_U;
 
-    Mat3 e_dev = eps_dev - s.eps_p;  // elastic deviatoric strain, trial
+    Mat3 e_dev = eps_dev - s.eps_p; // elastic deviatoric strain, trial
     const Mat3 xi = 2 * G_ * e_dev - s.alpha;
     const real xi_norm = std::sqrt(ddot(xi, xi));
     const real q = std::sqrt(1.5) * xi_norm;
@@ -85,13 +86,16 @@ public:
     }
 
     const real J = in.F.determinant();
-    out.cauchy = (2 * G_ / J) * (k.R * e_dev * k.R.transpose());
-    out.cauchy.diagonal().array() += pressure(in.J_vol);
     const real ln_J = std::log(in.J_vol);
+    out.cauchy = (2 * G_ / J) * (k.R * e_dev * k.R.transpose());
+    out.cauchy.diagonal().array() += K_ * ln_J / in.J_vol; // pressure(J_vol)
     out.stored_energy = 0.5 * K_ * ln_J * ln_J + G_ * ddot(e_dev, e_dev);
     out.plastic_strain = s.epbar;
-    out.wave_speed = std::sqrt((K_ * std::max(real(1), 1 - ln_J) + 4.0 / 3.0 * G_) /
-                               params_.density);
+    // rho0 c^2 = K + 4/3 G + max(0, -K ln J_vol) + |dev tau| bounds the elastic acoustic tensor
+    // of the Hencky law (its stress terms add less than |compression| + |dev tau| to the moduli)
+    const real dev_tau = 2 * G_ * std::sqrt(ddot(e_dev, e_dev));
+    out.wave_speed =
+        std::sqrt((K_ + 4.0 / 3.0 * G_ + std::max(real(0), -K_ * ln_J) + dev_tau) * inv_density_);
   }
 
   real pressure(real J) const { return K_ * std::log(J) / J; }
@@ -101,11 +105,11 @@ public:
   real density() const { return params_.density; }
   real shear_modulus() const { return G_; }
   real bulk_modulus() const { return K_; }
-  real plastic_modulus() const { return E_p_; }  // E_p = E E_t / (E - E_t)
+  real plastic_modulus() const { return E_p_; } // E_p = E E_t / (E - E_t)
 
 private:
   Params params_;
-  real G_ = 0, K_ = 0, E_p_ = 0, H_iso_ = 0, H_kin_ = 0, inv_P_ = 1, c_ref_ = 0;
+  real G_ = 0, K_ = 0, E_p_ = 0, H_iso_ = 0, H_kin_ = 0, inv_P_ = 1, inv_density_ = 0, c_ref_ = 0;
 };
 
 } // namespace blunt

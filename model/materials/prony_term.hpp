@@ -7,8 +7,8 @@
 namespace blunt {
 
 struct PronyTerm {
-  real G = 0;     // shear modulus of the term, Pa
-  real beta = 0;  // decay constant, 1/s
+  real G = 0;    // shear modulus of the term, Pa
+  real beta = 0; // decay constant, 1/s
 };
 
 } // namespace blunt

@@ -33,20 +33,19 @@
 
 namespace blunt {
 
-template <class Base>
-class Viscoelastic {
+template <class Base> class Viscoelastic {
 public:
   static constexpr int max_terms = 6;
 
   struct Params {
     typename Base::Params base;
     std::array<PronyTerm, max_terms> terms{};
-    int count = 0;  // number of terms used
+    int count = 0; // number of terms used
   };
   struct State {
     typename Base::State base{};
-    Sym6 dev_E_prev{};                  // dev E at t_n
-    std::array<Sym6, max_terms> h{};    // history of each term
+    Sym6 dev_E_prev{};               // dev E at t_n
+    std::array<Sym6, max_terms> h{}; // history of each term
   };
 
   explicit Viscoelastic(const Params& p) : base_(p.base), params_(p) {
@@ -60,6 +59,7 @@ public:
       G_sum += p.terms[i].G;
     }
     G_sum_ = G_sum;
+    inv_density_ = 1 / base_.density();
     const real c0 = base_.reference_wave_speed();
     c_ref_ = std::sqrt(c0 * c0 + 4.0 / 3.0 * G_sum_ / base_.density());
   }
@@ -69,20 +69,19 @@ public:
 
   void update(const LawInput& in, State& s, LawOutput& out) const {
     base_.update(in, s.base, out);
-    const Mat3 C = in.F.transpose() * in.F;
-    Mat3 E = 0.5 * C;
-    E.diagonal().array() -= 0.5;
-    const Sym6 e = to_sym6(deviator(E));
-    Sym6 de;
-    for (int k = 0; k < 6; ++k) de[k] = e[k] - s.dev_E_prev[k];
+    const Sym6 C = right_cauchy_green(in.F);
+    const real mean_C = trace(C) * (1.0 / 3.0);
+    Sym6 e, de; // dev E = dev(C) / 2 at t_{n+1}, and its increment over the step
+    for (int k = 0; k < 6; ++k) {
+      e[k] = 0.5 * (k < 3 ? C[k] - mean_C : C[k]);
+      de[k] = e[k] - s.dev_E_prev[k];
+    }
 
     Sym6 S{};
     real stored = 0, dissipated = 0;
     for (int i = 0; i < params_.count; ++i) {
       const real x = params_.terms[i].beta * in.dt;
-      const real em1 = std::expm1(-x);         // exp(-x) - 1, accurate for small x
-      const real decay = 1 + em1;
-      const real g = x > 0 ? -em1 / x : real(1);
+      const auto [decay, g] = step_factors(x);
       const real Gi = params_.terms[i].G;
       Sym6& h = s.h[i];
       Sym6 h_mid, dashpot;
@@ -99,13 +98,14 @@ public:
     s.dev_E_prev = e;
 
     const real J = in.F.determinant();
-    out.cauchy += (in.F * to_mat3(S) * in.F.transpose()) / J;
+    out.cauchy += (in.F * to_mat3(S) * in.F.transpose()) * (1 / J);
     out.stored_energy += stored;
     out.dissipation_increment += dissipated;
-    const real st = std::max(real(1), max_eigenvalue_bound(C));
-    const real c2 =
-        out.wave_speed * out.wave_speed + 4.0 / 3.0 * G_sum_ * st * st / base_.density();
-    out.wave_speed = std::max(std::sqrt(c2), c_ref_);
+    // s_C >= lambda_max(C) (invariant bound of tensor_ops.hpp, in Sym6 form)
+    const real dev_C2 = std::max(ddot(C, C) - 3 * mean_C * mean_C, real(0));
+    const real st = std::max(real(1), mean_C + std::sqrt(2.0 / 3.0 * dev_C2));
+    const real c2 = out.wave_speed * out.wave_speed + 4.0 / 3.0 * G_sum_ * st * st * inv_density_;
+    out.wave_speed = std::sqrt(std::max(c2, c_ref_ * c_ref_));
   }
 
   real pressure(real J) const { return base_.pressure(J); }
@@ -116,19 +116,35 @@ public:
   real density() const { return base_.density(); }
 
 private:
+  struct StepFactors {
+    real decay; // exp(-x)
+    real g;     // (1 - exp(-x)) / x, -> 1 as x -> 0
+  };
+  // For x = beta dt below 1e-3 (the usual case in an impact: dt ~ 1e-7 s) a 5-term series
+  // (relative error < x^5 / 720 < 2e-18) replaces expm1 and the division.
+  static StepFactors step_factors(real x) {
+    if (x < 1e-3) {
+      const real g = 1 - x * (0.5 - x * ((1.0 / 6.0) - x * ((1.0 / 24.0) - x * (1.0 / 120.0))));
+      return {1 - x * g, g};
+    }
+    const real em1 = std::expm1(-x);
+    return {1 + em1, -em1 / x};
+  }
+
   static Params make_params(const typename Base::Params& base, std::span<const PronyTerm> terms) {
     if (terms.size() > static_cast<std::size_t>(max_terms))
       throw std::invalid_argument("viscoelastic: at most 6 Prony terms are supported.");
     Params p;
     p.base = base;
     p.count = static_cast<int>(terms.size());
-    for (std::size_t i = 0; i < terms.size(); ++i) p.terms[i] = terms[i];
+    for (std::size_t i = 0; i < terms.size(); ++i)
+      p.terms[i] = terms[i];
     return p;
   }
 
   Base base_;
   Params params_;
-  real G_sum_ = 0, c_ref_ = 0;
+  real G_sum_ = 0, inv_density_ = 0, c_ref_ = 0;
 };
 
 } // namespace blunt

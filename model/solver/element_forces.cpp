@@ -62,7 +62,8 @@ ElementPassResult block_kernel(const Law& law, std::vector<typename Law::State>&
     const std::array<Vec3, 4>& g0 = b.grad_N0[e];
 
     const Mat3 F = tet4::nodal_gradient(xa, g0);
-    const real J = F.determinant();
+    const Mat3 cof = tet4::cofactor(F);  // J F^-T
+    const real J = F.col(0).dot(cof.col(0));
     if (!(J > 0)) {
       inverted = std::min(inverted, e);
       cf[0] = cf[1] = cf[2] = cf[3] = Vec3::Zero();
@@ -76,19 +77,30 @@ ElementPassResult block_kernel(const Law& law, std::vector<typename Law::State>&
 
     LawOutput out;
     law.update(LawInput{F, s.F_prev[e], J_vol, set.dt}, law_states[e], out);
+    const real J_prev = s.F_prev[e].determinant();
     s.F_prev[e] = F;
 
     const real V0 = b.volume0[e];
     const real volume = V0 * J;
-    const Mat3 F_inv = F.inverse();
+    // Spatial shape gradients grad_x N_a = F^-T grad_X N_a. They give the divergence of the
+    // velocity (tr D = sum_a v_a . grad_x N_a), the smallest altitude (1 / max_a |grad_x N_a|,
+    // since N_a falls from 1 to 0 across the altitude from node a) and the corner forces.
+    const Mat3 F_invT = cof / J;
+    std::array<Vec3, 4> gx;
+    gx[1] = F_invT * g0[1];
+    gx[2] = F_invT * g0[2];
+    gx[3] = F_invT * g0[3];
+    gx[0] = -(gx[1] + gx[2] + gx[3]);
+    const real div_v = va[0].dot(gx[0]) + va[1].dot(gx[1]) + va[2].dot(gx[2]) + va[3].dot(gx[3]);
+    const real l =
+        1 / std::sqrt(std::max(std::max(gx[0].squaredNorm(), gx[1].squaredNorm()),
+                               std::max(gx[2].squaredNorm(), gx[3].squaredNorm())));
 
     // Bulk viscosity (LS-DYNA theory manual, solid elements): for a compressing element,
     // q = rho l (Q1^2 l d^2 - Q2 c d) with d = tr(D) < 0; the stable step shrinks to
     // l / (Q + sqrt(Q^2 + c^2)), Q = Q2 c + Q1^2 l |d|.
     const real scale = b.density_scale[e];
-    const real c = out.wave_speed / std::sqrt(scale);
-    const real div_v = (tet4::nodal_gradient(va, g0) * F_inv).trace();
-    const real l = tet4::min_altitude(xa, volume);
+    const real c = scale == 1 ? out.wave_speed : out.wave_speed / std::sqrt(scale);
     real q = 0, Q = 0;
     if (div_v < 0) {
       const real rho = mat.density * scale / J;
@@ -96,7 +108,9 @@ ElementPassResult block_kernel(const Law& law, std::vector<typename Law::State>&
       Q = q2 * c + q1_sq * l * (-div_v);
     }
     min_dt = std::min(min_dt, l / (Q + std::sqrt(Q * Q + c * c)));
-    s.bulk_viscous_work[e] += q * (-div_v) * volume * set.dt;
+    // Work of the viscous pressure over the step, by the trapezoid rule like the nodal work.
+    s.bulk_viscous_work[e] += 0.5 * (s.bulk_q[e] + q) * V0 * (J_prev - J);
+    s.bulk_q[e] = q;
     s.dissipated[e] += out.dissipation_increment * V0;
 
     if (failure.active()) {
@@ -116,11 +130,11 @@ ElementPassResult block_kernel(const Law& law, std::vector<typename Law::State>&
     Mat3 sigma = out.cauchy;
     sigma.diagonal().array() -= q;
     if (!sigma.allFinite()) non_finite = 1;
-    const Mat3 A = -volume * sigma * F_inv.transpose();  // f_a = -v sigma grad_x N_a
-    cf[0] = A * g0[0];
-    cf[1] = A * g0[1];
-    cf[2] = A * g0[2];
-    cf[3] = A * g0[3];
+    const Mat3 A = -volume * sigma;  // f_a = -v sigma grad_x N_a
+    cf[1] = A * gx[1];
+    cf[2] = A * gx[2];
+    cf[3] = A * gx[3];
+    cf[0] = -(cf[1] + cf[2] + cf[3]);
 
     if (set.store_outputs) {
       s.cauchy[e] = {out.cauchy(0, 0), out.cauchy(1, 1), out.cauchy(2, 2),

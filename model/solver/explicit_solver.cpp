@@ -59,8 +59,15 @@ RunStatistics run_model(const Model& m, Observer& observer) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
 
+  // Observer calls are timed apart so that ns per element per step measures the solver only.
+  double output_seconds = 0;
+  const auto timed = [&](auto&& call) {
+    const double start = wall_seconds();
+    call();
+    output_seconds += wall_seconds() - start;
+  };
   SolverState s = initial_state(m);
-  observer.on_start(m.topology, history_columns(m));
+  timed([&] { observer.on_start(m.topology, history_columns(m)); });
   const real end = m.run.end_time;
   OutputClock history_clock{m.run.history_interval, 0};
   OutputClock frame_clock{m.run.frame_interval > 0 ? m.run.frame_interval : end, 0};
@@ -70,7 +77,7 @@ RunStatistics run_model(const Model& m, Observer& observer) {
   ElementPassResult pass = compute_internal_forces(m, s, settings);
   EnergyReport energy0;
   bool have_energy0 = false;
-  real dt_prev = 0;
+  real dt_prev = 0, first_dt = 0;
   long elements = 0;
   for (const TetBlock& b : m.blocks) elements += b.size();
   stats.min_dt = std::numeric_limits<real>::infinity();
@@ -86,8 +93,18 @@ RunStatistics run_model(const Model& m, Observer& observer) {
     if (pass.failed > 0) erode_failed_elements(m, s);
 
     const real dt_stable = m.run.dt_safety * pass.min_dt;
-    const real dt = std::isfinite(dt_stable) ? std::min(dt_stable, std::max(end - s.time, 0.0))
-                                             : std::max(end - s.time, 0.0);
+    if (s.step == 0) first_dt = dt_stable;
+    // A step that has collapsed by six orders of magnitude would never reach the end time: some
+    // element is being crushed (Laghos stops the same way when its step "crashes").
+    if (failure.empty() && s.step > 0 && dt_stable < 1e-6 * first_dt)
+      failure = "the time step collapsed from " + std::to_string(first_dt) + " s to " +
+                std::to_string(dt_stable) + " s at t = " + std::to_string(s.time) +
+                " s: an element is being crushed; refine the mesh, use formulation = "
+                "\"tet4_anp\" or reduce the loading rate";
+    // Without deformable elements nothing limits the step: take a thousandth of the run, so
+    // that rigid bodies rotate accurately and every output interval gets its rows and frames.
+    const real dt_limit = std::isfinite(dt_stable) ? dt_stable : 1e-3 * end;
+    const real dt = std::min(dt_limit, std::max(end - s.time, 0.0));
     // At the end (dt = 0) this still brings the velocities to t_n for the last outputs.
     if (failure.empty() && (dt_prev > 0 || dt > 0)) update_velocities(m, 0.5 * dt_prev, 0.5 * dt, s);
 
@@ -99,7 +116,7 @@ RunStatistics run_model(const Model& m, Observer& observer) {
       const real err = energy_error(e, energy0);
       stats.energy_error = err;
       if (history_clock.due(s.time, end) || at_end) {
-        observer.on_history(history_row(m, s, dt, e, err));
+        timed([&] { observer.on_history(history_row(m, s, dt, e, err)); });
         history_clock.advance(s.time);
       }
       if (failure.empty() && s.step > 10 && std::abs(err) > 0.5)
@@ -107,7 +124,7 @@ RunStatistics run_model(const Model& m, Observer& observer) {
                   std::to_string(s.time) + " s: the run went unstable; reduce dt_safety";
     }
     if (frame_clock.due(s.time, end) || at_end || !failure.empty()) {
-      observer.on_frame(capture_frame(m, s));
+      timed([&] { observer.on_frame(capture_frame(m, s)); });
       frame_clock.advance(s.time);
     }
     if (!failure.empty()) {
@@ -132,14 +149,16 @@ RunStatistics run_model(const Model& m, Observer& observer) {
 
     if ((s.step & 63) == 0 && wall_seconds() - last_progress > 0.5) {
       last_progress = wall_seconds();
-      observer.on_progress(Progress{s.time, end, s.step, last_progress});
+      timed([&] { observer.on_progress(Progress{s.time, end, s.step, last_progress}); });
     }
   }
   stats.steps = s.step;
   stats.end_time = s.time;
   stats.wall_seconds = wall_seconds();
+  stats.output_seconds = output_seconds;
   if (s.step > 0 && elements > 0)
-    stats.ns_per_element_step = 1e9 * stats.wall_seconds / (double(elements) * double(s.step));
+    stats.ns_per_element_step =
+        1e9 * (stats.wall_seconds - output_seconds) / (double(elements) * double(s.step));
   if (!std::isfinite(stats.min_dt)) stats.min_dt = 0;
   return stats;
 }

@@ -36,7 +36,8 @@ struct RunStatistics {
   real end_time = 0;          // simulated time reached, s
   real min_dt = 0, max_dt = 0;
   double wall_seconds = 0;
-  double ns_per_element_step = 0;  // wall time / (elements * steps)
+  double output_seconds = 0;       // part of wall_seconds spent in observers (writing outputs)
+  double ns_per_element_step = 0;  // solver wall time (without outputs) / (elements * steps)
   real energy_error = 0;      // final relative energy-balance error
   int threads = 1;
 };

@@ -23,6 +23,7 @@ struct BlockState {
   std::vector<unsigned char> alive;     // 0 once eroded
   std::vector<real> dissipated;         // cumulative law dissipation (plastic, viscous), J
   std::vector<real> bulk_viscous_work;  // cumulative bulk-viscosity work, J
+  std::vector<real> bulk_q;             // bulk-viscosity pressure of the last pass, Pa
   std::vector<real> eroded_energy;      // stored energy at the moment of erosion, J
   std::vector<unsigned char> failed_now;  // set by the kernel in the step an element fails
   // Element outputs, written only on steps that produce a frame.

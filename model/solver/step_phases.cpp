@@ -26,6 +26,7 @@ SolverState initial_state(const Model& m) {
     bs.alive.assign(ne, 1);
     bs.dissipated.assign(ne, 0);
     bs.bulk_viscous_work.assign(ne, 0);
+    bs.bulk_q.assign(ne, 0);
     bs.eroded_energy.assign(ne, 0);
     bs.failed_now.assign(ne, 0);
     bs.cauchy.assign(ne, {0, 0, 0, 0, 0, 0});

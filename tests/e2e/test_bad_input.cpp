@@ -5,15 +5,14 @@
 #include "app/sha256.hpp"
 #include "model/materials/law_registry.hpp"
 
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace blunt {
 namespace {
@@ -124,8 +123,8 @@ nlohmann::json read_json(const fs::path& p) {
 }
 
 TEST_F(BadInputTest, UnknownKey) {
-  const std::string text = replaced(good_case, "material = \"steel\"\n",
-                                    "material = \"steel\"\ncolour = \"grey\"\n");
+  const std::string text =
+      replaced(good_case, "material = \"steel\"\n", "material = \"steel\"\ncolour = \"grey\"\n");
   const CliResult r = run_case(text);
   expect_input_error(r, line_with(text, "colour"), "part[1].colour");
   EXPECT_NE(r.err.find("allowed keys here:"), std::string::npos) << r.err;
@@ -201,18 +200,17 @@ $EndElements
 
 TEST_F(BadInputTest, InvertedElementInMesh) {
   write("inverted.msh", inverted_msh);
-  const std::string text = replaced(
-      replaced(good_case, "block = { origin = [0, 0, 0], size = [\"100 mm\", \"10 mm\", \"10 mm\"], "
-                          "divisions = [8, 1, 2] }",
-               "mesh = { file = \"inverted.msh\", group = \"organ\" }"),
-      "[[initial_velocity]]\npart = \"bar\"\nvelocity = [\"1 m/s\", 0, 0]\n", "");
+  const std::string text =
+      replaced(replaced(good_case,
+                        "block = { origin = [0, 0, 0], size = [\"100 mm\", \"10 mm\", \"10 mm\"], "
+                        "divisions = [8, 1, 2] }",
+                        "mesh = { file = \"inverted.msh\", group = \"organ\" }"),
+               "[[initial_velocity]]\npart = \"bar\"\nvelocity = [\"1 m/s\", 0, 0]\n", "");
   const CliResult r = run_case(text);
-  // The mesh reader names the mesh file and the element; Gmsh gives it no line number.
-  EXPECT_EQ(r.code, exit_code::input) << r.err;
+  // The mesh reader names the mesh file and the element (Gmsh gives no line number); the build
+  // adds the case-file place that asked for the mesh.
+  expect_input_error(r, line_with(text, "[[part]]"), "part[1].mesh.file");
   EXPECT_NE(r.err.find("inverted.msh"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("mesh.file"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("\n  fix: "), std::string::npos) << r.err;
-  expect_nothing_written();
 }
 
 TEST_F(BadInputTest, ExecutableReportsOnStderrWithExitCode2) {
@@ -253,7 +251,8 @@ TEST_F(BadInputTest, GoodRunWritesACompleteResult) {
   EXPECT_EQ(header.rfind("time,", 0), 0u) << header;
   EXPECT_NE(header.find("tip.ux"), std::string::npos) << header;
   long rows = 0;
-  while (std::getline(csv, row)) ++rows;
+  while (std::getline(csv, row))
+    ++rows;
 
   const nlohmann::json report = read_json(out_dir_ / "report.json");
   EXPECT_EQ(report["run"]["completed"], true);

@@ -4,13 +4,11 @@
 #include "app/sha256.hpp"
 #include "model/core/error.hpp"
 
-#include <gtest/gtest.h>
-
-#include <unistd.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
+#include <unistd.h>
 
 namespace blunt {
 namespace {
@@ -119,7 +117,7 @@ density = "1.1 g/cm^3"
 name = "organ"
 material = "liver"
 formulation = "tet4_anp"
-mesh = { file = "organ.msh", group = "liver" }
+mesh = { file = "organ.msh", group = "liver", scale = "1 mm" }
 
 [[part]]
 name = "impactor"
@@ -179,7 +177,7 @@ boundary = "left_end"
   EXPECT_DOUBLE_EQ(liver.density, 1060);
   EXPECT_DOUBLE_EQ(liver.params.at("C10"), 300);
   EXPECT_DOUBLE_EQ(liver.params.at("C01"), 200);
-  EXPECT_DOUBLE_EQ(liver.params.at("C20"), 0);  // default
+  EXPECT_DOUBLE_EQ(liver.params.at("C20"), 0); // default
   ASSERT_EQ(liver.prony.size(), 2u);
   EXPECT_DOUBLE_EQ(liver.prony[0].G, 631);
   EXPECT_DOUBLE_EQ(liver.prony[0].beta, 0.28e-3);
@@ -203,6 +201,7 @@ boundary = "left_end"
   ASSERT_TRUE(organ.mesh.has_value());
   EXPECT_EQ(fs::path(organ.mesh->file), (dir_ / "organ.msh").lexically_normal());
   EXPECT_EQ(organ.mesh->group, "liver");
+  EXPECT_DOUBLE_EQ(organ.mesh->scale, 1e-3);
   const RigidCase& r = c.parts[2].rigid;
   EXPECT_DOUBLE_EQ(c.parts[2].block->origin.x(), -0.05);
   EXPECT_DOUBLE_EQ(r.mass.value(), 0.489393);
@@ -283,7 +282,7 @@ part = "rib"
 }
 
 TEST_F(CaseFileTest, UnknownKeyIsNamedWithTheAllowedOnes) {
-  const std::string text = minimal + "density_scale = 2\n";  // lands in the last [[part]]
+  const std::string text = minimal + "density_scale = 2\n"; // lands in the last [[part]]
   const InputError e = error_of(text);
   EXPECT_EQ(e.where().key, "part[1].density_scale");
   EXPECT_EQ(e.where().line, line_with(text, "density_scale"));
@@ -490,8 +489,9 @@ TEST_F(CaseFileTest, BlockAndMeshAreExclusiveAndMeshMustExist) {
   std::string both = minimal;
   both.insert(both.find("block = {"), "mesh = { file = \"bar.msh\" }\n");
   EXPECT_EQ(error_of(both).where().key, "part[1].mesh");
-  const std::string missing = run_block + steel + "\n[[part]]\nname = \"bar\"\nmaterial = \"steel\"\n" +
-            "mesh = { file = \"nowhere.msh\" }\n";
+  const std::string missing = run_block + steel +
+                              "\n[[part]]\nname = \"bar\"\nmaterial = \"steel\"\n" +
+                              "mesh = { file = \"nowhere.msh\" }\n";
   const InputError e = error_of(missing);
   EXPECT_EQ(e.where().key, "part[1].mesh.file");
   EXPECT_TRUE(contains(e.what(), "nowhere.msh")) << e.what();
@@ -523,6 +523,16 @@ TEST_F(CaseFileTest, TomlSyntaxErrorGivesTheLine) {
 
 TEST_F(CaseFileTest, MissingFileIsAnInputError) {
   EXPECT_THROW(read_case_file((dir_ / "absent.toml").string()), InputError);
+}
+
+TEST(ExampleCases, AllParse) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(BLUNT_SOURCE_DIR) / "cases/examples")) {
+    if (entry.path().extension() != ".toml") continue;
+    EXPECT_NO_THROW(read_case_file(entry.path().string())) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 1);
 }
 
 TEST(CaseHash, IsTheSha256OfTheBytes) {

@@ -8,18 +8,32 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sstream>
+#include <system_error>
 
 namespace blunt {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch_dir(const std::string& name) {
-  const fs::path dir = fs::path(testing::TempDir()) / ("blunt_vtu_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// A fresh directory for one test, removed again when the test ends.
+class ScratchDir {
+public:
+  explicit ScratchDir(const std::string& name)
+      : path_(fs::path(testing::TempDir()) / ("blunt_vtu_" + name)) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const fs::path& path() const { return path_; }
+
+private:
+  fs::path path_;
+};
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -85,7 +99,8 @@ std::vector<unsigned char> base64_decode(const std::string& text) {
 
 TEST(VtuWriter, AsciiFileHoldsEveryArrayWithItsValues) {
   const Sample s;
-  const fs::path path = scratch_dir("ascii") / "frame.vtu";
+  const ScratchDir dir("ascii");
+  const fs::path path = dir.path() / "frame.vtu";
   write_vtu(path.string(), s.topo, s.frame, VtuEncoding::ascii);
   EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
   const std::string xml = slurp(path);
@@ -119,7 +134,8 @@ TEST(VtuWriter, AsciiFileHoldsEveryArrayWithItsValues) {
 
 TEST(VtuWriter, Base64ArraysDecodeToTheFrameValues) {
   const Sample s;
-  const fs::path path = scratch_dir("base64") / "frame.vtu";
+  const ScratchDir dir("base64");
+  const fs::path path = dir.path() / "frame.vtu";
   write_vtu(path.string(), s.topo, s.frame);
   const std::string xml = slurp(path);
   EXPECT_NE(xml.find("header_type=\"UInt64\""), std::string::npos);
@@ -149,7 +165,8 @@ TEST(VtuWriter, Base64ArraysDecodeToTheFrameValues) {
 TEST(VtuWriter, MismatchedSizesAreRejectedBeforeWriting) {
   Sample s;
   s.frame.element_fields["von_mises"].push_back(1.0);
-  const fs::path path = scratch_dir("bad") / "frame.vtu";
+  const ScratchDir dir("bad");
+  const fs::path path = dir.path() / "frame.vtu";
   EXPECT_THROW(write_vtu(path.string(), s.topo, s.frame), std::invalid_argument);
   EXPECT_FALSE(fs::exists(path));
 }
@@ -175,7 +192,8 @@ std::vector<PvdEntry> pvd_entries(const fs::path& pvd) {
 }
 
 TEST(PvdWriter, ListsTimestepsInOrderAfterEveryAdd) {
-  const fs::path dir = scratch_dir("pvd");
+  const ScratchDir scratch("pvd");
+  const fs::path& dir = scratch.path();
   PvdWriter pvd(dir.string(), "run");
   EXPECT_EQ(pvd.path(), (dir / "run.pvd").string());
   pvd.add(0.0, "run_0000.vtu");
@@ -196,7 +214,8 @@ TEST(PvdWriter, ListsTimestepsInOrderAfterEveryAdd) {
 }
 
 TEST(PvdWriter, RefusesTimeGoingBackwards) {
-  PvdWriter pvd(scratch_dir("pvd_back").string(), "run");
+  const ScratchDir dir("pvd_back");
+  PvdWriter pvd(dir.path().string(), "run");
   pvd.add(1.0, "a.vtu");
   EXPECT_THROW(pvd.add(1.0, "b.vtu"), std::invalid_argument);
   EXPECT_THROW(pvd.add(0.5, "b.vtu"), std::invalid_argument);

@@ -7,22 +7,20 @@
 #include "tests/unit/test_materials_support.hpp"
 
 #include <gtest/gtest.h>
-
 #include <vector>
 
 namespace blunt {
 namespace {
 
-template <class Law>
-Mat3 finite_difference_cauchy(const Law& law, const Mat3& F, real h) {
+template <class Law> Mat3 finite_difference_cauchy(const Law& law, const Mat3& F, real h) {
   Mat3 P;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
       Mat3 Fp = F, Fm = F;
       Fp(i, j) += h;
       Fm(i, j) -= h;
-      P(i, j) = (test::evaluate(law, Fp).stored_energy - test::evaluate(law, Fm).stored_energy) /
-                (2 * h);
+      P(i, j) =
+          (test::evaluate(law, Fp).stored_energy - test::evaluate(law, Fm).stored_energy) / (2 * h);
     }
   return P * F.transpose() / F.determinant();
 }
@@ -31,12 +29,11 @@ std::vector<Mat3> general_gradients() {
   Mat3 A, B, C;
   A << 1.12, 0.21, -0.05, 0.03, 0.93, 0.14, 0.02, -0.11, 1.04;
   B << 0.81, -0.3, 0.1, 0.25, 1.2, 0.0, -0.15, 0.05, 1.1;
-  C = test::rotation(Vec3(1, 2, 3), 0.7) * A;  // rotated stretch
+  C = test::rotation(Vec3(1, 2, 3), 0.7) * A; // rotated stretch
   return {A, B, C};
 }
 
-template <class Law>
-void check_energy_derivative(const Law& law, real tol) {
+template <class Law> void check_energy_derivative(const Law& law, real tol) {
   for (const Mat3& F : general_gradients()) {
     const Mat3 sigma = test::evaluate(law, F).cauchy;
     const Mat3 fd = finite_difference_cauchy(law, F, 1e-6);
@@ -51,26 +48,37 @@ TEST(MaterialsEnergy, ElasticStressIsEnergyDerivative) {
 }
 
 TEST(MaterialsEnergy, MooneyRivlinStressIsEnergyDerivative) {
-  check_energy_derivative(MooneyRivlinLaw({.density = 1040, .nu = 0.49, .C10 = 6206,
-                                           .C01 = 6206, .C20 = 3492, .C02 = 3492, .C11 = 0}),
+  check_energy_derivative(MooneyRivlinLaw({.density = 1040,
+                                           .nu = 0.49,
+                                           .C10 = 6206,
+                                           .C01 = 6206,
+                                           .C20 = 3492,
+                                           .C02 = 3492,
+                                           .C11 = 0}),
                           1e-6);
-  check_energy_derivative(MooneyRivlinLaw({.density = 1100, .nu = 0.45, .C10 = 5000,
-                                           .C01 = 1500, .C20 = 2000, .C02 = 700, .C11 = -300}),
+  check_energy_derivative(MooneyRivlinLaw({.density = 1100,
+                                           .nu = 0.45,
+                                           .C10 = 5000,
+                                           .C01 = 1500,
+                                           .C20 = 2000,
+                                           .C02 = 700,
+                                           .C11 = -300}),
                           1e-6);
 }
 
 TEST(MaterialsEnergy, PlasticElasticRangeStressIsHenckyEnergyDerivative) {
   // A yield stress far above the stresses reached keeps the law elastic: Hencky hyperelasticity
   // W = K/2 (ln J)^2 + G |dev ln V|^2 at finite strain.
-  check_energy_derivative(PlasticKinematicLaw({.density = 2000, .E = 11.5e9, .nu = 0.3,
-                                               .sigma_y = 1e15, .E_t = 1.15e9}),
-                          1e-6);
+  check_energy_derivative(
+      PlasticKinematicLaw(
+          {.density = 2000, .E = 11.5e9, .nu = 0.3, .sigma_y = 1e15, .E_t = 1.15e9}),
+      1e-6);
 }
 
 TEST(MaterialsEnergy, ElasticClosedCycleReturnsAllEnergy) {
   // Hyperelastic: after any closed path, the stress and stored energy are those of the start.
-  const MooneyRivlinLaw law({.density = 1040, .nu = 0.49, .C10 = 6206, .C01 = 6206, .C20 = 3492,
-                             .C02 = 3492});
+  const MooneyRivlinLaw law(
+      {.density = 1040, .nu = 0.49, .C10 = 6206, .C01 = 6206, .C20 = 3492, .C02 = 3492});
   MooneyRivlinLaw::State s{};
   Mat3 F_prev = Mat3::Identity();
   LawOutput out;

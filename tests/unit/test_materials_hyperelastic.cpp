@@ -7,10 +7,9 @@
 #include "model/materials/viscoelastic.hpp"
 #include "tests/unit/test_materials_support.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <array>
+#include <gtest/gtest.h>
 
 namespace blunt {
 namespace {
@@ -21,12 +20,17 @@ using test::principal_cauchy;
 constexpr real rel_tol = 1e-6;
 
 // Liver (seed 001), kidney cortex (seed 000, MPa -> Pa) and a set with every term distinct.
-const MooneyRivlinLaw::Params liver{.density = 1040, .nu = 0.49, .C10 = 6206, .C01 = 6206,
-                                    .C20 = 3492, .C02 = 3492, .C11 = 0};
-const MooneyRivlinLaw::Params kidney{.density = 1000, .nu = 0.49999, .C10 = 28240, .C01 = 28860,
-                                     .C20 = 231, .C02 = 231, .C11 = 2131};
-const MooneyRivlinLaw::Params mixed{.density = 1100, .nu = 0.45, .C10 = 5000, .C01 = 1500,
-                                    .C20 = 2000, .C02 = 700, .C11 = -300};
+const MooneyRivlinLaw::Params liver{
+    .density = 1040, .nu = 0.49, .C10 = 6206, .C01 = 6206, .C20 = 3492, .C02 = 3492, .C11 = 0};
+const MooneyRivlinLaw::Params kidney{.density = 1000,
+                                     .nu = 0.49999,
+                                     .C10 = 28240,
+                                     .C01 = 28860,
+                                     .C20 = 231,
+                                     .C02 = 231,
+                                     .C11 = 2131};
+const MooneyRivlinLaw::Params mixed{
+    .density = 1100, .nu = 0.45, .C10 = 5000, .C01 = 1500, .C20 = 2000, .C02 = 700, .C11 = -300};
 
 PolynomialEnergy energy_of(const MooneyRivlinLaw::Params& p) {
   const real G0 = 2 * (p.C10 + p.C01);
@@ -40,7 +44,7 @@ PolynomialEnergy energy_of(const ElasticLaw::Params& p) {
 
 // Uniaxial stress: F = diag(l, m, m) with sigma_22(l, m, m) = 0 from the hand formula.
 Mat3 uniaxial_F(const PolynomialEnergy& w, real l) {
-  const real m0 = 1 / std::sqrt(l);  // incompressible value; m = 1 when nu = 0
+  const real m0 = 1 / std::sqrt(l); // incompressible value; m = 1 when nu = 0
   const real m = test::bisect([&](real m) { return principal_cauchy(w, l, m, m)[1]; },
                               0.5 * std::min(m0, 1.0), 2 * std::max(m0, 1.0));
   return Vec3(l, m, m).asDiagonal();
@@ -59,13 +63,14 @@ Mat3 equibiaxial_F(const PolynomialEnergy& w, real l) {
 //   sigma_ii = 2 (A_ii - tr A / 3), A = W1 b + W2 (I1 b - b^2) with
 //   A_11 = W1 (1 + g^2) + W2 (2 + g^2), A_22 = W1 + 2 W2, A_33 = W1 + W2 (2 + g^2)
 Mat3 simple_shear_cauchy(const PolynomialEnergy& w, real g) {
-  const real d = g * g;  // Ibar1 - 3 = Ibar2 - 3
+  const real d = g * g; // Ibar1 - 3 = Ibar2 - 3
   const real W1 = w.C10 + 2 * w.C20 * d + w.C11 * d;
   const real W2 = w.C01 + 2 * w.C02 * d + w.C11 * d;
   const Vec3 A(W1 * (1 + d) + W2 * (2 + d), W1 + 2 * W2, W1 + W2 * (2 + d));
   const real mean = A.sum() / 3;
   Mat3 s = Mat3::Zero();
-  for (int i = 0; i < 3; ++i) s(i, i) = 2 * (A[i] - mean);
+  for (int i = 0; i < 3; ++i)
+    s(i, i) = 2 * (A[i] - mean);
   s(0, 1) = s(1, 0) = 2 * g * (W1 + W2);
   return s;
 }
@@ -84,15 +89,14 @@ void expect_principal(const Mat3& sigma, const Vec3& expected, real scale) {
   EXPECT_NEAR(sigma(0, 2), 0, rel_tol * scale);
 }
 
-template <class Law>
-void check_uniaxial_and_biaxial(const Law& law, const PolynomialEnergy& w) {
+template <class Law> void check_uniaxial_and_biaxial(const Law& law, const PolynomialEnergy& w) {
   for (real l : {0.7, 0.9, 1.05, 1.3, 1.8}) {
     SCOPED_TRACE(testing::Message() << "stretch " << l);
     const Mat3 F = uniaxial_F(w, l);
     const Vec3 expected = principal_cauchy(w, F(0, 0), F(1, 1), F(2, 2));
     const Mat3 sigma = test::evaluate(law, F).cauchy;
     expect_principal(sigma, expected, std::abs(expected[0]));
-    EXPECT_NEAR(sigma(1, 1), 0, rel_tol * std::abs(expected[0]));  // uniaxial stress
+    EXPECT_NEAR(sigma(1, 1), 0, rel_tol * std::abs(expected[0])); // uniaxial stress
 
     const Mat3 Fb = equibiaxial_F(w, l);
     const Vec3 eb = principal_cauchy(w, Fb(0, 0), Fb(1, 1), Fb(2, 2));
@@ -103,8 +107,7 @@ void check_uniaxial_and_biaxial(const Law& law, const PolynomialEnergy& w) {
   }
 }
 
-template <class Law>
-void check_simple_shear(const Law& law, const PolynomialEnergy& w) {
+template <class Law> void check_simple_shear(const Law& law, const PolynomialEnergy& w) {
   for (real g : {0.01, 0.2, 0.6, 1.5}) {
     SCOPED_TRACE(testing::Message() << "shear " << g);
     const Mat3 expected = simple_shear_cauchy(w, g);
@@ -217,8 +220,8 @@ TEST(MaterialsHyperelastic, ReferenceWaveSpeeds) {
   EXPECT_NEAR(v.reference_wave_speed(), std::sqrt((K0 + 4 * (G0 + 1500) / 3) / 1040), 1e-9);
 
   // At the reference state the update reports the reference speed; deformed, never less.
-  for (const Mat3& F : {Mat3(Mat3::Identity()), simple_shear_F(0.8), uniaxial_F(energy_of(liver), 1.5),
-                        uniaxial_F(energy_of(liver), 0.6)}) {
+  for (const Mat3& F : {Mat3(Mat3::Identity()), simple_shear_F(0.8),
+                        uniaxial_F(energy_of(liver), 1.5), uniaxial_F(energy_of(liver), 0.6)}) {
     const bool ref = F.isIdentity();
     const LawOutput e = test::evaluate(soft, F), m = test::evaluate(lv, F);
     if (ref) {

@@ -8,9 +8,8 @@
 #include "model/materials/viscoelastic.hpp"
 #include "tests/unit/test_materials_support.hpp"
 
-#include <gtest/gtest.h>
-
 #include <array>
+#include <gtest/gtest.h>
 
 namespace blunt {
 namespace {
@@ -22,19 +21,20 @@ constexpr real dt = 2e-5;
 Mat3 path(int k) {
   const real t = real(k) / n_steps;
   Mat3 F;
-  F << 1 + 0.25 * t, 0.3 * t, -0.05 * t, 0.1 * t * t, 1 - 0.1 * t, 0.15 * t, 0.02 * t,
-      -0.08 * t, 1 + 0.05 * t * t;
+  F << 1 + 0.25 * t, 0.3 * t, -0.05 * t, 0.1 * t * t, 1 - 0.1 * t, 0.15 * t, 0.02 * t, -0.08 * t,
+      1 + 0.05 * t * t;
   return F;
 }
 
-Mat3 spin(int k) { return test::rotation(Vec3(0.3, -1, 0.6), 0.09 * k + 0.4); }
+Mat3 spin(int k) {
+  return test::rotation(Vec3(0.3, -1, 0.6), 0.09 * k + 0.4);
+}
 
 Vec3 invariants(const Mat3& s) {
   return Vec3(s.trace(), 0.5 * (s.trace() * s.trace() - (s * s).trace()), s.determinant());
 }
 
-template <class Law>
-void check_objective(const Law& law) {
+template <class Law> void check_objective(const Law& law) {
   typename Law::State a{}, b{};
   for (int k = 1; k <= n_steps; ++k) {
     const Mat3 F = path(k), F_prev = path(k - 1);
@@ -56,15 +56,17 @@ void check_objective(const Law& law) {
   }
 }
 
-const MooneyRivlinLaw::Params liver{.density = 1040, .nu = 0.49, .C10 = 6206, .C01 = 6206,
-                                    .C20 = 3492, .C02 = 3492};
+const MooneyRivlinLaw::Params liver{
+    .density = 1040, .nu = 0.49, .C10 = 6206, .C01 = 6206, .C20 = 3492, .C02 = 3492};
 const std::array<PronyTerm, 2> prony{PronyTerm{3000, 2000}, PronyTerm{1500, 20000}};
 
 TEST(MaterialsObjectivity, Elastic) {
   check_objective(ElasticLaw({.density = 900, .E = 0.5e6, .nu = 0.43}));
 }
 
-TEST(MaterialsObjectivity, MooneyRivlin) { check_objective(MooneyRivlinLaw(liver)); }
+TEST(MaterialsObjectivity, MooneyRivlin) {
+  check_objective(MooneyRivlinLaw(liver));
+}
 
 TEST(MaterialsObjectivity, ViscoelasticWithHistory) {
   const Viscoelastic<MooneyRivlinLaw> law(liver, prony);
@@ -73,20 +75,28 @@ TEST(MaterialsObjectivity, ViscoelasticWithHistory) {
   // the history really matters along this path: the viscous part is not negligible
   Viscoelastic<MooneyRivlinLaw>::State s{};
   LawOutput out;
-  for (int k = 1; k <= n_steps; ++k) out = test::step(law, s, path(k), path(k - 1), dt);
+  for (int k = 1; k <= n_steps; ++k)
+    out = test::step(law, s, path(k), path(k - 1), dt);
   const LawOutput elastic = test::evaluate(MooneyRivlinLaw(liver), path(n_steps));
   const Mat3 dev = elastic.cauchy - elastic.cauchy.trace() / 3 * Mat3::Identity();
   EXPECT_GT(test::max_abs(out.cauchy - elastic.cauchy), 0.05 * test::max_abs(dev));
 }
 
 TEST(MaterialsObjectivity, PlasticPastYield) {
-  const PlasticKinematicLaw law({.density = 1000, .E = 40e6, .nu = 0.45, .sigma_y = 2.2e6,
-                                 .E_t = 1e6, .beta = 0.1, .C = 2.5, .P = 7});
+  const PlasticKinematicLaw law({.density = 1000,
+                                 .E = 40e6,
+                                 .nu = 0.45,
+                                 .sigma_y = 2.2e6,
+                                 .E_t = 1e6,
+                                 .beta = 0.1,
+                                 .C = 2.5,
+                                 .P = 7});
   check_objective(law);
   PlasticKinematicLaw::State s{};
   LawOutput out;
-  for (int k = 1; k <= n_steps; ++k) out = test::step(law, s, path(k), path(k - 1), dt);
-  EXPECT_GT(out.plastic_strain, 0.05);  // the path went well past yield
+  for (int k = 1; k <= n_steps; ++k)
+    out = test::step(law, s, path(k), path(k - 1), dt);
+  EXPECT_GT(out.plastic_strain, 0.05); // the path went well past yield
 }
 
 } // namespace

@@ -10,22 +10,21 @@
 #include "tests/unit/test_materials_support.hpp"
 
 #include <gtest/gtest.h>
-
 #include <vector>
 
 namespace blunt {
 namespace {
 
 struct UniaxialPoint {
-  real eps;  // axial log strain
-  real tau;  // axial Kirchhoff stress J sigma_11
+  real eps; // axial log strain
+  real tau; // axial Kirchhoff stress J sigma_11
   LawOutput out;
 };
 
 // One step to the axial stretch exp(eps), with the lateral stretch found by bisection on the
 // law itself (each trial starts from a copy of the state; the converged step is then taken).
-UniaxialPoint uniaxial_step(const PlasticKinematicLaw& law, PlasticKinematicLaw::State& s,
-                            real eps, const Mat3& F_prev, real dt) {
+UniaxialPoint uniaxial_step(const PlasticKinematicLaw& law, PlasticKinematicLaw::State& s, real eps,
+                            const Mat3& F_prev, real dt) {
   const real l = std::exp(eps);
   const auto F_of = [&](real m) { return Mat3(Vec3(l, m, m).asDiagonal()); };
   const auto lateral = [&](real m) {
@@ -33,7 +32,8 @@ UniaxialPoint uniaxial_step(const PlasticKinematicLaw& law, PlasticKinematicLaw:
     return test::step(law, trial, F_of(m), F_prev, dt).cauchy(1, 1);
   };
   // the lateral log strain lies within |eps| of zero (|eps_22| <= |eps| / 2 + elastic part)
-  const real m = test::bisect(lateral, std::exp(-std::abs(eps) - 0.01), std::exp(std::abs(eps) + 0.01));
+  const real m =
+      test::bisect(lateral, std::exp(-std::abs(eps) - 0.01), std::exp(std::abs(eps) + 0.01));
   const Mat3 F = F_of(m);
   const LawOutput out = test::step(law, s, F, F_prev, dt);
   // (the closed-form 3x3 eigen solve resolves a repeated stretch to ~1e-8 of the deviator)
@@ -49,14 +49,15 @@ std::vector<UniaxialPoint> uniaxial_path(const PlasticKinematicLaw& law,
   Mat3 F_prev = Mat3::Identity();
   for (real e : eps) {
     pts.push_back(uniaxial_step(law, s, e, F_prev, dt));
-    F_prev = Mat3(Vec3(std::exp(e), 1, 1).asDiagonal());  // not used by this law
+    F_prev = Mat3(Vec3(std::exp(e), 1, 1).asDiagonal()); // not used by this law
   }
   return pts;
 }
 
-std::vector<real> linspace(real a, real b, int n) {  // n steps after a, ending at b
+std::vector<real> linspace(real a, real b, int n) { // n steps after a, ending at b
   std::vector<real> v;
-  for (int i = 1; i <= n; ++i) v.push_back(a + (b - a) * i / n);
+  for (int i = 1; i <= n; ++i)
+    v.push_back(a + (b - a) * i / n);
   return v;
 }
 
@@ -95,9 +96,10 @@ TEST(MaterialsPlastic, YieldAtSigmaYThenSlopeEt) {
 }
 
 TEST(MaterialsPlastic, SoftBoneYieldAndSlope) {
-  // Rib trabecular bone (seed 001): E = 40 MPa, sigma_y = 2.2 MPa (yield strain 5.5 %), E_t = 1 MPa.
-  const PlasticKinematicLaw::Params p{.density = 1000, .E = 40e6, .nu = 0.45, .sigma_y = 2.2e6,
-                                      .E_t = 1e6, .beta = 0.1};
+  // Rib trabecular bone (seed 001): E = 40 MPa, sigma_y = 2.2 MPa (yield strain 5.5 %), E_t = 1
+  // MPa.
+  const PlasticKinematicLaw::Params p{
+      .density = 1000, .E = 40e6, .nu = 0.45, .sigma_y = 2.2e6, .E_t = 1e6, .beta = 0.1};
   const PlasticKinematicLaw law(p);
   for (const auto& q : uniaxial_path(law, linspace(0, 0.3, 60)))
     EXPECT_NEAR(q.tau, monotone_tau(p, q.eps), 1e-6 * p.sigma_y) << "eps " << q.eps;
@@ -114,7 +116,7 @@ void check_bauschinger(real beta) {
   const real epbar_max = eps_max - tau_max / p.E;
   const real R_max = p.sigma_y + beta * E_p * epbar_max;
   const real tau_r = tau_max - 2 * R_max;       // reverse yield stress
-  const real eps_r = eps_max - 2 * R_max / p.E;  // reverse yield strain
+  const real eps_r = eps_max - 2 * R_max / p.E; // reverse yield strain
   const auto reverse_tau = [&](real eps) {
     return eps >= eps_r ? tau_max - p.E * (eps_max - eps) : tau_r - p.E_t * (eps_r - eps);
   };
@@ -138,9 +140,15 @@ void check_bauschinger(real beta) {
   EXPECT_NEAR(pts.back().out.plastic_strain, eps_p_max + (eps_p_max - eps_p_end), 1e-9);
 }
 
-TEST(MaterialsPlastic, BauschingerKinematic) { check_bauschinger(0.0); }
-TEST(MaterialsPlastic, BauschingerIsotropic) { check_bauschinger(1.0); }
-TEST(MaterialsPlastic, BauschingerMixedSeedBeta) { check_bauschinger(0.1); }
+TEST(MaterialsPlastic, BauschingerKinematic) {
+  check_bauschinger(0.0);
+}
+TEST(MaterialsPlastic, BauschingerIsotropic) {
+  check_bauschinger(1.0);
+}
+TEST(MaterialsPlastic, BauschingerMixedSeedBeta) {
+  check_bauschinger(0.1);
+}
 
 TEST(MaterialsPlastic, IsotropicReverseYieldAtMinusTauMax) {
   // beta = 1: the elastic range grows symmetrically, reverse yield at -tau_max.
@@ -149,8 +157,8 @@ TEST(MaterialsPlastic, IsotropicReverseYieldAtMinusTauMax) {
   const PlasticKinematicLaw law(p);
   std::vector<real> eps = linspace(0, 0.03, 30);
   const real eps_r = 0.03 - 2 * tau_max / p.E;
-  eps.push_back(eps_r + 1e-6);  // just before reverse yield: still elastic
-  eps.push_back(eps_r - 1e-4);  // just after
+  eps.push_back(eps_r + 1e-6); // just before reverse yield: still elastic
+  eps.push_back(eps_r - 1e-4); // just after
   const auto pts = uniaxial_path(law, eps);
   const auto &before = pts[pts.size() - 2], &after = pts.back();
   EXPECT_NEAR(before.tau, -tau_max + p.E * 1e-6, 1e-6 * p.sigma_y);
@@ -163,8 +171,14 @@ TEST(MaterialsPlastic, IsotropicReverseYieldAtMinusTauMax) {
 // in one step of length dt has effective strain rate a / dt; with E_t = 0 the stress returns to
 // sigma_11 - sigma_22 = [1 + (rate / C)^(1/P)] sigma_y.
 TEST(MaterialsPlastic, CowperSymondsFactorAtTwoRates) {
-  const PlasticKinematicLaw::Params p{.density = 2000, .E = 11.5e9, .nu = 0.3, .sigma_y = 88e6,
-                                      .E_t = 0, .beta = 0.1, .C = 2.5, .P = 7};
+  const PlasticKinematicLaw::Params p{.density = 2000,
+                                      .E = 11.5e9,
+                                      .nu = 0.3,
+                                      .sigma_y = 88e6,
+                                      .E_t = 0,
+                                      .beta = 0.1,
+                                      .C = 2.5,
+                                      .P = 7};
   const PlasticKinematicLaw law(p);
   const real a = 0.05;
   for (real rate : {25.0, 2500.0}) {
@@ -196,6 +210,36 @@ TEST(MaterialsPlastic, CowperSymondsFactorAtTwoRates) {
   EXPECT_NEAR(slow.cauchy(0, 0) - slow.cauchy(1, 1), p.sigma_y, 1e-9 * p.sigma_y);
 }
 
+// The rate factor scales the hardened yield stress, sigma_Y = phi (sigma_y + beta E_p epbar),
+// and not the kinematic part. For the isochoric one-step extension of amplitude a, the final
+// state must satisfy (equivalent stress q = sigma_11 - sigma_22, epbar from the law):
+//   elasticity:  q = 3 G (a - epbar)
+//   yield:       q = phi (sigma_y + beta E_p epbar) + (1 - beta) E_p epbar
+TEST(MaterialsPlastic, CowperSymondsScalesTheHardenedYieldStress) {
+  for (real beta : {1.0, 0.1}) {
+    const PlasticKinematicLaw::Params p{.density = 1000,
+                                        .E = 40e6,
+                                        .nu = 0.45,
+                                        .sigma_y = 2.2e6,
+                                        .E_t = 4e6,
+                                        .beta = beta,
+                                        .C = 2.5,
+                                        .P = 7};
+    const PlasticKinematicLaw law(p);
+    const real G = p.E / (2 * (1 + p.nu)), E_p = p.E * p.E_t / (p.E - p.E_t);
+    const real a = 0.4, rate = 400;
+    const real phi = 1 + std::pow(rate / p.C, 1 / p.P);
+    PlasticKinematicLaw::State s{};
+    const Mat3 F = Vec3(std::exp(a), std::exp(-a / 2), std::exp(-a / 2)).asDiagonal();
+    const LawOutput out = test::step(law, s, F, Mat3::Identity(), a / rate);
+    const real q = out.cauchy(0, 0) - out.cauchy(1, 1), e = out.plastic_strain;
+    EXPECT_GT(e, 0.1);
+    EXPECT_NEAR(q, 3 * G * (a - e), 1e-9 * p.sigma_y) << "beta " << beta;
+    EXPECT_NEAR(q, phi * (p.sigma_y + beta * E_p * e) + (1 - beta) * E_p * e, 1e-9 * p.sigma_y)
+        << "beta " << beta;
+  }
+}
+
 TEST(MaterialsPlastic, PlasticWorkIsBooked) {
   // beta = 1, monotone: dissipation = int tau d eps_p = sigma_y epbar + E_p epbar^2 / 2
   // (the law books tau_{n+1} Delta eps_p per step, first order in the step: 1 % tolerance).
@@ -204,7 +248,8 @@ TEST(MaterialsPlastic, PlasticWorkIsBooked) {
   const real E_p = p.E * p.E_t / (p.E - p.E_t);
   real dissipated = 0;
   const auto pts = uniaxial_path(law, linspace(0, 0.03, 120));
-  for (const auto& q : pts) dissipated += q.out.dissipation_increment;
+  for (const auto& q : pts)
+    dissipated += q.out.dissipation_increment;
   const real e = pts.back().out.plastic_strain;
   EXPECT_NEAR(dissipated, p.sigma_y * e + 0.5 * E_p * e * e, 0.01 * p.sigma_y * e);
   // elastic energy at the end: K/2 (ln J)^2 + G |dev eps_e|^2 = tau^2 / (2 E) in uniaxial stress

@@ -2,10 +2,9 @@
 // material of the two seed studies (shared/data/validation/materials_seed_tables.md, in SI).
 #include "model/materials/law_registry.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <functional>
+#include <gtest/gtest.h>
 #include <set>
 #include <string>
 #include <tuple>
@@ -56,18 +55,19 @@ TEST(MaterialsRegistry, EveryLawNameIsFoundUnknownIsNot) {
   EXPECT_EQ(find_law("ogden"), nullptr);
   EXPECT_EQ(find_law("Elastic"), nullptr);
   EXPECT_EQ(find_law(""), nullptr);
-  EXPECT_TRUE(find_law("rigid")->params.empty());  // rigid: only density
+  EXPECT_TRUE(find_law("rigid")->params.empty()); // rigid: only density
 }
 
 TEST(MaterialsRegistry, SpecsAreWellFormed) {
   std::vector<std::span<const ParamSpec>> lists{prony_param_specs(), failure_param_specs()};
-  for (const LawDescription& d : law_catalogue()) lists.push_back(d.params);
+  for (const LawDescription& d : law_catalogue())
+    lists.push_back(d.params);
   for (const auto& list : lists) {
     std::set<std::string_view> names;
     for (const ParamSpec& s : list) {
       EXPECT_TRUE(names.insert(s.name).second) << "duplicate " << s.name;
       EXPECT_FALSE(s.description.empty()) << s.name;
-      EXPECT_NE(s.name, "density");  // a common key handled by the parser
+      EXPECT_NE(s.name, "density"); // a common key handled by the parser
       if (s.default_value) {
         EXPECT_EQ(range_violation(s, *s.default_value), "") << s.name;
       }
@@ -83,7 +83,8 @@ TEST(MaterialsRegistry, SpecsAreWellFormed) {
   EXPECT_EQ(spec_in(pk->params, "C")->default_value, 0.0);
   EXPECT_EQ(spec_in(pk->params, "P")->default_value, 1.0);
   const auto* mr = find_law("mooney_rivlin");
-  for (const char* c : {"C20", "C02", "C11"}) EXPECT_EQ(spec_in(mr->params, c)->default_value, 0.0);
+  for (const char* c : {"C20", "C02", "C11"})
+    EXPECT_EQ(spec_in(mr->params, c)->default_value, 0.0);
   EXPECT_EQ(spec_in(mr->params, "C10")->dimension, dim::pressure);
   EXPECT_EQ(prony_param_specs().size(), 12u);
   for (int i = 1; i <= 6; ++i) {
@@ -120,8 +121,13 @@ TEST(MaterialsRegistry, RangeTextAndViolations) {
 // Seed 001 (whole-torso punch, Table 1).
 TEST(MaterialsRegistry, Seed001MaterialsAreExpressible) {
   const AnyLaw cortical = build("plastic_kinematic", 2000,
-                                {{"E", 11.5 * GPa}, {"nu", 0.3}, {"sigma_y", 88 * MPa},
-                                 {"E_t", 1.15 * GPa}, {"beta", 0.1}, {"C", 2.5}, {"P", 7}});
+                                {{"E", 11.5 * GPa},
+                                 {"nu", 0.3},
+                                 {"sigma_y", 88 * MPa},
+                                 {"E_t", 1.15 * GPa},
+                                 {"beta", 0.1},
+                                 {"C", 2.5},
+                                 {"P", 7}});
   ASSERT_TRUE(std::holds_alternative<PlasticKinematicLaw>(cortical));
   const auto& c = std::get<PlasticKinematicLaw>(cortical);
   EXPECT_EQ(c.params().sigma_y, 88 * MPa);
@@ -131,8 +137,13 @@ TEST(MaterialsRegistry, Seed001MaterialsAreExpressible) {
   expect_failure_value("plastic_strain", 0.02);
 
   const AnyLaw trabecular = build("plastic_kinematic", 1000,
-                                  {{"E", 40 * MPa}, {"nu", 0.45}, {"sigma_y", 2.2 * MPa},
-                                   {"E_t", 1 * MPa}, {"beta", 0.1}, {"C", 2.5}, {"P", 7}});
+                                  {{"E", 40 * MPa},
+                                   {"nu", 0.45},
+                                   {"sigma_y", 2.2 * MPa},
+                                   {"E_t", 1 * MPa},
+                                   {"beta", 0.1},
+                                   {"C", 2.5},
+                                   {"P", 7}});
   EXPECT_TRUE(std::holds_alternative<PlasticKinematicLaw>(trabecular));
   expect_failure_value("plastic_strain", 0.03);
 
@@ -147,8 +158,8 @@ TEST(MaterialsRegistry, Seed001MaterialsAreExpressible) {
       build("plastic_kinematic", 2000, {{"E", 12 * GPa}, {"nu", 0.3}, {"sigma_y", 100 * MPa}})));
 
   // soft tissue and the two organ lumps: elastic
-  for (const auto& [rho, E, nu] : {std::tuple{900.0, 0.5 * MPa, 0.43},
-                                   std::tuple{200.0, 5e3, 0.45}, std::tuple{1000.0, 13 * MPa, 0.4}}) {
+  for (const auto& [rho, E, nu] : {std::tuple{900.0, 0.5 * MPa, 0.43}, std::tuple{200.0, 5e3, 0.45},
+                                   std::tuple{1000.0, 13 * MPa, 0.4}}) {
     const AnyLaw law = build("elastic", rho, {{"E", E}, {"nu", nu}});
     ASSERT_TRUE(std::holds_alternative<ElasticLaw>(law));
     const auto& e = std::get<ElasticLaw>(law);
@@ -157,12 +168,12 @@ TEST(MaterialsRegistry, Seed001MaterialsAreExpressible) {
   }
 
   // liver: 2nd-order Mooney-Rivlin
-  const AnyLaw liver = build("mooney_rivlin", 1040,
-                             {{"nu", 0.49}, {"C10", 6206}, {"C01", 6206}, {"C20", 3492},
-                              {"C02", 3492}, {"C11", 0}});
+  const AnyLaw liver =
+      build("mooney_rivlin", 1040,
+            {{"nu", 0.49}, {"C10", 6206}, {"C01", 6206}, {"C20", 3492}, {"C02", 3492}, {"C11", 0}});
   ASSERT_TRUE(std::holds_alternative<MooneyRivlinLaw>(liver));
-  EXPECT_NEAR(std::get<MooneyRivlinLaw>(liver).bulk_modulus(),
-              2 * 24824.0 * 1.49 / (3 * 0.02), 1e-6);
+  EXPECT_NEAR(std::get<MooneyRivlinLaw>(liver).bulk_modulus(), 2 * 24824.0 * 1.49 / (3 * 0.02),
+              1e-6);
   expect_failure_value("max_principal_strain", 0.3);
 
   // fist: rigid, only density / mass
@@ -174,15 +185,18 @@ TEST(MaterialsRegistry, Seed001MaterialsAreExpressible) {
 // beta = 0), G1 = 6.31e-4 MPa, beta1 = 0.28e-3 1/s, G2 = 7.11e-4 MPa, beta2 = 3e-3 1/s;
 // here they become G1..G3 / beta1..beta3.
 TEST(MaterialsRegistry, Seed000MaterialsAreExpressible) {
-  const std::vector<PronyTerm> prony{{3.77e-4 * MPa, 0}, {6.31e-4 * MPa, 0.28e-3},
-                                     {7.11e-4 * MPa, 3e-3}};
+  const std::vector<PronyTerm> prony{
+      {3.77e-4 * MPa, 0}, {6.31e-4 * MPa, 0.28e-3}, {7.11e-4 * MPa, 3e-3}};
   for (const PronyTerm& t : prony) {
     EXPECT_EQ(range_violation(*spec_in(prony_param_specs(), "G1"), t.G), "");
     EXPECT_EQ(range_violation(*spec_in(prony_param_specs(), "beta1"), t.beta), "");
   }
   const AnyLaw cortex = build("mooney_rivlin", 1000,
-                              {{"nu", 0.49999}, {"C10", 0.02824 * MPa}, {"C01", 0.02886 * MPa},
-                               {"C11", 0.002131 * MPa}, {"C20", 2.31e-4 * MPa},
+                              {{"nu", 0.49999},
+                               {"C10", 0.02824 * MPa},
+                               {"C01", 0.02886 * MPa},
+                               {"C11", 0.002131 * MPa},
+                               {"C20", 2.31e-4 * MPa},
                                {"C02", 2.31e-4 * MPa}},
                               prony);
   ASSERT_TRUE(std::holds_alternative<Viscoelastic<MooneyRivlinLaw>>(cortex));
@@ -191,14 +205,17 @@ TEST(MaterialsRegistry, Seed000MaterialsAreExpressible) {
   EXPECT_EQ(vc.base().params().C11, 0.002131 * MPa);
 
   const AnyLaw parenchyma = build("mooney_rivlin", 1100,
-                                  {{"nu", 0.4999}, {"C10", 0.0222 * MPa}, {"C01", 0.0214 * MPa},
-                                   {"C11", 0.02601 * MPa}, {"C20", 0.021245 * MPa},
+                                  {{"nu", 0.4999},
+                                   {"C10", 0.0222 * MPa},
+                                   {"C01", 0.0214 * MPa},
+                                   {"C11", 0.02601 * MPa},
+                                   {"C20", 0.021245 * MPa},
                                    {"C02", 0.02672 * MPa}},
                                   prony);
   EXPECT_TRUE(std::holds_alternative<Viscoelastic<MooneyRivlinLaw>>(parenchyma));
   // blood: elastic, nu = 0.4999
-  EXPECT_TRUE(std::holds_alternative<ElasticLaw>(
-      build("elastic", 1100, {{"E", 3 * MPa}, {"nu", 0.4999}})));
+  EXPECT_TRUE(
+      std::holds_alternative<ElasticLaw>(build("elastic", 1100, {{"E", 3 * MPa}, {"nu", 0.4999}})));
   // an elastic law with Prony terms
   EXPECT_TRUE(std::holds_alternative<Viscoelastic<ElasticLaw>>(
       build("elastic", 1100, {{"E", 3 * MPa}, {"nu", 0.4999}}, prony)));
@@ -227,13 +244,15 @@ TEST(MaterialsRegistry, FactoryRejectsWithClearMessages) {
   EXPECT_NE(message_of([&] { make_law("ogden", 1000, {}, {}); }).find("unknown material law"),
             std::string::npos);
   EXPECT_NE(message_of([&] { make_law("rigid", 8000, {}, {}); }).find("rigid"), std::string::npos);
-  const std::string unknown_key =
-      message_of([&] { make_law("elastic", 900, {{"E", 1e6}, {"nu", 0.3}, {"mu", 1}}, {}); });
+  const std::string unknown_key = message_of([&] {
+    make_law("elastic", 900, {{"E", 1e6}, {"nu", 0.3}, {"mu", 1}}, {});
+  });
   EXPECT_NE(unknown_key.find("'mu'"), std::string::npos) << unknown_key;
   const std::string missing = message_of([&] { make_law("elastic", 900, {{"E", 1e6}}, {}); });
   EXPECT_NE(missing.find("'nu'"), std::string::npos) << missing;
-  const std::string range =
-      message_of([&] { make_law("elastic", 900, {{"E", 1e6}, {"nu", 0.5}}, {}); });
+  const std::string range = message_of([&] {
+    make_law("elastic", 900, {{"E", 1e6}, {"nu", 0.5}}, {});
+  });
   EXPECT_NE(range.find("nu"), std::string::npos) << range;
   EXPECT_NE(message_of([&] { make_law("elastic", 0, {{"E", 1e6}, {"nu", 0.3}}, {}); }), "");
   EXPECT_NE(message_of([&] {

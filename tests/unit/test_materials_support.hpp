@@ -15,8 +15,8 @@ inline constexpr double pi = 3.14159265358979323846;
 
 // One step of `law` from its state `s` to F; J_vol = det F unless given.
 template <class Law>
-LawOutput step(const Law& law, typename Law::State& s, const Mat3& F, const Mat3& F_prev,
-               real dt, real J_vol = 0) {
+LawOutput step(const Law& law, typename Law::State& s, const Mat3& F, const Mat3& F_prev, real dt,
+               real J_vol = 0) {
   LawInput in{F, F_prev, J_vol > 0 ? J_vol : F.determinant(), dt};
   LawOutput out;
   law.update(in, s, out);
@@ -24,8 +24,7 @@ LawOutput step(const Law& law, typename Law::State& s, const Mat3& F, const Mat3
 }
 
 // A fresh-state evaluation (for path-independent laws).
-template <class Law>
-LawOutput evaluate(const Law& law, const Mat3& F, real J_vol = 0) {
+template <class Law> LawOutput evaluate(const Law& law, const Mat3& F, real J_vol = 0) {
   typename Law::State s{};
   return step(law, s, F, Mat3::Identity(), 1e-6, J_vol);
 }
@@ -83,6 +82,8 @@ inline Vec3 principal_cauchy(const PolynomialEnergy& w, real l1, real l2, real l
   return s;
 }
 
-inline real max_abs(const Mat3& A) { return A.cwiseAbs().maxCoeff(); }
+inline real max_abs(const Mat3& A) {
+  return A.cwiseAbs().maxCoeff();
+}
 
 } // namespace blunt::test

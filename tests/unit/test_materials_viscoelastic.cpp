@@ -5,15 +5,14 @@
 #include "tests/unit/test_materials_support.hpp"
 
 #include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
-
 #include <array>
+#include <gtest/gtest.h>
 
 namespace blunt {
 namespace {
 
-const MooneyRivlinLaw::Params liver{.density = 1040, .nu = 0.49, .C10 = 6206, .C01 = 6206,
-                                    .C20 = 3492, .C02 = 3492};
+const MooneyRivlinLaw::Params liver{
+    .density = 1040, .nu = 0.49, .C10 = 6206, .C01 = 6206, .C20 = 3492, .C02 = 3492};
 const std::array<PronyTerm, 2> terms{PronyTerm{3000, 100}, PronyTerm{1200, 1000}};
 
 Mat3 simple_shear_F(real g) {
@@ -24,7 +23,9 @@ Mat3 simple_shear_F(real g) {
 
 // Viscous Cauchy shear stress per unit modulus and per unit history factor in simple shear
 // (F S F^T with S = 2 dev E, J = 1): sigma_12 = 2 (g/2 + g^3/3).
-real unit_viscous_shear(real g) { return 2 * (g / 2 + g * g * g / 3); }
+real unit_viscous_shear(real g) {
+  return 2 * (g / 2 + g * g * g / 3);
+}
 
 TEST(MaterialsViscoelastic, RelaxationUnderHeldShearFollowsExponentials) {
   const Viscoelastic<MooneyRivlinLaw> law(liver, terms);
@@ -51,14 +52,14 @@ TEST(MaterialsViscoelastic, RelaxationUnderHeldShearFollowsExponentials) {
     EXPECT_NEAR(viscous, expected, 0.01 * std::abs(expected) + 1e-9 * base_shear) << "t " << t;
   }
   // after 0.02 s = 2 / beta_1 the slow term has decayed to exp(-2)
-  EXPECT_NEAR(out.cauchy(0, 1) - base_shear,
-              3000 * std::exp(-2.0) * unit_viscous_shear(g), 0.01 * 3000 * unit_viscous_shear(g));
+  EXPECT_NEAR(out.cauchy(0, 1) - base_shear, 3000 * std::exp(-2.0) * unit_viscous_shear(g),
+              0.01 * 3000 * unit_viscous_shear(g));
   // energy balance of the hold: no work in, the springs' energy sum G |h|^2 is dissipated
   // (h_0 = dev E at the step, |dev E|^2 = g^2/2 + g^4/4 - (g^2/2)^2/3)
   const real devE2 = g * g / 2 + std::pow(g, 4) / 4 - std::pow(g * g / 2, 2) / 3;
   real lost = 0;
   for (const PronyTerm& p : terms) {
-    const real x = p.beta * dt0, g0 = (1 - std::exp(-x)) / x;  // h_0 = g0 dev E
+    const real x = p.beta * dt0, g0 = (1 - std::exp(-x)) / x; // h_0 = g0 dev E
     lost += p.G * g0 * g0 * devE2 * (1 - std::exp(-2 * p.beta * t));
   }
   EXPECT_NEAR(dissipated, lost, 1e-6 * lost);
@@ -69,7 +70,8 @@ TEST(MaterialsViscoelastic, LongTermStressIsTheBaseStress) {
   const Mat3 F = Vec3(1.2, 0.92, 0.9).asDiagonal();
   Viscoelastic<MooneyRivlinLaw>::State s{};
   LawOutput out = test::step(law, s, F, Mat3::Identity(), 1e-6);
-  for (int k = 0; k < 200; ++k) out = test::step(law, s, F, F, 1e-3);  // 0.2 s = 20 / beta_1
+  for (int k = 0; k < 200; ++k)
+    out = test::step(law, s, F, F, 1e-3); // 0.2 s = 20 / beta_1
   const Mat3 base = test::evaluate(MooneyRivlinLaw(liver), F).cauchy;
   EXPECT_LT(test::max_abs(out.cauchy - base), 1e-6 * test::max_abs(base));
 }
@@ -79,7 +81,7 @@ TEST(MaterialsViscoelastic, LongTermStressIsTheBaseStress) {
 // F(t) = sqrt(I + 2 E(t)) (symmetric), E(t) = t Edot.
 TEST(MaterialsViscoelastic, RampResponseIsExactForAnyStep) {
   Mat3 Edot;
-  Edot << 4, 1, 0, 1, -2, 0.5, 0, 0.5, 1;  // 1/s
+  Edot << 4, 1, 0, 1, -2, 0.5, 0, 0.5, 1; // 1/s
   const std::array<PronyTerm, 1> one{PronyTerm{2000, 300}};
   const Viscoelastic<MooneyRivlinLaw> law(liver, one);
   const auto F_at = [&](real t) {
@@ -87,17 +89,19 @@ TEST(MaterialsViscoelastic, RampResponseIsExactForAnyStep) {
     return Mat3(es.operatorSqrt());
   };
   const real T = 0.01;
-  for (int n : {1, 7, 100}) {
+  for (int n : {1, 7, 100, 4000}) { // beta dt from 3 down to 7.5e-4 (series branch)
     Viscoelastic<MooneyRivlinLaw>::State s{};
     LawOutput out;
-    for (int k = 1; k <= n; ++k) out = test::step(law, s, F_at(T * k / n), F_at(T * (k - 1) / n), T / n);
+    for (int k = 1; k <= n; ++k)
+      out = test::step(law, s, F_at(T * k / n), F_at(T * (k - 1) / n), T / n);
     const Mat3 F = F_at(T);
     Mat3 devEdot = Edot;
     devEdot.diagonal().array() -= Edot.trace() / 3;
     const Mat3 S = 2 * 2000 * devEdot * (1 - std::exp(-300 * T)) / 300;
-    const Mat3 expected = test::evaluate(MooneyRivlinLaw(liver), F).cauchy +
-                          F * S * F.transpose() / F.determinant();
-    EXPECT_LT(test::max_abs(out.cauchy - expected), 1e-9 * test::max_abs(expected)) << n << " steps";
+    const Mat3 expected =
+        test::evaluate(MooneyRivlinLaw(liver), F).cauchy + F * S * F.transpose() / F.determinant();
+    EXPECT_LT(test::max_abs(out.cauchy - expected), 1e-9 * test::max_abs(expected))
+        << n << " steps";
   }
 }
 
@@ -109,7 +113,8 @@ TEST(MaterialsViscoelastic, SlowTermsOfTheSeedDoNotRelaxInAnImpact) {
   Viscoelastic<MooneyRivlinLaw>::State s{};
   const real first = test::step(law, s, F, Mat3::Identity(), 1e-7).cauchy(0, 1);
   LawOutput out;
-  for (int k = 0; k < 150; ++k) out = test::step(law, s, F, F, 1e-4);
+  for (int k = 0; k < 150; ++k)
+    out = test::step(law, s, F, F, 1e-4);
   EXPECT_NEAR(out.cauchy(0, 1), first, 1e-4 * (631 + 711) * unit_viscous_shear(0.2));
 }
 

@@ -1,13 +1,9 @@
 // parse_quantity and si_unit_name: conversions to SI (exact to 1e-12 relative), dimensions,
 // and rejection of strings that are not a number with a known unit.
-//
-// Quantity's members are read through structured bindings: glibc's <signal.h> (pulled in by
-// GoogleTest) defines `si_value` as a macro, so `q.si_value` does not compile here.
 #include "model/core/units.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 namespace blunt {
 namespace {
@@ -65,7 +61,7 @@ TEST(Units, CompoundUnits) {
   expect_si("3 g*cm^2", 3e-7, dim::inertia);
   expect_si("100 N/m", 100.0, Dimension{0, 1, -2});
   expect_si("1 s^-1", 1.0, dim::rate);
-  expect_si("1 kg m^2", 1.0, dim::inertia);  // implicit product
+  expect_si("1 kg m^2", 1.0, dim::inertia); // implicit product
   expect_si("1 J/kg/s", 1.0, Dimension{2, 0, -3});
 }
 
@@ -73,13 +69,13 @@ TEST(Units, NumbersWithoutUnitsAreDimensionless) {
   expect_si("0.3", 0.3, dim::none);
   expect_si("  -2e3  ", -2000.0, dim::none);
   expect_si("+4", 4.0, dim::none);
-  expect_si("1e-3s", 1e-3, dim::time);  // the exponent belongs to the number
+  expect_si("1e-3s", 1e-3, dim::time); // the exponent belongs to the number
 }
 
 TEST(Units, RejectsBadStrings) {
-  for (std::string_view bad : {"", "   ", "GPa", "abc", "5 furlongs", "5 GPa/", "5 m^", "5 m^x",
-                               "5 m^0", "5 *m", "5 m//s", "nan", "inf m", "5 mm-", "5 m^2.5",
-                               "5 1 m", "--5", "5 kg/"}) {
+  for (std::string_view bad :
+       {"", "   ", "GPa", "abc", "5 furlongs", "5 GPa/", "5 m^", "5 m^x", "5 m^0", "5 *m", "5 m//s",
+        "nan", "inf m", "5 mm-", "5 m^2.5", "5 1 m", "--5", "5 kg/"}) {
     std::string error;
     EXPECT_FALSE(parse_quantity(bad, error).has_value()) << "'" << bad << "' accepted";
     EXPECT_FALSE(error.empty()) << "'" << bad << "' rejected without a reason";
