@@ -17,6 +17,12 @@ namespace blunt {
 
 namespace {
 
+std::string format_time(real t) {
+  std::ostringstream o;
+  o << t;
+  return o.str();
+}
+
 std::string describe_inversion(const Model& m, const SolverState& s, index_t global_e) {
   for (size_t b = 0; b < m.blocks.size(); ++b) {
     const TetBlock& block = m.blocks[b];
@@ -34,6 +40,29 @@ std::string describe_inversion(const Model& m, const SolverState& s, index_t glo
     return msg.str();
   }
   return "an element inverted";
+}
+
+// The element with the smallest altitude: the one a collapsing time step points at.
+std::string describe_collapse(const Model& m, const SolverState& s, real first_dt, real dt) {
+  real smallest = std::numeric_limits<real>::infinity();
+  index_t which = 0, topo = 0;
+  int part = -1;
+  for (size_t b = 0; b < m.blocks.size(); ++b) {
+    const TetBlock& block = m.blocks[b];
+    for (index_t e = 0; e < block.size(); ++e, ++topo) {
+      if (!s.blocks[b].alive[e]) continue;
+      const auto& c = block.nodes[e];
+      const std::array<Vec3, 4> x{s.x[c[0]], s.x[c[1]], s.x[c[2]], s.x[c[3]]};
+      const real h = tet4::min_altitude(x, std::abs(tet4::signed_volume(x[0], x[1], x[2], x[3])));
+      if (h < smallest) smallest = h, which = topo, part = block.part;
+    }
+  }
+  std::ostringstream msg;
+  msg << "the time step collapsed from " << first_dt << " s to " << dt << " s at t = " << s.time
+      << " s: element " << which << " of part '" << (part >= 0 ? m.parts[part].name : "?")
+      << "' is crushed to an altitude of " << smallest
+      << " m; refine the mesh there, use formulation = \"tet4_anp\" or reduce the loading rate";
+  return msg.str();
 }
 
 struct OutputClock {  // due times for history rows and frames
@@ -89,7 +118,7 @@ RunStatistics run_model(const Model& m, Observer& observer) {
     if (pass.inverted != std::numeric_limits<index_t>::max())
       failure = describe_inversion(m, s, pass.inverted);
     else if (pass.non_finite)
-      failure = "non-finite stress at t = " + std::to_string(s.time) + " s: the run went unstable";
+      failure = "non-finite stress at t = " + format_time(s.time) + " s: the run went unstable";
     if (pass.failed > 0) erode_failed_elements(m, s);
 
     const real dt_stable = m.run.dt_safety * pass.min_dt;
@@ -97,10 +126,7 @@ RunStatistics run_model(const Model& m, Observer& observer) {
     // A step that has collapsed by six orders of magnitude would never reach the end time: some
     // element is being crushed (Laghos stops the same way when its step "crashes").
     if (failure.empty() && s.step > 0 && dt_stable < 1e-6 * first_dt)
-      failure = "the time step collapsed from " + std::to_string(first_dt) + " s to " +
-                std::to_string(dt_stable) + " s at t = " + std::to_string(s.time) +
-                " s: an element is being crushed; refine the mesh, use formulation = "
-                "\"tet4_anp\" or reduce the loading rate";
+      failure = describe_collapse(m, s, first_dt, dt_stable);
     // Without deformable elements nothing limits the step: take a thousandth of the run, so
     // that rigid bodies rotate accurately and every output interval gets its rows and frames.
     const real dt_limit = std::isfinite(dt_stable) ? dt_stable : 1e-3 * end;
@@ -120,8 +146,8 @@ RunStatistics run_model(const Model& m, Observer& observer) {
         history_clock.advance(s.time);
       }
       if (failure.empty() && s.step > 10 && std::abs(err) > 0.5)
-        failure = "energy balance error " + std::to_string(100 * err) + " % at t = " +
-                  std::to_string(s.time) + " s: the run went unstable; reduce dt_safety";
+        failure = "energy balance error " + format_time(100 * err) + " % at t = " +
+                  format_time(s.time) + " s: the run went unstable; reduce dt_safety";
     }
     if (frame_clock.due(s.time, end) || at_end || !failure.empty()) {
       timed([&] { observer.on_frame(capture_frame(m, s)); });
