@@ -37,6 +37,9 @@ configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/blunt_version.
 add_library(blunt_options INTERFACE)
 target_include_directories(blunt_options INTERFACE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(blunt_options INTERFACE -Wall -Wextra $<$<BOOL:${BLUNT_WERROR}>:-Werror>)
+# sqrt and friends need not set errno (nothing reads it): lets the compiler use the sqrt
+# instruction without a library fallback. Results are unchanged.
+target_compile_options(blunt_options INTERFACE -fno-math-errno)
 # g++ 12 at -O3 reports a false -Wrestrict inside std::string concatenation (GCC bug 105651).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(blunt_options INTERFACE -Wno-restrict)

@@ -127,7 +127,7 @@ FixCase read_fix(TableReader& t, const Case& so_far) {
   return f;
 }
 
-VelocityCase read_velocity(TableReader& t, const Case& so_far) {
+VelocityCase read_velocity(TableReader& t, const Case& so_far, bool prescribed) {
   VelocityCase v;
   v.name = t.string("name").value_or("");
   v.nodes = read_node_selection(t, so_far);
@@ -137,6 +137,12 @@ VelocityCase read_velocity(TableReader& t, const Case& so_far) {
                    "add velocity = [\"1 m/s\", 0, 0] (components x, y, z)");
   v.velocity = *velocity;
   v.dofs = read_dofs(t);
+  if (prescribed) {
+    // Optional linear ramp from rest, so that a platen does not start with a shock.
+    v.rise_time = t.quantity("rise_time", dim::time).value_or(0.0);
+    if (v.rise_time < 0)
+      t.fail("rise_time", "rise_time must not be negative", "give a time >= 0, e.g. \"0.5 ms\"");
+  }
   t.check_unknown_keys();
   return v;
 }

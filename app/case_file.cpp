@@ -99,9 +99,9 @@ Case parse_case_text(std::string text, const std::string& path) {
     boundary_names.add(c.fixes.back().name, name_location(t));
   }
   for (TableReader& t : root.tables("initial_velocity"))
-    c.initial_velocities.push_back(read_velocity(t, c));
+    c.initial_velocities.push_back(read_velocity(t, c, false));
   for (TableReader& t : root.tables("prescribed_velocity")) {
-    c.prescribed_velocities.push_back(read_velocity(t, c));
+    c.prescribed_velocities.push_back(read_velocity(t, c, true));
     boundary_names.add(c.prescribed_velocities.back().name, name_location(t));
   }
   if (std::optional<TableReader> gravity = root.table("gravity"))

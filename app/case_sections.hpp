@@ -14,7 +14,8 @@ RunCase read_run_section(TableReader& t);
 MaterialCase read_material(TableReader& t);
 PartCase read_part(TableReader& t, const Case& so_far, const std::filesystem::path& case_dir);
 FixCase read_fix(TableReader& t, const Case& so_far);
-VelocityCase read_velocity(TableReader& t, const Case& so_far);
+// `prescribed`: the entry is a [[prescribed_velocity]], which may also take rise_time.
+VelocityCase read_velocity(TableReader& t, const Case& so_far, bool prescribed);
 Vec3 read_gravity(TableReader& t);
 HistoryCase read_history(TableReader& t, const Case& so_far);
 

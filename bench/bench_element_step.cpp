@@ -41,11 +41,13 @@ void run_steps(benchmark::State& st, const Case& c) {
   const auto model = build_model(c);
   SolverState s = initial_state(*model);
   // A small compressive velocity field so that laws see real deformation and bulk viscosity.
-  for (size_t n = 0; n < s.v.size(); ++n) s.v[n] = -0.5 * (model->x0[n] - Vec3(0.12, 0.12, 0.145));
+  for (size_t n = 0; n < s.v.size(); ++n)
+    s.v[n] = -0.5 * (model->x0[n] - Vec3(0.12, 0.12, 0.145));
   const real dt = 1e-6;
   ElementPassSettings settings{dt, 1.5, 0.06, false};
   long elements = 0;
-  for (const auto& b : model->blocks) elements += b.size();
+  for (const auto& b : model->blocks)
+    elements += b.size();
   for (auto _ : st) {
     update_velocities(*model, 0.5 * dt, 0.5 * dt, s);
     update_positions(*model, dt, s);
@@ -54,25 +56,33 @@ void run_steps(benchmark::State& st, const Case& c) {
   st.counters["threads"] = threads;
   st.counters["elements"] = static_cast<double>(elements);
   // Seconds per element per step (printed with an SI prefix, e.g. "85n" = 85 ns).
-  st.counters["per_elem_step"] = benchmark::Counter(
-      static_cast<double>(elements),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  st.counters["per_elem_step"] = benchmark::Counter(static_cast<double>(elements),
+                                                    benchmark::Counter::kIsIterationInvariantRate |
+                                                        benchmark::Counter::kInvert);
 }
 
 const ParamValues elastic{{"E", 0.5e6}, {"nu", 0.43}};
-const ParamValues mooney{{"nu", 0.49}, {"C10", 6206}, {"C01", 6206}, {"C20", 3492},
-                         {"C02", 3492}, {"C11", 0}};
+const ParamValues mooney{{"nu", 0.49},  {"C10", 6206}, {"C01", 6206},
+                         {"C20", 3492}, {"C02", 3492}, {"C11", 0}};
 const ParamValues plastic{{"E", 11.5e9}, {"nu", 0.3}, {"sigma_y", 88e6}, {"E_t", 1.15e9},
-                          {"beta", 0.1}, {"C", 2.5}, {"P", 7}};
+                          {"beta", 0.1}, {"C", 2.5},  {"P", 7}};
 
-void BM_elastic_tet4(benchmark::State& st) { run_steps(st, block_case("elastic", elastic, Formulation::tet4)); }
-void BM_mooney_rivlin_tet4(benchmark::State& st) { run_steps(st, block_case("mooney_rivlin", mooney, Formulation::tet4)); }
-void BM_mooney_rivlin_anp(benchmark::State& st) { run_steps(st, block_case("mooney_rivlin", mooney, Formulation::tet4_anp)); }
+void BM_elastic_tet4(benchmark::State& st) {
+  run_steps(st, block_case("elastic", elastic, Formulation::tet4));
+}
+void BM_mooney_rivlin_tet4(benchmark::State& st) {
+  run_steps(st, block_case("mooney_rivlin", mooney, Formulation::tet4));
+}
+void BM_mooney_rivlin_anp(benchmark::State& st) {
+  run_steps(st, block_case("mooney_rivlin", mooney, Formulation::tet4_anp));
+}
 void BM_mooney_rivlin_prony_anp(benchmark::State& st) {
   run_steps(st, block_case("mooney_rivlin", mooney, Formulation::tet4_anp,
                            {{631, 0.28e-3}, {711, 3e-3}}));
 }
-void BM_plastic_kinematic_tet4(benchmark::State& st) { run_steps(st, block_case("plastic_kinematic", plastic, Formulation::tet4)); }
+void BM_plastic_kinematic_tet4(benchmark::State& st) {
+  run_steps(st, block_case("plastic_kinematic", plastic, Formulation::tet4));
+}
 
 } // namespace
 

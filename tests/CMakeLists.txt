@@ -9,3 +9,16 @@ add_dependencies(blunt_tests blunt)
 # Passive waiting: OpenMP threads sleep at barriers instead of spinning, which matters when
 # ctest runs several test processes on the same two cores.
 gtest_discover_tests(blunt_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+
+# The committed .clang-format is the style: a file that drifts from it fails this test.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  file(GLOB_RECURSE formatted_sources CONFIGURE_DEPENDS
+    ${CMAKE_SOURCE_DIR}/app/*.cpp ${CMAKE_SOURCE_DIR}/app/*.hpp
+    ${CMAKE_SOURCE_DIR}/model/*.cpp ${CMAKE_SOURCE_DIR}/model/*.hpp
+    ${CMAKE_SOURCE_DIR}/injury/*.cpp ${CMAKE_SOURCE_DIR}/injury/*.hpp
+    ${CMAKE_SOURCE_DIR}/render/*.cpp ${CMAKE_SOURCE_DIR}/render/*.hpp
+    ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/*.hpp
+    ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run -Werror ${formatted_sources})
+endif()

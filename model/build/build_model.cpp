@@ -17,18 +17,20 @@ namespace blunt {
 
 namespace {
 
-const char* formulation_name(Formulation f) { return f == Formulation::tet4 ? "tet4" : "tet4_anp"; }
+const char* formulation_name(Formulation f) {
+  return f == Formulation::tet4 ? "tet4" : "tet4_anp";
+}
 
 struct FileMesh {
   ImportedMesh mesh;
-  std::vector<index_t> global_node;  // file node -> model node, -1 until a part uses it
+  std::vector<index_t> global_node; // file node -> model node, -1 until a part uses it
 };
 
 struct Assembly {
   std::vector<Vec3> nodes;
-  std::vector<std::vector<std::array<index_t, 4>>> part_tets;  // per part
+  std::vector<std::vector<std::array<index_t, 4>>> part_tets; // per part
   std::map<std::string, std::vector<index_t>, std::less<>> node_sets;
-  std::vector<std::vector<index_t>> part_nodes;  // ascending, per part
+  std::vector<std::vector<index_t>> part_nodes; // ascending, per part
 };
 
 void mesh_part(const PartCase& pc, size_t part, std::map<std::string, FileMesh>& files,
@@ -39,7 +41,8 @@ void mesh_part(const PartCase& pc, size_t part, std::map<std::string, FileMesh>&
     const auto offset = static_cast<index_t>(a.nodes.size());
     a.nodes.insert(a.nodes.end(), block.nodes.begin(), block.nodes.end());
     for (auto t : block.tets) {
-      for (auto& n : t) n += offset;
+      for (auto& n : t)
+        n += offset;
       tets.push_back(t);
     }
     return;
@@ -71,8 +74,9 @@ void mesh_part(const PartCase& pc, size_t part, std::map<std::string, FileMesh>&
       std::string names;
       for (const auto& n : fm.mesh.groups)
         if (!n.empty()) names += (names.empty() ? "" : ", ") + n;
-      throw InputError(pc.where, "mesh file '" + pc.mesh->file + "' has no volume group '" +
-                                     pc.mesh->group + "'",
+      throw InputError(pc.where,
+                       "mesh file '" + pc.mesh->file + "' has no volume group '" + pc.mesh->group +
+                           "'",
                        "use one of: " + names);
     }
     group = static_cast<int>(g - fm.mesh.groups.begin());
@@ -91,8 +95,8 @@ void mesh_part(const PartCase& pc, size_t part, std::map<std::string, FileMesh>&
     tets.push_back({global(ft[0]), global(ft[1]), global(ft[2]), global(ft[3])});
   }
   if (tets.empty())
-    throw InputError(pc.where, "part '" + pc.name + "' selects no tetrahedra in '" +
-                                   pc.mesh->file + "'",
+    throw InputError(pc.where,
+                     "part '" + pc.name + "' selects no tetrahedra in '" + pc.mesh->file + "'",
                      "check the group name");
 }
 
@@ -122,7 +126,8 @@ void build_gather_lists(Model& m) {
   std::vector<index_t> count(n + 1, 0);
   for (const TetBlock& b : m.blocks)
     for (const auto& t : b.nodes)
-      for (const index_t i : t) ++count[i + 1];
+      for (const index_t i : t)
+        ++count[i + 1];
   std::partial_sum(count.begin(), count.end(), count.begin());
   m.node_corner_offsets = count;
   m.node_corners.assign(static_cast<size_t>(count[n]), 0);
@@ -157,7 +162,8 @@ void build_local_numbering(TetBlock& b, size_t model_nodes) {
   b.local_node_elems.assign(static_cast<size_t>(count.back()), 0);
   std::vector<index_t> fill(count.begin(), count.end() - 1);
   for (size_t e = 0; e < b.nodes.size(); ++e)
-    for (int k = 0; k < 4; ++k) b.local_node_elems[fill[b.local_nodes[e][k]]++] = static_cast<index_t>(e);
+    for (int k = 0; k < 4; ++k)
+      b.local_node_elems[fill[b.local_nodes[e][k]]++] = static_cast<index_t>(e);
 }
 
 void build_rigid_body(const Case& c, const PartCase& pc, int part, Model& m,
@@ -246,8 +252,9 @@ std::shared_ptr<const Model> build_model(const Case& c) {
     const PartCase& pc = c.parts[p];
     const auto mi = material_index.find(pc.material);
     if (mi == material_index.end())
-      throw InputError(pc.where, "part '" + pc.name + "' names material '" + pc.material +
-                                     "', which is not defined",
+      throw InputError(pc.where,
+                       "part '" + pc.name + "' names material '" + pc.material +
+                           "', which is not defined",
                        "add a [[material]] with that name or correct the part's material");
     Part part;
     part.name = pc.name;
@@ -268,7 +275,7 @@ std::shared_ptr<const Model> build_model(const Case& c) {
 
   // Shape gradients, volumes and lumped masses for every tet of every part.
   m.summary.parts.resize(c.parts.size());
-  std::vector<std::vector<std::array<Vec3, 4>>> part_grads(c.parts.size());
+  std::vector<std::vector<tet4::ShapeGradients>> part_grads(c.parts.size());
   std::vector<std::vector<real>> part_volumes(c.parts.size());
   for (size_t p = 0; p < c.parts.size(); ++p) {
     const Material& mat = m.materials[m.parts[p].material];
@@ -281,13 +288,15 @@ std::shared_ptr<const Model> build_model(const Case& c) {
       const real v = tet4::signed_volume(X[0], X[1], X[2], X[3]);
       if (!(v > 0))
         throw InputError(c.parts[p].where,
-                         "part '" + ps.name + "' has an inverted or degenerate tetrahedron (volume " +
+                         "part '" + ps.name +
+                             "' has an inverted or degenerate tetrahedron (volume " +
                              std::to_string(v) + " m^3)",
                          "re-mesh the part or re-orient the element");
       part_grads[p].push_back(tet4::shape_gradients(X));
       part_volumes[p].push_back(v);
       ps.volume += v;
-      for (const index_t n : t) m.mass[n] += 0.25 * mat.density * v;
+      for (const index_t n : t)
+        m.mass[n] += 0.25 * mat.density * v;
       a.part_nodes[p].insert(a.part_nodes[p].end(), t.begin(), t.end());
     }
     ps.elements = static_cast<long>(a.part_tets[p].size());
@@ -300,7 +309,8 @@ std::shared_ptr<const Model> build_model(const Case& c) {
   // Deformable parts become blocks (topology tets first, in block order); rigid parts follow.
   index_t corner = 0, topo_tet = 0;
   m.topology.reference_positions = m.x0;
-  for (const PartCase& pc : c.parts) m.topology.part_names.push_back(pc.name);
+  for (const PartCase& pc : c.parts)
+    m.topology.part_names.push_back(pc.name);
   const real safety = c.run.dt_safety;
   real initial_dt = std::numeric_limits<real>::infinity();
   for (size_t p = 0; p < c.parts.size(); ++p) {
@@ -313,14 +323,14 @@ std::shared_ptr<const Model> build_model(const Case& c) {
     b.nodes = a.part_tets[p];
     b.grad_N0 = std::move(part_grads[p]);
     b.volume0 = std::move(part_volumes[p]);
-    b.density_scale.assign(b.nodes.size(), 1);
+    if (c.run.mass_scaling_dt > 0) b.density_scale.assign(b.nodes.size(), 1);
     b.first_corner = corner;
     corner += 4 * b.size();
     const real c0 = law_wave_speed(mat);
     for (index_t e = 0; e < b.size(); ++e) {
       const auto& t = b.nodes[e];
-      const real dt_e = reference_element_dt({m.x0[t[0]], m.x0[t[1]], m.x0[t[2]], m.x0[t[3]]},
-                                             b.volume0[e], c0);
+      const real dt_e =
+          reference_element_dt({m.x0[t[0]], m.x0[t[1]], m.x0[t[2]], m.x0[t[3]]}, b.volume0[e], c0);
       real dt_scaled = dt_e;
       if (c.run.mass_scaling_dt > 0 && safety * dt_e < c.run.mass_scaling_dt) {
         // dt grows with sqrt(density): scale the density so that safety * dt_e = target.
@@ -328,7 +338,8 @@ std::shared_ptr<const Model> build_model(const Case& c) {
         b.density_scale[e] = scale;
         const real added = (scale - 1) * mat.density * b.volume0[e];
         m.summary.parts[p].added_mass += added;
-        for (const index_t n : t) m.mass[n] += 0.25 * added;
+        for (const index_t n : t)
+          m.mass[n] += 0.25 * added;
         dt_scaled = dt_e * std::sqrt(scale);
       }
       initial_dt = std::min(initial_dt, safety * dt_scaled);
@@ -382,7 +393,8 @@ std::shared_ptr<const Model> build_model(const Case& c) {
         if (dofs[d]) m.v0[n][d] = v_start[d];
     m.constraints.push_back(std::move(nc));
   };
-  for (const FixCase& f : c.fixes) add_constraint(f.nodes, f.name, f.dofs, Vec3::Zero(), 0);
+  for (const FixCase& f : c.fixes)
+    add_constraint(f.nodes, f.name, f.dofs, Vec3::Zero(), 0);
   for (const VelocityCase& p : c.prescribed_velocities)
     add_constraint(p.nodes, p.name, p.dofs, p.velocity, p.rise_time);
 
@@ -404,9 +416,9 @@ std::shared_ptr<const Model> build_model(const Case& c) {
       ch.kind = HistoryChannel::Kind::part;
       const auto it = part_index.find(h.target);
       if (it == part_index.end())
-        throw InputError(h.where, "history '" + h.name + "' names part '" + h.target +
-                                      "', which does not exist",
-                         "use the name of a [[part]]");
+        throw InputError(
+            h.where, "history '" + h.name + "' names part '" + h.target + "', which does not exist",
+            "use the name of a [[part]]");
       ch.part = it->second;
       break;
     }
@@ -415,8 +427,9 @@ std::shared_ptr<const Model> build_model(const Case& c) {
       for (size_t k = 0; k < m.constraints.size(); ++k)
         if (m.constraints[k].name == h.target) ch.constraint = static_cast<int>(k);
       if (ch.constraint < 0)
-        throw InputError(h.where, "history '" + h.name + "' names boundary '" + h.target +
-                                      "', which is no [[fix]] or [[prescribed_velocity]]",
+        throw InputError(h.where,
+                         "history '" + h.name + "' names boundary '" + h.target +
+                             "', which is no [[fix]] or [[prescribed_velocity]]",
                          "use the name of a fix or prescribed velocity");
       break;
     }
@@ -430,6 +443,8 @@ std::shared_ptr<const Model> build_model(const Case& c) {
   return model;
 }
 
-ModelSummary summarize(const Model& m) { return m.summary; }
+ModelSummary summarize(const Model& m) {
+  return m.summary;
+}
 
 } // namespace blunt

@@ -19,32 +19,33 @@ namespace blunt {
 
 struct MaterialCase {
   std::string name;
-  std::string law;          // registry name: "elastic", "mooney_rivlin", "plastic_kinematic", "rigid"
-  real density = 0;         // kg/m^3
-  ParamValues params;       // law parameters in SI (density excluded), defaults filled in
-  std::vector<PronyTerm> prony;  // viscoelastic terms composed over a hyperelastic law (may be empty)
+  std::string law;    // registry name: "elastic", "mooney_rivlin", "plastic_kinematic", "rigid"
+  real density = 0;   // kg/m^3
+  ParamValues params; // law parameters in SI (density excluded), defaults filled in
+  std::vector<PronyTerm>
+      prony; // viscoelastic terms composed over a hyperelastic law (may be empty)
   FailureCriterion failure;
   InputLocation where;
 };
 
-enum class Formulation { tet4, tet4_anp };  // plain linear tet; averaged-nodal-pressure tet
+enum class Formulation { tet4, tet4_anp }; // plain linear tet; averaged-nodal-pressure tet
 
-struct BlockSource {  // a generated box of tetrahedra (each hexahedral cell split into 6 tets)
+struct BlockSource { // a generated box of tetrahedra (each hexahedral cell split into 6 tets)
   Vec3 origin = Vec3::Zero();
   Vec3 size = Vec3::Ones();
   std::array<int, 3> divisions{1, 1, 1};
 };
 
-struct MeshSource {   // tetrahedra of one 3D physical group of a Gmsh .msh file
-  std::string file;   // resolved path
-  std::string group;  // physical group name; empty: every tetrahedron in the file
-  real scale = 1;     // factor from the file's coordinates to metres (0.001 for a file in mm)
+struct MeshSource {  // tetrahedra of one 3D physical group of a Gmsh .msh file
+  std::string file;  // resolved path
+  std::string group; // physical group name; empty: every tetrahedron in the file
+  real scale = 1;    // factor from the file's coordinates to metres (0.001 for a file in mm)
 };
 
 struct RigidCase {
-  std::optional<real> mass;     // kg; nullopt: from density and volume
-  std::optional<Vec3> center;   // m; nullopt: centre of mass of the mesh
-  std::optional<Vec3> inertia;  // principal moments about the centre along x, y, z, kg m^2
+  std::optional<real> mass;    // kg; nullopt: from density and volume
+  std::optional<Vec3> center;  // m; nullopt: centre of mass of the mesh
+  std::optional<Vec3> inertia; // principal moments about the centre along x, y, z, kg m^2
   Vec3 velocity = Vec3::Zero();
   Vec3 angular_velocity = Vec3::Zero();
   std::array<bool, 3> free_translation{true, true, true};
@@ -57,54 +58,54 @@ struct PartCase {
   Formulation formulation = Formulation::tet4;
   std::optional<BlockSource> block;
   std::optional<MeshSource> mesh;
-  RigidCase rigid;  // used when the material's law is "rigid"
+  RigidCase rigid; // used when the material's law is "rigid"
   InputLocation where;
 };
 
 struct NodeSelection {
   enum class Kind { part, box, node_set } kind = Kind::part;
-  std::string name;  // part name or node-set (physical group) name
+  std::string name; // part name or node-set (physical group) name
   Vec3 box_min = Vec3::Zero(), box_max = Vec3::Zero();
   InputLocation where;
 };
 
-struct FixCase {          // zero velocity on the selected components
+struct FixCase { // zero velocity on the selected components
   NodeSelection nodes;
   std::array<bool, 3> dofs{true, true, true};
-  std::string name;       // for reaction-force histories
+  std::string name; // for reaction-force histories
 };
 
-struct VelocityCase {     // initial or prescribed (held for all time) velocity
+struct VelocityCase { // initial or prescribed (held for all time) velocity
   NodeSelection nodes;
   Vec3 velocity = Vec3::Zero();
-  std::array<bool, 3> dofs{true, true, true};  // which components are set
+  std::array<bool, 3> dofs{true, true, true}; // which components are set
   std::string name;
-  real rise_time = 0;     // prescribed only: linear ramp from 0 to `velocity` over this time, s
+  real rise_time = 0; // prescribed only: linear ramp from 0 to `velocity` over this time, s
 };
 
 struct HistoryCase {
   enum class Kind { node, part, boundary } kind = Kind::node;
-  std::string name;       // column prefix in histories.csv
-  Vec3 point = Vec3::Zero();  // node: the node nearest to this point
-  std::string target;     // part name, or the name of a fix/prescribed-velocity entry
+  std::string name;          // column prefix in histories.csv
+  Vec3 point = Vec3::Zero(); // node: the node nearest to this point
+  std::string target;        // part name, or the name of a fix/prescribed-velocity entry
   InputLocation where;
 };
 
 struct RunCase {
-  real end_time = 0;          // s
-  real frame_interval = 0;    // s; 0: first and last frame only
-  real history_interval = 0;  // s; 0: every step
+  real end_time = 0;         // s
+  real frame_interval = 0;   // s; 0: first and last frame only
+  real history_interval = 0; // s; 0: every step
   real dt_safety = 0.9;
-  real bulk_viscosity_quadratic = 1.5;  // LS-DYNA Q1
-  real bulk_viscosity_linear = 0.06;    // LS-DYNA Q2
-  real mass_scaling_dt = 0;   // s; 0: off
-  int threads = 0;            // 0: OpenMP default
+  real bulk_viscosity_quadratic = 1.5; // LS-DYNA Q1
+  real bulk_viscosity_linear = 0.06;   // LS-DYNA Q2
+  real mass_scaling_dt = 0;            // s; 0: off
+  int threads = 0;                     // 0: OpenMP default
 };
 
 struct Case {
-  std::string file;           // path of the case file
+  std::string file; // path of the case file
   std::string title;
-  std::string text;           // the file's bytes, for the case hash
+  std::string text; // the file's bytes, for the case hash
   RunCase run;
   std::vector<MaterialCase> materials;
   std::vector<PartCase> parts;

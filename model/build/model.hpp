@@ -4,6 +4,7 @@
 #pragma once
 
 #include "model/build/case.hpp"
+#include "model/elements/tet4.hpp"
 #include "model/materials/law_registry.hpp"
 #include "model/solver/run.hpp"
 
@@ -18,7 +19,7 @@ struct Material {
   std::string name;
   std::string law_name;
   real density = 0;
-  std::optional<AnyLaw> law;  // empty for a rigid material
+  std::optional<AnyLaw> law; // empty for a rigid material
   FailureCriterion failure;
 };
 
@@ -26,7 +27,7 @@ struct Part {
   std::string name;
   int material = -1;
   Formulation formulation = Formulation::tet4;
-  int rigid_body = -1;  // index into Model::rigid_bodies, or -1 for a deformable part
+  int rigid_body = -1; // index into Model::rigid_bodies, or -1 for a deformable part
 };
 
 // One homogeneous block of linear tetrahedra: one part, one law, one formulation.
@@ -34,16 +35,18 @@ struct TetBlock {
   int part = -1;
   int material = -1;
   Formulation formulation = Formulation::tet4;
-  std::vector<std::array<index_t, 4>> nodes;  // global node ids
-  std::vector<std::array<Vec3, 4>> grad_N0;   // reference shape-function gradients dN_a/dX
-  std::vector<real> volume0;                  // reference volume, m^3
-  std::vector<real> density_scale;            // mass-scaling factor on the density (1 = none)
-  index_t first_corner = 0;                   // global index of corner 0 of element 0
+  std::vector<std::array<index_t, 4>> nodes; // global node ids
+  std::vector<tet4::ShapeGradients> grad_N0; // reference gradients dN_a/dX of N1, N2, N3
+  std::vector<real> volume0;                 // reference volume, m^3
+  std::vector<real> density_scale;           // mass-scaling factor on the density; empty: none
+
+  real density_scale_of(index_t e) const { return density_scale.empty() ? 1 : density_scale[e]; }
+  index_t first_corner = 0; // global index of corner 0 of element 0
   // Locking-free (averaged nodal pressure) data: the block's own node numbering.
   std::vector<index_t> local_to_global;
   std::vector<std::array<index_t, 4>> local_nodes;
-  std::vector<index_t> local_node_elem_offsets;  // CSR: elements around each local node
-  std::vector<index_t> local_node_elems;         // element ids, ascending
+  std::vector<index_t> local_node_elem_offsets; // CSR: elements around each local node
+  std::vector<index_t> local_node_elems;        // element ids, ascending
 
   index_t size() const { return static_cast<index_t>(nodes.size()); }
 };
@@ -52,21 +55,21 @@ struct RigidBody {
   std::string name;
   int part = -1;
   real mass = 0;
-  Vec3 center0 = Vec3::Zero();  // centre of mass at t = 0
-  Mat3 inertia0 = Mat3::Identity();  // about the centre, world axes at t = 0
+  Vec3 center0 = Vec3::Zero();      // centre of mass at t = 0
+  Mat3 inertia0 = Mat3::Identity(); // about the centre, world axes at t = 0
   Vec3 velocity0 = Vec3::Zero();
   Vec3 angular_velocity0 = Vec3::Zero();
   std::array<bool, 3> free_translation{true, true, true};
   std::array<bool, 3> free_rotation{true, true, true};
-  std::vector<index_t> nodes;  // ascending
+  std::vector<index_t> nodes; // ascending
 };
 
-struct NodeConstraint {  // fixed (velocity zero) or prescribed velocity on some components
+struct NodeConstraint { // fixed (velocity zero) or prescribed velocity on some components
   std::string name;
   std::vector<index_t> nodes;
   std::array<bool, 3> dofs{true, true, true};
   Vec3 velocity = Vec3::Zero();
-  real rise_time = 0;  // the imposed velocity ramps linearly from 0 over this time
+  real rise_time = 0; // the imposed velocity ramps linearly from 0 over this time
 
   Vec3 velocity_at(real t) const {
     return rise_time > 0 && t < rise_time ? Vec3(velocity * (t / rise_time)) : velocity;
@@ -102,14 +105,14 @@ struct Model {
   std::vector<index_t> node_corners;
 
   std::vector<RigidBody> rigid_bodies;
-  std::vector<NodeConstraint> constraints;  // fixes first, then prescribed velocities
+  std::vector<NodeConstraint> constraints; // fixes first, then prescribed velocities
   std::vector<HistoryChannel> histories;
 
   ModelSummary summary;
   // Tets of every part (deformable and rigid) for output.
   FrameTopology topology;
-  std::vector<index_t> block_tet_offset;  // first topology tet of each block
-  std::vector<std::pair<int, std::vector<index_t>>> rigid_tets;  // (part, topology tet ids)
+  std::vector<index_t> block_tet_offset;                        // first topology tet of each block
+  std::vector<std::pair<int, std::vector<index_t>>> rigid_tets; // (part, topology tet ids)
 };
 
 } // namespace blunt

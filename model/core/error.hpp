@@ -10,9 +10,9 @@
 namespace blunt {
 
 struct InputLocation {
-  std::string file;  // path of the case or mesh file, as given by the user
-  int line = 0;      // 1-based; 0 when unknown
-  std::string key;   // dotted key path, e.g. "material[2].E"
+  std::string file; // path of the case or mesh file, as given by the user
+  int line = 0;     // 1-based; 0 when unknown
+  std::string key;  // dotted key path, e.g. "material[2].E"
 };
 
 class InputError : public std::runtime_error {
@@ -21,7 +21,7 @@ public:
       : std::runtime_error(format(where, what, fix)), where_(std::move(where)), problem_(what),
         fix_(fix) {}
   const InputLocation& where() const { return where_; }
-  const std::string& problem() const { return problem_; }  // the sentence without the place
+  const std::string& problem() const { return problem_; } // the sentence without the place
   const std::string& fix() const { return fix_; }
 
 private:

@@ -20,12 +20,12 @@ inline constexpr Dimension mass{0, 1, 0};
 inline constexpr Dimension time{0, 0, 1};
 inline constexpr Dimension velocity{1, 0, -1};
 inline constexpr Dimension acceleration{1, 0, -2};
-inline constexpr Dimension rate{0, 0, -1};          // 1/s
-inline constexpr Dimension pressure{-1, 1, -2};     // Pa
-inline constexpr Dimension density{-3, 1, 0};       // kg/m^3
-inline constexpr Dimension force{1, 1, -2};         // N
-inline constexpr Dimension energy{2, 1, -2};        // J
-inline constexpr Dimension inertia{2, 1, 0};        // kg m^2
+inline constexpr Dimension rate{0, 0, -1};      // 1/s
+inline constexpr Dimension pressure{-1, 1, -2}; // Pa
+inline constexpr Dimension density{-3, 1, 0};   // kg/m^3
+inline constexpr Dimension force{1, 1, -2};     // N
+inline constexpr Dimension energy{2, 1, -2};    // J
+inline constexpr Dimension inertia{2, 1, 0};    // kg m^2
 inline constexpr Dimension angular_velocity{0, 0, -1};
 } // namespace dim
 
@@ -33,7 +33,7 @@ inline constexpr Dimension angular_velocity{0, 0, -1};
 std::string si_unit_name(Dimension d);
 
 struct Quantity {
-  double value = 0;  // in SI units
+  double value = 0; // in SI units
   Dimension dimension;
 };
 

@@ -11,11 +11,11 @@
 namespace blunt {
 
 struct ImportedMesh {
-  std::vector<Vec3> nodes;                      // SI (the file's coordinates times `scale`)
-  std::vector<std::array<index_t, 4>> tets;     // 0-based indices into `nodes`
-  std::vector<int> tet_group;                   // index into `groups` for each tet
-  std::vector<std::string> groups;              // names of 3D physical groups ("" if none)
-  std::map<std::string, std::vector<index_t>> node_sets;  // named 0/1/2-D physical groups
+  std::vector<Vec3> nodes;                  // SI (the file's coordinates times `scale`)
+  std::vector<std::array<index_t, 4>> tets; // 0-based indices into `nodes`
+  std::vector<int> tet_group;               // index into `groups` for each tet
+  std::vector<std::string> groups;          // names of 3D physical groups ("" if none)
+  std::map<std::string, std::vector<index_t>> node_sets; // named 0/1/2-D physical groups
 };
 
 // Throws InputError naming the file (and the element tag) when the file cannot be read, holds

@@ -51,7 +51,7 @@ public:
     c_ref_ = std::sqrt((K_ + 4.0 / 3.0 * mu_) / p.density);
   }
 
-  void update(const LawInput& in, State&, LawOutput& out) const {
+  [[gnu::always_inline]] void update(const LawInput& in, State&, LawOutput& out) const {
     const real J = in.F.determinant();
     const real f = isochoric_factor(J);     // bbar = f b
     const Sym6 b = left_cauchy_green(in.F); // independent of f: overlaps with the cube root

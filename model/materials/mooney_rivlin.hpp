@@ -55,7 +55,7 @@ public:
     c_ref_ = std::sqrt((K_ + 4.0 / 3.0 * G0_) / p.density);
   }
 
-  void update(const LawInput& in, State&, LawOutput& out) const {
+  [[gnu::always_inline]] void update(const LawInput& in, State&, LawOutput& out) const {
     const Params& c = params_;
     const real J = in.F.determinant();
     const real f = isochoric_factor(J), f2 = f * f; // bbar = f b

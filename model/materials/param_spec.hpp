@@ -14,14 +14,14 @@
 namespace blunt {
 
 struct ParamSpec {
-  std::string_view name;         // case-file key, e.g. "E", "c10", "sigma_y"
-  Dimension dimension;           // physical dimension; dim::none for ratios
+  std::string_view name; // case-file key, e.g. "E", "c10", "sigma_y"
+  Dimension dimension;   // physical dimension; dim::none for ratios
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
-  bool min_inclusive = true;     // false: value must be strictly greater than min
-  bool max_inclusive = true;     // false: value must be strictly less than max
-  std::optional<double> default_value;  // nullopt: the key is required
-  std::string_view description;  // one line, shown by `blunt help materials`
+  bool min_inclusive = true;           // false: value must be strictly greater than min
+  bool max_inclusive = true;           // false: value must be strictly less than max
+  std::optional<double> default_value; // nullopt: the key is required
+  std::string_view description;        // one line, shown by `blunt help materials`
 };
 
 // Validated parameter values in SI, keyed by ParamSpec::name.

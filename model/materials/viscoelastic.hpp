@@ -67,7 +67,7 @@ public:
   Viscoelastic(const typename Base::Params& base, std::span<const PronyTerm> terms)
       : Viscoelastic(make_params(base, terms)) {}
 
-  void update(const LawInput& in, State& s, LawOutput& out) const {
+  [[gnu::always_inline]] void update(const LawInput& in, State& s, LawOutput& out) const {
     base_.update(in, s.base, out);
     const Sym6 C = right_cauchy_green(in.F);
     const real mean_C = trace(C) * (1.0 / 3.0);

@@ -5,8 +5,8 @@ namespace blunt {
 namespace {
 // The six paths from corner 0 to corner 7 of the unit cube, one tet each. Corner c has
 // coordinates (c & 1, (c >> 1) & 1, (c >> 2) & 1).
-constexpr std::array<std::array<int, 4>, 6> kuhn_tets{{
-    {0, 1, 3, 7}, {0, 3, 2, 7}, {0, 2, 6, 7}, {0, 6, 4, 7}, {0, 4, 5, 7}, {0, 5, 1, 7}}};
+constexpr std::array<std::array<int, 4>, 6> kuhn_tets{
+    {{0, 1, 3, 7}, {0, 3, 2, 7}, {0, 2, 6, 7}, {0, 6, 4, 7}, {0, 4, 5, 7}, {0, 5, 1, 7}}};
 
 real signed_volume(const TetMesh& m, const std::array<index_t, 4>& t) {
   const Vec3 a = m.nodes[t[1]] - m.nodes[t[0]];
@@ -25,8 +25,8 @@ TetMesh generate_block(const Vec3& origin, const Vec3& size, const std::array<in
   for (int k = 0; k <= n[2]; ++k)
     for (int j = 0; j <= n[1]; ++j)
       for (int i = 0; i <= n[0]; ++i)
-        mesh.nodes.push_back(origin + Vec3(size.x() * i / n[0], size.y() * j / n[1],
-                                           size.z() * k / n[2]));
+        mesh.nodes.push_back(origin +
+                             Vec3(size.x() * i / n[0], size.y() * j / n[1], size.z() * k / n[2]));
   mesh.tets.reserve(static_cast<size_t>(6) * n[0] * n[1] * n[2]);
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)

@@ -12,7 +12,7 @@ namespace blunt {
 
 struct TetMesh {
   std::vector<Vec3> nodes;
-  std::vector<std::array<index_t, 4>> tets;  // positively oriented
+  std::vector<std::array<index_t, 4>> tets; // positively oriented
 };
 
 TetMesh generate_block(const Vec3& origin, const Vec3& size, const std::array<int, 3>& divisions);

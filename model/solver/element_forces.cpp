@@ -23,16 +23,27 @@ void average_nodal_jacobians(const TetBlock& b, const std::vector<Vec3>& x, Bloc
   const auto local_count = static_cast<index_t>(b.local_to_global.size());
 #pragma omp parallel for schedule(static) if (local_count >= parallel_threshold)
   for (index_t a = 0; a < local_count; ++a) {
-    real v = 0, v0 = 0;
-    for (index_t k = b.local_node_elem_offsets[a]; k < b.local_node_elem_offsets[a + 1]; ++k) {
-      const index_t e = b.local_node_elems[k];
-      if (!s.alive[e]) continue;
-      v += s.current_volume[e];
-      v0 += b.volume0[e];
-    }
+    real v = 0; // eroded elements hold a current volume of 0
+    for (index_t k = b.local_node_elem_offsets[a]; k < b.local_node_elem_offsets[a + 1]; ++k)
+      v += s.current_volume[b.local_node_elems[k]];
+    const real v0 = s.nodal_volume0[a];
     s.nodal_J[a] = v0 > 0 ? v / v0 : 1;
   }
 }
+
+} // namespace
+
+void sum_nodal_reference_volumes(const TetBlock& b, BlockState& s) {
+  const auto local_count = static_cast<index_t>(b.local_to_global.size());
+  s.nodal_volume0.assign(static_cast<size_t>(local_count), 0);
+  for (index_t a = 0; a < local_count; ++a)
+    for (index_t k = b.local_node_elem_offsets[a]; k < b.local_node_elem_offsets[a + 1]; ++k) {
+      const index_t e = b.local_node_elems[k];
+      if (s.alive[e]) s.nodal_volume0[a] += b.volume0[e];
+    }
+}
+
+namespace {
 
 template <class Law, bool averaged_pressure>
 ElementPassResult block_kernel(const Law& law, std::vector<typename Law::State>& law_states,
@@ -59,10 +70,10 @@ ElementPassResult block_kernel(const Law& law, std::vector<typename Law::State>&
     const auto& conn = b.nodes[e];
     const std::array<Vec3, 4> xa{kin.x[conn[0]], kin.x[conn[1]], kin.x[conn[2]], kin.x[conn[3]]};
     const std::array<Vec3, 4> va{kin.v[conn[0]], kin.v[conn[1]], kin.v[conn[2]], kin.v[conn[3]]};
-    const std::array<Vec3, 4>& g0 = b.grad_N0[e];
+    const tet4::ShapeGradients& g0 = b.grad_N0[e]; // dN1/dX, dN2/dX, dN3/dX
 
     const Mat3 F = tet4::nodal_gradient(xa, g0);
-    const Mat3 cof = tet4::cofactor(F);  // J F^-T
+    const Mat3 cof = tet4::cofactor(F); // J F^-T
     const real J = F.col(0).dot(cof.col(0));
     if (!(J > 0)) {
       inverted = std::min(inverted, e);
@@ -72,34 +83,34 @@ ElementPassResult block_kernel(const Law& law, std::vector<typename Law::State>&
     real J_vol = J;
     if constexpr (averaged_pressure) {
       const auto& loc = b.local_nodes[e];
-      J_vol = 0.25 * (s.nodal_J[loc[0]] + s.nodal_J[loc[1]] + s.nodal_J[loc[2]] + s.nodal_J[loc[3]]);
+      J_vol =
+          0.25 * (s.nodal_J[loc[0]] + s.nodal_J[loc[1]] + s.nodal_J[loc[2]] + s.nodal_J[loc[3]]);
     }
 
     LawOutput out;
-    law.update(LawInput{F, s.F_prev[e], J_vol, set.dt}, law_states[e], out);
-    const real J_prev = s.F_prev[e].determinant();
-    s.F_prev[e] = F;
+    law.update(LawInput{F, J_vol, set.dt}, law_states[e], out);
+    const real J_prev = s.J[e];
+    s.J[e] = J;
 
     const real V0 = b.volume0[e];
     const real volume = V0 * J;
     // Spatial shape gradients grad_x N_a = F^-T grad_X N_a. They give the divergence of the
     // velocity (tr D = sum_a v_a . grad_x N_a), the smallest altitude (1 / max_a |grad_x N_a|,
     // since N_a falls from 1 to 0 across the altitude from node a) and the corner forces.
-    const Mat3 F_invT = cof / J;
+    const Mat3 F_invT = cof * (1 / J); // one division, not nine
     std::array<Vec3, 4> gx;
-    gx[1] = F_invT * g0[1];
-    gx[2] = F_invT * g0[2];
-    gx[3] = F_invT * g0[3];
+    gx[1] = tet4::mul(F_invT, g0[0]);
+    gx[2] = tet4::mul(F_invT, g0[1]);
+    gx[3] = tet4::mul(F_invT, g0[2]);
     gx[0] = -(gx[1] + gx[2] + gx[3]);
     const real div_v = va[0].dot(gx[0]) + va[1].dot(gx[1]) + va[2].dot(gx[2]) + va[3].dot(gx[3]);
-    const real l =
-        1 / std::sqrt(std::max(std::max(gx[0].squaredNorm(), gx[1].squaredNorm()),
-                               std::max(gx[2].squaredNorm(), gx[3].squaredNorm())));
+    const real l = 1 / std::sqrt(std::max(std::max(gx[0].squaredNorm(), gx[1].squaredNorm()),
+                                          std::max(gx[2].squaredNorm(), gx[3].squaredNorm())));
 
     // Bulk viscosity (LS-DYNA theory manual, solid elements): for a compressing element,
     // q = rho l (Q1^2 l d^2 - Q2 c d) with d = tr(D) < 0; the stable step shrinks to
     // l / (Q + sqrt(Q^2 + c^2)), Q = Q2 c + Q1^2 l |d|.
-    const real scale = b.density_scale[e];
+    const real scale = b.density_scale_of(e);
     const real c = scale == 1 ? out.wave_speed : out.wave_speed / std::sqrt(scale);
     real q = 0, Q = 0;
     if (div_v < 0) {
@@ -111,7 +122,7 @@ ElementPassResult block_kernel(const Law& law, std::vector<typename Law::State>&
     // Work of the viscous pressure over the step, by the trapezoid rule like the nodal work.
     s.bulk_viscous_work[e] += 0.5 * (s.bulk_q[e] + q) * V0 * (J_prev - J);
     s.bulk_q[e] = q;
-    s.dissipated[e] += out.dissipation_increment * V0;
+    if (out.dissipation_increment != 0) s.dissipated[e] += out.dissipation_increment * V0;
 
     if (failure.active()) {
       const real mps = failure.kind == FailureCriterion::Kind::max_principal_strain
@@ -130,10 +141,10 @@ ElementPassResult block_kernel(const Law& law, std::vector<typename Law::State>&
     Mat3 sigma = out.cauchy;
     sigma.diagonal().array() -= q;
     if (!sigma.allFinite()) non_finite = 1;
-    const Mat3 A = -volume * sigma;  // f_a = -v sigma grad_x N_a
-    cf[1] = A * gx[1];
-    cf[2] = A * gx[2];
-    cf[3] = A * gx[3];
+    const Mat3 A = -volume * sigma; // f_a = -v sigma grad_x N_a
+    cf[1] = tet4::mul(A, gx[1]);
+    cf[2] = tet4::mul(A, gx[2]);
+    cf[3] = tet4::mul(A, gx[3]);
     cf[0] = -(cf[1] + cf[2] + cf[3]);
 
     if (set.store_outputs) {
@@ -152,9 +163,9 @@ ElementPassResult block_kernel(const Law& law, std::vector<typename Law::State>&
 
 } // namespace
 
-ElementPassResult compute_block_forces(const Model& model, int block_index,
-                                       const SolverState& kin, const ElementPassSettings& settings,
-                                       BlockState& s, std::vector<Vec3>& corner_force) {
+ElementPassResult compute_block_forces(const Model& model, int block_index, const SolverState& kin,
+                                       const ElementPassSettings& settings, BlockState& s,
+                                       std::vector<Vec3>& corner_force) {
   const TetBlock& b = model.blocks[block_index];
   const Material& mat = model.materials[b.material];
   const bool averaged = b.formulation == Formulation::tet4_anp;
@@ -168,7 +179,8 @@ ElementPassResult compute_block_forces(const Model& model, int block_index,
                    : block_kernel<Law, false>(law, states, b, mat, kin, settings, s, corner_force);
       },
       *mat.law);
-  if (r.inverted != std::numeric_limits<index_t>::max()) r.inverted += model.block_tet_offset[block_index];
+  if (r.inverted != std::numeric_limits<index_t>::max())
+    r.inverted += model.block_tet_offset[block_index];
   return r;
 }
 

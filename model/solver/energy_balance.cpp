@@ -31,15 +31,16 @@ EnergyReport energy_report(const Model& model, const SolverState& s) {
   r.internal = internal_work - r.dissipated - r.bulk_viscous - eroded_internal;
   r.eroded = eroded_internal + s.energy.eroded_kinetic;
   r.external_work = gravity_work + s.energy.external_work;
-  for (const PartSummary& p : model.summary.parts) r.added_mass += p.added_mass;
+  for (const PartSummary& p : model.summary.parts)
+    r.added_mass += p.added_mass;
   r.eroded_mass = s.energy.eroded_mass;
   return r;
 }
 
 real energy_error(const EnergyReport& now, const EnergyReport& initial) {
-  const real scale = std::max({std::abs(initial.total()), now.kinetic, std::abs(now.internal),
-                               std::abs(now.external_work), now.dissipated + now.bulk_viscous,
-                               real(1e-30)});
+  const real scale =
+      std::max({std::abs(initial.total()), now.kinetic, std::abs(now.internal),
+                std::abs(now.external_work), now.dissipated + now.bulk_viscous, real(1e-30)});
   return (now.total() - initial.total()) / scale;
 }
 

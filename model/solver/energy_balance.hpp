@@ -11,13 +11,15 @@ namespace blunt {
 struct EnergyReport {
   real kinetic = 0;
   real internal = 0;
-  real dissipated = 0;     // plastic and viscoelastic work of the laws
+  real dissipated = 0; // plastic and viscoelastic work of the laws
   real bulk_viscous = 0;
-  real eroded = 0;         // stored and kinetic energy of eroded elements
-  real external_work = 0;  // gravity and constraint reactions
-  real added_mass = 0;     // kg, by mass scaling
-  real eroded_mass = 0;    // kg
-  real total() const { return kinetic + internal + dissipated + bulk_viscous + eroded - external_work; }
+  real eroded = 0;        // stored and kinetic energy of eroded elements
+  real external_work = 0; // gravity and constraint reactions
+  real added_mass = 0;    // kg, by mass scaling
+  real eroded_mass = 0;   // kg
+  real total() const {
+    return kinetic + internal + dissipated + bulk_viscous + eroded - external_work;
+  }
 };
 
 EnergyReport energy_report(const Model& model, const SolverState& s);

@@ -2,15 +2,14 @@
 //   v(n+1/2) = v(n-1/2) + dt_avg f(n)/m ; constraints ; x(n+1) = x(n) + dt v(n+1/2) ;
 //   f(n+1) from the elements ; dt(n+1) = safety * min over elements.
 #include "model/elements/tet4.hpp"
-#include "model/solver/step_phases.hpp"
 #include "model/solver/energy_balance.hpp"
 #include "model/solver/outputs.hpp"
 #include "model/solver/rigid_bodies.hpp"
-
-#include <omp.h>
+#include "model/solver/step_phases.hpp"
 
 #include <chrono>
 #include <cmath>
+#include <omp.h>
 #include <sstream>
 
 namespace blunt {
@@ -31,8 +30,8 @@ std::string describe_inversion(const Model& m, const SolverState& s, index_t glo
       continue;
     }
     const auto& c = block.nodes[global_e];
-    const Mat3 F = tet4::nodal_gradient({s.x[c[0]], s.x[c[1]], s.x[c[2]], s.x[c[3]]},
-                                        block.grad_N0[global_e]);
+    const Mat3 F =
+        tet4::nodal_gradient({s.x[c[0]], s.x[c[1]], s.x[c[2]], s.x[c[3]]}, block.grad_N0[global_e]);
     std::ostringstream msg;
     msg << "element " << global_e << " of part '" << m.parts[block.part].name
         << "' inverted at t = " << s.time << " s (J = " << F.determinant()
@@ -65,7 +64,7 @@ std::string describe_collapse(const Model& m, const SolverState& s, real first_d
   return msg.str();
 }
 
-struct OutputClock {  // due times for history rows and frames
+struct OutputClock { // due times for history rows and frames
   real interval = 0;
   real next = 0;
   bool due(real t, real end) const {
@@ -73,7 +72,8 @@ struct OutputClock {  // due times for history rows and frames
   }
   void advance(real t) {
     if (interval <= 0) return;
-    while (next <= t * (1 + 1e-12)) next += interval;
+    while (next <= t * (1 + 1e-12))
+      next += interval;
   }
 };
 
@@ -108,7 +108,8 @@ RunStatistics run_model(const Model& m, Observer& observer) {
   bool have_energy0 = false;
   real dt_prev = 0, first_dt = 0;
   long elements = 0;
-  for (const TetBlock& b : m.blocks) elements += b.size();
+  for (const TetBlock& b : m.blocks)
+    elements += b.size();
   stats.min_dt = std::numeric_limits<real>::infinity();
 
   auto last_progress = wall_seconds();
@@ -132,7 +133,8 @@ RunStatistics run_model(const Model& m, Observer& observer) {
     const real dt_limit = std::isfinite(dt_stable) ? dt_stable : 1e-3 * end;
     const real dt = std::min(dt_limit, std::max(end - s.time, 0.0));
     // At the end (dt = 0) this still brings the velocities to t_n for the last outputs.
-    if (failure.empty() && (dt_prev > 0 || dt > 0)) update_velocities(m, 0.5 * dt_prev, 0.5 * dt, s);
+    if (failure.empty() && (dt_prev > 0 || dt > 0))
+      update_velocities(m, 0.5 * dt_prev, 0.5 * dt, s);
 
     const bool at_end = s.time >= end * (1 - 1e-12) || !failure.empty();
     const bool history_due = history_clock.due(s.time, end) || at_end || s.step % 200 == 0;
@@ -146,8 +148,9 @@ RunStatistics run_model(const Model& m, Observer& observer) {
         history_clock.advance(s.time);
       }
       if (failure.empty() && s.step > 10 && std::abs(err) > 0.5)
-        failure = "energy balance error " + format_time(100 * err) + " % at t = " +
-                  format_time(s.time) + " s: the run went unstable; reduce dt_safety";
+        failure = "energy balance error " + format_time(100 * err) +
+                  " % at t = " + format_time(s.time) +
+                  " s: the run went unstable; reduce dt_safety";
     }
     if (frame_clock.due(s.time, end) || at_end || !failure.empty()) {
       timed([&] { observer.on_frame(capture_frame(m, s)); });

@@ -11,17 +11,17 @@
 
 namespace blunt {
 
-struct FrameTopology {  // the same for every frame of a run
+struct FrameTopology { // the same for every frame of a run
   std::vector<Vec3> reference_positions;
-  std::vector<std::array<index_t, 4>> tets;   // global node ids
-  std::vector<int> tet_part;                  // part index of each tet
+  std::vector<std::array<index_t, 4>> tets; // global node ids
+  std::vector<int> tet_part;                // part index of each tet
   std::vector<std::string> part_names;
 };
 
 struct Frame {
   real time = 0;
-  std::vector<Vec3> positions;   // current node positions, m
-  std::vector<Vec3> velocities;  // m/s
+  std::vector<Vec3> positions;  // current node positions, m
+  std::vector<Vec3> velocities; // m/s
   // Per-tet fields, all the size of FrameTopology::tets, e.g. "von_mises" (Pa), "pressure" (Pa),
   // "max_principal_strain" (log strain), "plastic_strain", "alive" (1 or 0).
   std::map<std::string, std::vector<real>> element_fields;

@@ -21,7 +21,8 @@ struct Progress {
 class Observer {
 public:
   virtual ~Observer() = default;
-  virtual void on_start(const FrameTopology&, const std::vector<std::string>& /*history_columns*/) {}
+  virtual void on_start(const FrameTopology&, const std::vector<std::string>& /*history_columns*/) {
+  }
   virtual void on_history(std::span<const real> /*row, same order as the columns*/) {}
   virtual void on_frame(const Frame&) {}
   virtual void on_progress(const Progress&) {}

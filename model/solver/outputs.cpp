@@ -1,5 +1,6 @@
 #include "model/solver/outputs.hpp"
 
+#include "model/elements/tet4.hpp"
 #include "model/solver/rigid_bodies.hpp"
 
 #include <cmath>
@@ -16,16 +17,24 @@ Vec3 full_step_velocity(const Model& m, const SolverState& s, index_t n) {
 }
 
 void append_vec(std::vector<std::string>& cols, const std::string& prefix) {
-  for (const char* d : {"x", "y", "z"}) cols.push_back(prefix + d);
+  for (const char* d : {"x", "y", "z"})
+    cols.push_back(prefix + d);
 }
 
 } // namespace
 
 std::vector<std::string> history_columns(const Model& model) {
-  std::vector<std::string> cols{"time",          "dt",           "kinetic_energy",
-                                "internal_energy", "dissipated_work", "bulk_viscous_work",
-                                "eroded_energy", "external_work", "added_mass",
-                                "eroded_mass",   "energy_error"};
+  std::vector<std::string> cols{"time",
+                                "dt",
+                                "kinetic_energy",
+                                "internal_energy",
+                                "dissipated_work",
+                                "bulk_viscous_work",
+                                "eroded_energy",
+                                "external_work",
+                                "added_mass",
+                                "eroded_mass",
+                                "energy_error"};
   for (const HistoryChannel& h : model.histories) {
     switch (h.kind) {
     case HistoryChannel::Kind::node:
@@ -37,7 +46,9 @@ std::vector<std::string> history_columns(const Model& model) {
       append_vec(cols, h.name + ".v");
       append_vec(cols, h.name + ".f");
       break;
-    case HistoryChannel::Kind::boundary: append_vec(cols, h.name + ".f"); break;
+    case HistoryChannel::Kind::boundary:
+      append_vec(cols, h.name + ".f");
+      break;
     }
   }
   return cols;
@@ -45,8 +56,8 @@ std::vector<std::string> history_columns(const Model& model) {
 
 std::vector<real> history_row(const Model& model, const SolverState& s, real dt,
                               const EnergyReport& e, real energy_error) {
-  std::vector<real> row{s.time,         dt,         e.kinetic,  e.internal,      e.dissipated,
-                        e.bulk_viscous, e.eroded,   e.external_work, e.added_mass, e.eroded_mass,
+  std::vector<real> row{s.time,         dt,       e.kinetic,       e.internal,   e.dissipated,
+                        e.bulk_viscous, e.eroded, e.external_work, e.added_mass, e.eroded_mass,
                         energy_error};
   const auto push = [&](const Vec3& v) { row.insert(row.end(), {v.x(), v.y(), v.z()}); };
   for (const HistoryChannel& h : model.histories) {
@@ -85,7 +96,8 @@ std::vector<real> history_row(const Model& model, const SolverState& s, real dt,
     }
     case HistoryChannel::Kind::boundary: {
       Vec3 f = Vec3::Zero();
-      for (const index_t n : model.constraints[h.constraint].nodes) f += s.reaction[n];
+      for (const index_t n : model.constraints[h.constraint].nodes)
+        f += s.reaction[n];
       push(f);
       break;
     }
@@ -122,11 +134,14 @@ Frame capture_frame(const Model& model, const SolverState& s) {
         alive[t] = 0;
         continue;
       }
-      fr.deformation_gradients[t] = bs.F_prev[e];
+      const TetBlock& block = model.blocks[b];
+      const auto& n = block.nodes[e];
+      fr.deformation_gradients[t] =
+          tet4::nodal_gradient({s.x[n[0]], s.x[n[1]], s.x[n[2]], s.x[n[3]]}, block.grad_N0[e]);
       const auto& c = bs.cauchy[e];
       stress[t] = c;
       const real p = (c[0] + c[1] + c[2]) / 3;
-      pressure[t] = -p;  // positive in compression, as tissue pressure is reported
+      pressure[t] = -p; // positive in compression, as tissue pressure is reported
       const real sxx = c[0] - p, syy = c[1] - p, szz = c[2] - p;
       von_mises[t] = std::sqrt(1.5 * (sxx * sxx + syy * syy + szz * szz) +
                                3 * (c[3] * c[3] + c[4] * c[4] + c[5] * c[5]));
@@ -135,7 +150,8 @@ Frame capture_frame(const Model& model, const SolverState& s) {
   }
   for (const auto& [part, tet_ids] : model.rigid_tets) {
     const Mat3& R = s.rigid[model.parts[part].rigid_body].rotation;
-    for (const index_t t : tet_ids) fr.deformation_gradients[t] = R;
+    for (const index_t t : tet_ids)
+      fr.deformation_gradients[t] = R;
   }
   return fr;
 }

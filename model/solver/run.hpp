@@ -10,35 +10,35 @@
 
 namespace blunt {
 
-struct Model;  // defined in model/build/model.hpp
+struct Model; // defined in model/build/model.hpp
 
 struct PartSummary {
   std::string name;
   std::string law;
-  std::string formulation;  // "tet4", "tet4_anp" or "rigid"
+  std::string formulation; // "tet4", "tet4_anp" or "rigid"
   long elements = 0;
-  real volume = 0;          // m^3
-  real mass = 0;            // kg, physical (before mass scaling)
-  real added_mass = 0;      // kg, added by mass scaling
+  real volume = 0;     // m^3
+  real mass = 0;       // kg, physical (before mass scaling)
+  real added_mass = 0; // kg, added by mass scaling
 };
 
 struct ModelSummary {
   long nodes = 0;
   long elements = 0;
-  real initial_dt = 0;      // s, stable step at t = 0 after the safety factor
+  real initial_dt = 0; // s, stable step at t = 0 after the safety factor
   std::vector<PartSummary> parts;
 };
 
 struct RunStatistics {
-  bool completed = false;     // false: stopped early, `stop_reason` says why
+  bool completed = false; // false: stopped early, `stop_reason` says why
   std::string stop_reason;
   long steps = 0;
-  real end_time = 0;          // simulated time reached, s
+  real end_time = 0; // simulated time reached, s
   real min_dt = 0, max_dt = 0;
   double wall_seconds = 0;
-  double output_seconds = 0;       // part of wall_seconds spent in observers (writing outputs)
-  double ns_per_element_step = 0;  // solver wall time (without outputs) / (elements * steps)
-  real energy_error = 0;      // final relative energy-balance error
+  double output_seconds = 0;      // part of wall_seconds spent in observers (writing outputs)
+  double ns_per_element_step = 0; // solver wall time (without outputs) / (elements * steps)
+  real energy_error = 0;          // final relative energy-balance error
   int threads = 1;
 };
 

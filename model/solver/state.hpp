@@ -19,50 +19,51 @@ using AnyLawStates = LawStateVectors<AnyLaw>::type;
 
 struct BlockState {
   AnyLawStates law_states;
-  std::vector<Mat3> F_prev;             // deformation gradient at the previous step
-  std::vector<unsigned char> alive;     // 0 once eroded
-  std::vector<real> dissipated;         // cumulative law dissipation (plastic, viscous), J
-  std::vector<real> bulk_viscous_work;  // cumulative bulk-viscosity work, J
-  std::vector<real> bulk_q;             // bulk-viscosity pressure of the last pass, Pa
-  std::vector<real> eroded_energy;      // stored energy at the moment of erosion, J
-  std::vector<unsigned char> failed_now;  // set by the kernel in the step an element fails
+  std::vector<real> J;                   // det F of the last pass (for the bulk-viscous work)
+  std::vector<unsigned char> alive;      // 0 once eroded
+  std::vector<real> dissipated;          // cumulative law dissipation (plastic, viscous), J
+  std::vector<real> bulk_viscous_work;   // cumulative bulk-viscosity work, J
+  std::vector<real> bulk_q;              // bulk-viscosity pressure of the last pass, Pa
+  std::vector<real> eroded_energy;       // stored energy at the moment of erosion, J
+  std::vector<unsigned char> failed_now; // set by the kernel in the step an element fails
   // Element outputs, written only on steps that produce a frame.
   std::vector<std::array<real, 6>> cauchy;
   std::vector<real> plastic_strain;
   // Locking-free tet scratch: current volume per element, Jacobian per local node.
   std::vector<real> current_volume;
   std::vector<real> nodal_J;
+  std::vector<real> nodal_volume0; // reference volume of the alive elements around each node
 };
 
 struct RigidBodyState {
   Vec3 center = Vec3::Zero();
-  Vec3 velocity = Vec3::Zero();          // v at the half step
-  Mat3 rotation = Mat3::Identity();      // from the reference orientation
-  Vec3 angular_momentum = Vec3::Zero();  // about the centre, world axes, at the half step
+  Vec3 velocity = Vec3::Zero();         // v at the half step
+  Mat3 rotation = Mat3::Identity();     // from the reference orientation
+  Vec3 angular_momentum = Vec3::Zero(); // about the centre, world axes, at the half step
   Vec3 angular_velocity = Vec3::Zero();
-  Vec3 force = Vec3::Zero();             // resultant of node forces at the last step
+  Vec3 force = Vec3::Zero(); // resultant of node forces at the last step
   Vec3 velocity_full_step = Vec3::Zero();
   Vec3 angular_velocity_full_step = Vec3::Zero();
 };
 
-struct EnergyAccounts {  // all J, cumulative from t = 0
-  real external_work = 0;          // booked up to the current time
-  real pending_external_work = 0;  // constraint work of the half step after the current time
+struct EnergyAccounts {           // all J, cumulative from t = 0
+  real external_work = 0;         // booked up to the current time
+  real pending_external_work = 0; // constraint work of the half step after the current time
   real eroded_kinetic = 0;
-  real eroded_mass = 0;  // kg
+  real eroded_mass = 0; // kg
 };
 
 struct SolverState {
   real time = 0;
   long step = 0;
-  std::vector<Vec3> x, v;        // positions at t_n, velocities at t_{n+1/2}
-  std::vector<Vec3> v_full;      // velocities at t_n (for kinetic energy and output)
-  std::vector<Vec3> f_int;       // internal force at t_n (gathered from corners)
-  std::vector<Vec3> f_int_prev;  // internal force at t_{n-1}, for the internal-work trapezoid
-  std::vector<real> mass;        // lumped mass; reduced when elements erode
-  std::vector<real> node_work;   // cumulative internal work per node, J
+  std::vector<Vec3> x, v;       // positions at t_n, velocities at t_{n+1/2}
+  std::vector<Vec3> v_full;     // velocities at t_n (for kinetic energy and output)
+  std::vector<Vec3> f_int;      // internal force at t_n (gathered from corners)
+  std::vector<Vec3> f_int_prev; // internal force at t_{n-1}, for the internal-work trapezoid
+  std::vector<real> mass;       // lumped mass; reduced when elements erode
+  std::vector<real> node_work;  // cumulative internal work per node, J
   std::vector<Vec3> corner_force;
-  std::vector<Vec3> reaction;    // constraint reaction at each node (zero elsewhere)
+  std::vector<Vec3> reaction; // constraint reaction at each node (zero elsewhere)
   std::vector<BlockState> blocks;
   std::vector<RigidBodyState> rigid;
   EnergyAccounts energy;

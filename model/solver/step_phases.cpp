@@ -22,7 +22,7 @@ SolverState initial_state(const Model& m) {
     BlockState bs;
     const auto ne = static_cast<size_t>(b.size());
     bs.law_states = make_law_states(*m.materials[b.material].law, b.size());
-    bs.F_prev.assign(ne, Mat3::Identity());
+    bs.J.assign(ne, 1);
     bs.alive.assign(ne, 1);
     bs.dissipated.assign(ne, 0);
     bs.bulk_viscous_work.assign(ne, 0);
@@ -33,9 +33,11 @@ SolverState initial_state(const Model& m) {
     bs.plastic_strain.assign(ne, 0);
     bs.current_volume.assign(ne, 0);
     bs.nodal_J.assign(b.local_to_global.size(), 1);
+    if (b.formulation == Formulation::tet4_anp) sum_nodal_reference_volumes(b, bs);
     s.blocks.push_back(std::move(bs));
   }
-  for (const RigidBody& body : m.rigid_bodies) s.rigid.push_back(initial_rigid_state(body));
+  for (const RigidBody& body : m.rigid_bodies)
+    s.rigid.push_back(initial_rigid_state(body));
   return s;
 }
 
@@ -43,8 +45,8 @@ ElementPassResult compute_internal_forces(const Model& m, SolverState& s,
                                           const ElementPassSettings& settings) {
   ElementPassResult result;
   for (size_t b = 0; b < m.blocks.size(); ++b)
-    result.merge(compute_block_forces(m, static_cast<int>(b), s, settings, s.blocks[b],
-                                      s.corner_force));
+    result.merge(
+        compute_block_forces(m, static_cast<int>(b), s, settings, s.blocks[b], s.corner_force));
   std::swap(s.f_int_prev, s.f_int);
   const auto n = static_cast<index_t>(m.x0.size());
   const real dt = settings.dt;
@@ -64,18 +66,21 @@ void erode_failed_elements(const Model& m, SolverState& s) {
     const TetBlock& block = m.blocks[b];
     BlockState& bs = s.blocks[b];
     const real density = m.materials[block.material].density;
+    bool any = false;
     for (index_t e = 0; e < block.size(); ++e) {
       if (!bs.failed_now[e]) continue;
+      any = true;
       bs.failed_now[e] = 0;
-      const real dm = 0.25 * density * block.density_scale[e] * block.volume0[e];
+      const real dm = 0.25 * density * block.density_scale_of(e) * block.volume0[e];
       for (const index_t n : block.nodes[e]) {
         const real removed = std::min(dm, s.mass[n]);
         s.mass[n] -= removed;
-        if (s.mass[n] < 1e-12 * dm) s.mass[n] = 0;  // orphan node: it flies on unloaded
+        if (s.mass[n] < 1e-12 * dm) s.mass[n] = 0; // orphan node: it flies on unloaded
         s.energy.eroded_kinetic += 0.5 * removed * s.v[n].squaredNorm();
       }
       s.energy.eroded_mass += 4 * dm;
     }
+    if (any && block.formulation == Formulation::tet4_anp) sum_nodal_reference_volumes(block, bs);
   }
 }
 
@@ -95,7 +100,7 @@ void update_velocities(const Model& m, real dt_before, real dt_after, SolverStat
     s.v[i] += dt_v * a;
   }
   advance_rigid_momenta(m, dt_before, dt_after, s);
-  const real t_half = s.time + dt_after;  // t_{n+1/2}
+  const real t_half = s.time + dt_after; // t_{n+1/2}
   for (const NodeConstraint& c : m.constraints) {
     const Vec3 target = c.velocity_at(t_half), target_now = c.velocity_at(s.time);
     for (const index_t i : c.nodes) {

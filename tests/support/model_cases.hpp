@@ -69,7 +69,8 @@ public:
   std::vector<real> series(const std::string& name) const {
     std::vector<real> out;
     const int c = column(name);
-    for (const auto& r : rows) out.push_back(c >= 0 ? r[c] : std::nan(""));
+    for (const auto& r : rows)
+      out.push_back(c >= 0 ? r[c] : std::nan(""));
     return out;
   }
 

@@ -547,3 +547,28 @@ TEST(CaseHash, IsTheSha256OfTheBytes) {
 
 } // namespace
 } // namespace blunt
+
+namespace blunt {
+namespace {
+
+TEST_F(CaseFileTest, PrescribedVelocityTakesAnOptionalRiseTime) {
+  const Case c = read(minimal + R"(
+[[prescribed_velocity]]
+name = "platen"
+part = "bar"
+velocity = [0, 0, "-2 m/s"]
+rise_time = "0.5 ms"
+)");
+  ASSERT_EQ(c.prescribed_velocities.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.prescribed_velocities[0].rise_time, 0.5e-3);
+  const InputError e = error_of(minimal + R"(
+[[initial_velocity]]
+part = "bar"
+velocity = [0, 0, "-2 m/s"]
+rise_time = "0.5 ms"
+)");
+  EXPECT_EQ(e.where().key, "initial_velocity[1].rise_time") << e.what();
+}
+
+} // namespace
+} // namespace blunt

@@ -13,11 +13,13 @@ namespace blunt::test {
 
 inline constexpr double pi = 3.14159265358979323846;
 
-// One step of `law` from its state `s` to F; J_vol = det F unless given.
+// One step of `law` from its state `s` to F; J_vol = det F unless given. The tests spell out
+// the previous F of the path they drive, but it is not an input: laws keep the history they
+// need in their State.
 template <class Law>
-LawOutput step(const Law& law, typename Law::State& s, const Mat3& F, const Mat3& F_prev, real dt,
-               real J_vol = 0) {
-  LawInput in{F, F_prev, J_vol > 0 ? J_vol : F.determinant(), dt};
+LawOutput step(const Law& law, typename Law::State& s, const Mat3& F, const Mat3& /*F_prev*/,
+               real dt, real J_vol = 0) {
+  LawInput in{F, J_vol > 0 ? J_vol : F.determinant(), dt};
   LawOutput out;
   law.update(in, s, out);
   return out;

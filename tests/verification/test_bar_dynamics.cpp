@@ -1,9 +1,8 @@
 // Wave propagation and energy conservation in bars.
 #include "tests/support/model_cases.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 namespace blunt {
 namespace {
@@ -28,8 +27,8 @@ TEST(BarWave, FrontTravelsAtDilatationalSpeed) {
   c.parts.push_back(block_part("bar", "steel", Vec3::Zero(), Vec3(0.2, 0.002, 0.002), {100, 1, 1}));
   const Vec3 lo(-1, -1, -1), hi(1, 1, 1);
   c.fixes.push_back(fix("lateral", box(lo, hi), {false, true, true}));
-  c.prescribed_velocities.push_back(
-      velocity("striker", box(Vec3(-1, -1, -1), Vec3(1e-9, 1, 1)), Vec3(1, 0, 0), {true, false, false}));
+  c.prescribed_velocities.push_back(velocity("striker", box(Vec3(-1, -1, -1), Vec3(1e-9, 1, 1)),
+                                             Vec3(1, 0, 0), {true, false, false}));
   HistoryCase a, b;
   a.name = "a";
   a.point = Vec3(0.05, 0, 0);
@@ -56,7 +55,8 @@ TEST(BarVibration, TotalEnergyDriftBelowHalfPercentOver2000Steps) {
   c.materials.push_back(material("rubber", "elastic", 1000, {{"E", 1e6}, {"nu", 0.3}}));
   c.parts.push_back(block_part("bar", "rubber", Vec3::Zero(), Vec3(0.1, 0.01, 0.01), {20, 2, 2}));
   c.fixes.push_back(fix("clamp", box(Vec3(-1, -1, -1), Vec3(1e-9, 1, 1)), {true, true, true}));
-  VelocityCase v0 = velocity("push", box(Vec3(-1, -1, -1), Vec3(1, 1, 1)), Vec3(0.5, 0, 0), {true, false, false});
+  VelocityCase v0 =
+      velocity("push", box(Vec3(-1, -1, -1), Vec3(1, 1, 1)), Vec3(0.5, 0, 0), {true, false, false});
   c.initial_velocities.push_back(v0);
   c.run.bulk_viscosity_linear = 0;
   c.run.bulk_viscosity_quadratic = 0;

@@ -3,9 +3,8 @@
 #include "model/solver/parallel.hpp"
 #include "tests/support/model_cases.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cstring>
+#include <gtest/gtest.h>
 
 namespace blunt {
 namespace {
@@ -16,22 +15,30 @@ Case impact_case(int threads) {
   Case c;
   c.run.end_time = 0.5e-3;
   c.run.threads = threads;
-  c.materials.push_back(material("liver", "mooney_rivlin", 1040,
-                                 {{"nu", 0.49}, {"C10", 6206}, {"C01", 6206}, {"C20", 3492},
-                                  {"C02", 3492}, {"C11", 0}}));
+  c.materials.push_back(material(
+      "liver", "mooney_rivlin", 1040,
+      {{"nu", 0.49}, {"C10", 6206}, {"C01", 6206}, {"C20", 3492}, {"C02", 3492}, {"C11", 0}}));
   c.materials.back().prony = {{631, 0.28e-3}, {711, 3e-3}};
   c.materials.push_back(material("bone", "plastic_kinematic", 2000,
-                                 {{"E", 11.5e9}, {"nu", 0.3}, {"sigma_y", 88e6}, {"E_t", 1.15e9},
-                                  {"beta", 0.1}, {"C", 2.5}, {"P", 7}}));
+                                 {{"E", 11.5e9},
+                                  {"nu", 0.3},
+                                  {"sigma_y", 88e6},
+                                  {"E_t", 1.15e9},
+                                  {"beta", 0.1},
+                                  {"C", 2.5},
+                                  {"P", 7}}));
   c.parts.push_back(block_part("organ", "liver", Vec3::Zero(), Vec3(0.06, 0.04, 0.03), {16, 10, 6},
                                Formulation::tet4_anp));
-  c.parts.push_back(block_part("plate", "bone", Vec3(0.1, 0, 0), Vec3(0.05, 0.01, 0.005), {5, 1, 1}));
+  c.parts.push_back(
+      block_part("plate", "bone", Vec3(0.1, 0, 0), Vec3(0.05, 0.01, 0.005), {5, 1, 1}));
   c.fixes.push_back(fix("base", box(Vec3(-1, -1, -1), Vec3(1, 1, 1e-9)), {true, true, true}));
-  c.prescribed_velocities.push_back(velocity(
-      "press", box(Vec3(-1, -1, 0.03 - 1e-9), Vec3(0.02, 1, 1)), Vec3(0, 0, -3), {false, false, true}));
-  c.fixes.push_back(fix("clamp", box(Vec3(0.1 - 1e-9, -1, -1), Vec3(0.1 + 1e-9, 1, 1)), {true, true, true}));
-  c.initial_velocities.push_back(
-      velocity("swing", box(Vec3(0.12, -1, -1), Vec3(1, 1, 1)), Vec3(0, 0, 20), {true, true, true}));
+  c.prescribed_velocities.push_back(velocity("press",
+                                             box(Vec3(-1, -1, 0.03 - 1e-9), Vec3(0.02, 1, 1)),
+                                             Vec3(0, 0, -3), {false, false, true}));
+  c.fixes.push_back(
+      fix("clamp", box(Vec3(0.1 - 1e-9, -1, -1), Vec3(0.1 + 1e-9, 1, 1)), {true, true, true}));
+  c.initial_velocities.push_back(velocity("swing", box(Vec3(0.12, -1, -1), Vec3(1, 1, 1)),
+                                          Vec3(0, 0, 20), {true, true, true}));
   c.gravity = Vec3(0, 0, -9.81);
   HistoryCase h;
   h.name = "probe";
@@ -54,8 +61,8 @@ TEST(Determinism, HistoriesBitwiseEqualForOneAndTwoThreads) {
   ASSERT_EQ(one.rows.size(), two.rows.size());
   ASSERT_GT(one.rows.size(), 100u);
   for (size_t i = 0; i < one.rows.size(); ++i)
-    ASSERT_EQ(0, std::memcmp(one.rows[i].data(), two.rows[i].data(),
-                             one.rows[i].size() * sizeof(real)))
+    ASSERT_EQ(
+        0, std::memcmp(one.rows[i].data(), two.rows[i].data(), one.rows[i].size() * sizeof(real)))
         << "row " << i;
   // The run did something: the probe moved and energy went into the organ.
   const int uz = one.column("probe.uz");

@@ -2,9 +2,8 @@
 // the effective plastic strain reaches the failure strain, and its mass and energy are booked.
 #include "tests/support/model_cases.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 namespace blunt {
 namespace {
@@ -18,15 +17,20 @@ TEST(Erosion, ElementsErodeWhenPlasticStrainReachesFailureStrain) {
   const real E_p = E * E_t / (E - E_t);
   Case c;
   MaterialCase m = material("rib", "plastic_kinematic", rho,
-                            {{"E", E}, {"nu", nu}, {"sigma_y", sigma_y}, {"E_t", E_t},
-                             {"beta", 1.0}, {"C", 0.0}, {"P", 1.0}});
+                            {{"E", E},
+                             {"nu", nu},
+                             {"sigma_y", sigma_y},
+                             {"E_t", E_t},
+                             {"beta", 1.0},
+                             {"C", 0.0},
+                             {"P", 1.0}});
   m.failure = FailureCriterion{FailureCriterion::Kind::plastic_strain, eps_f};
   c.materials.push_back(m);
   const real Lx = 0.01;
   c.parts.push_back(block_part("bar", "rib", Vec3::Zero(), Vec3(Lx, 0.002, 0.002), {5, 1, 1}));
   // Uniaxial strain along x at a constant stretch rate: every node moves with v = rate * X.
   // Drive it with a fixed end and every node slice prescribed (a homogeneous motion).
-  const real rate = 50;  // 1/s
+  const real rate = 50; // 1/s
   c.fixes.push_back(fix("lateral", box(Vec3(-1, -1, -1), Vec3(1, 1, 1)), {false, true, true}));
   for (int i = 0; i <= 5; ++i) {
     const real X = Lx * i / 5;
@@ -50,14 +54,15 @@ TEST(Erosion, ElementsErodeWhenPlasticStrainReachesFailureStrain) {
   for (size_t i = 0; i < t.size(); ++i)
     if (eroded_mass[i] > 0 && t_erode < 0) {
       t_erode = t[i];
-      EXPECT_NEAR(eroded_mass[i], total_mass, 1e-9 * total_mass);  // homogeneous: all at once
+      EXPECT_NEAR(eroded_mass[i], total_mass, 1e-9 * total_mass); // homogeneous: all at once
       EXPECT_GT(eroded_energy[i], 0);
     }
   ASSERT_GT(t_erode, 0) << "no element eroded";
   // Eroded in the first step at or after t_star (one step is t_star / ~20000 here).
   EXPECT_GE(t_erode, t_star * (1 - 1e-3));
   EXPECT_LE(t_erode, t_star + 2 * st.max_dt);
-  for (const real e : err) EXPECT_LT(std::abs(e), 0.01);
+  for (const real e : err)
+    EXPECT_LT(std::abs(e), 0.01);
 }
 
 } // namespace

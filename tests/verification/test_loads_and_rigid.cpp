@@ -2,9 +2,8 @@
 // diagnostic.
 #include "tests/support/model_cases.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 namespace blunt {
 namespace {
@@ -42,7 +41,7 @@ Case rigid_case() {
   // An L-shaped body: two blocks of one rigid part are not possible, so use one box with
   // unequal sides, which gives three different principal moments.
   c.parts.push_back(block_part("fist", "steel", Vec3::Zero(), Vec3(0.09, 0.05, 0.03), {3, 2, 1}));
-  c.parts.back().rigid.angular_velocity = Vec3(3, 40, 0.5);  // close to the unstable middle axis
+  c.parts.back().rigid.angular_velocity = Vec3(3, 40, 0.5); // close to the unstable middle axis
   c.parts.back().rigid.velocity = Vec3(1, 0, 0);
   HistoryCase h;
   h.kind = HistoryCase::Kind::part;
@@ -81,22 +80,23 @@ TEST(RigidBody, FreeFlightConservesMomentumAngularMomentumAndEnergy) {
   EXPECT_LT((L1 - L0).norm(), 1e-9 * L0.norm()) << L0.transpose() << " vs " << L1.transpose();
   EXPECT_LT((p1 - p0).norm(), 1e-12 * p0.norm());
   const auto ke = rec.series("kinetic_energy");
-  for (const real e : ke) EXPECT_NEAR(e / ke.front(), 1.0, 2e-3);
+  for (const real e : ke)
+    EXPECT_NEAR(e / ke.front(), 1.0, 2e-3);
   // The body did tumble: its orientation changed by more than a radian.
   const Vec3 edge0 = f0.positions[body.nodes.back()] - f0.positions[body.nodes.front()];
   const Vec3 edge1 = f1.positions[body.nodes.back()] - f1.positions[body.nodes.front()];
   EXPECT_LT(edge0.normalized().dot(edge1.normalized()), std::cos(1.0));
-  EXPECT_NEAR(edge0.norm(), edge1.norm(), 1e-12);  // and stayed rigid
+  EXPECT_NEAR(edge0.norm(), edge1.norm(), 1e-12); // and stayed rigid
 }
 
 TEST(RigidBody, GivenMassAndRestrictedMotionsAreHonoured) {
   Case c = rigid_case();
   c.gravity = Vec3(0, -9.81, -9.81);
   RigidCase& rc = c.parts.back().rigid;
-  rc.mass = 0.489393;  // the seed's fist
+  rc.mass = 0.489393; // the seed's fist
   rc.angular_velocity = Vec3(0, 0, 5);
-  rc.free_translation = {true, true, false};  // may not move in z
-  rc.free_rotation = {false, false, true};    // may only spin about z
+  rc.free_translation = {true, true, false}; // may not move in z
+  rc.free_rotation = {false, false, true};   // may only spin about z
   const auto model = build_model(c);
   EXPECT_DOUBLE_EQ(model->rigid_bodies[0].mass, 0.489393);
   RecordingObserver rec;
@@ -151,7 +151,8 @@ TEST(MassScaling, AddsTheMassThatBringsEveryElementToTheTargetStep) {
   EXPECT_NEAR(p.added_mass, 3 * p.mass, 1e-9 * p.mass);
   EXPECT_NEAR(model->summary.initial_dt, 2 * dt_natural, 1e-12 * dt_natural);
   real total = 0;
-  for (const real m : model->mass) total += m;
+  for (const real m : model->mass)
+    total += m;
   EXPECT_NEAR(total, 4 * p.mass, 1e-9 * p.mass);
   RecordingObserver rec;
   const RunStatistics st = run_model(*model, rec);

@@ -10,9 +10,8 @@
 // the difference is volumetric locking, not mesh coarseness.
 #include "tests/support/model_cases.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <iostream>
 
 namespace blunt {
@@ -22,10 +21,10 @@ using namespace blunt::testing;
 
 enum class Platens { frictionless, confined, bonded };
 
-constexpr real L = 0.1;           // block edge, m
-constexpr real E = 3e4;           // Pa
-constexpr real strain = 0.005;    // final nominal compression
-constexpr real load_time = 0.5;   // s, about 16 shear-wave transits: quasi-static
+constexpr real L = 0.1;         // block edge, m
+constexpr real E = 3e4;         // Pa
+constexpr real strain = 0.005;  // final nominal compression
+constexpr real load_time = 0.5; // s, about 16 shear-wave transits: quasi-static
 
 // Secant stiffness F / (A strain) from a least-squares fit of the bottom reaction against the
 // platen displacement over the second half of the loading, which averages the small dynamic
@@ -51,9 +50,11 @@ real compression_modulus(Platens platens, Formulation f, real nu) {
   case Platens::confined:
     c.fixes.push_back(fix("base", bottom, {false, false, true}));
     c.fixes.push_back(fix("wall_x0", box(Vec3(-1, -1, -1), Vec3(eps, 1, 1)), {true, false, false}));
-    c.fixes.push_back(fix("wall_x1", box(Vec3(L - eps, -1, -1), Vec3(1, 1, 1)), {true, false, false}));
+    c.fixes.push_back(
+        fix("wall_x1", box(Vec3(L - eps, -1, -1), Vec3(1, 1, 1)), {true, false, false}));
     c.fixes.push_back(fix("wall_y0", box(Vec3(-1, -1, -1), Vec3(1, eps, 1)), {false, true, false}));
-    c.fixes.push_back(fix("wall_y1", box(Vec3(-1, L - eps, -1), Vec3(1, 1, 1)), {false, true, false}));
+    c.fixes.push_back(
+        fix("wall_y1", box(Vec3(-1, L - eps, -1), Vec3(1, 1, 1)), {false, true, false}));
     platen = velocity("platen", top, Vec3(0, 0, -v), {false, false, true});
     break;
   case Platens::bonded:
@@ -80,13 +81,15 @@ real compression_modulus(Platens platens, Formulation f, real nu) {
     if (t[i] < 0.5 * load_time) continue;
     const real u = v * (t[i] - 0.5 * tr);
     sxx += u * u;
-    sxy += u * (-fz[i]);  // the reaction on the platen pushes back (+z)
+    sxy += u * (-fz[i]); // the reaction on the platen pushes back (+z)
   }
-  const real stiffness = sxy / sxx;  // N/m
+  const real stiffness = sxy / sxx; // N/m
   return stiffness * L / (L * L);
 }
 
-real constrained_modulus(real nu) { return E * (1 - nu) / ((1 + nu) * (1 - 2 * nu)); }
+real constrained_modulus(real nu) {
+  return E * (1 - nu) / ((1 + nu) * (1 - 2 * nu));
+}
 
 TEST(Locking, HomogeneousCompressionMatchesAnalyticForBothFormulations) {
   const real nu = 0.4999;
@@ -94,7 +97,8 @@ TEST(Locking, HomogeneousCompressionMatchesAnalyticForBothFormulations) {
     const real unconfined = compression_modulus(Platens::frictionless, f, nu);
     EXPECT_NEAR(unconfined / E, 1.0, 0.05) << "unconfined, formulation " << int(f);
     const real confined = compression_modulus(Platens::confined, f, nu);
-    EXPECT_NEAR(confined / constrained_modulus(nu), 1.0, 0.05) << "confined, formulation " << int(f);
+    EXPECT_NEAR(confined / constrained_modulus(nu), 1.0, 0.05)
+        << "confined, formulation " << int(f);
   }
 }
 
