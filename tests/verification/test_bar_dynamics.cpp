@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <gtest/gtest.h>
+#include <iostream>
 
 namespace blunt {
 namespace {
@@ -46,6 +47,8 @@ TEST(BarWave, FrontTravelsAtDilatationalSpeed) {
   const real c_measured = 0.1 / (tb - ta);
   const real c_theory = std::sqrt(E * (1 - nu) / ((1 + nu) * (1 - 2 * nu)) / rho);
   EXPECT_NEAR(c_measured / c_theory, 1.0, 0.02) << "measured " << c_measured << " m/s";
+  std::cout << "dilatational wave speed: measured " << c_measured << " m/s, theory " << c_theory
+            << " m/s\n";
 }
 
 // Free axial vibration of a clamped bar without bulk viscosity: kinetic + internal energy stays
@@ -77,6 +80,8 @@ TEST(BarVibration, TotalEnergyDriftBelowHalfPercentOver2000Steps) {
     EXPECT_LT(std::abs(err[i]), 0.005);
   }
   EXPECT_LT(worst, 0.005);
+  std::cout << "free vibration over " << st.steps << " steps: worst |KE + IE - E0| / E0 = " << worst
+            << ", lowest KE / KE0 = " << ke_min / ke.front() << "\n";
   EXPECT_LT(ke_min, 0.2 * ke.front()) << "the bar should have swapped kinetic for strain energy";
 }
 
