@@ -11,6 +11,15 @@
 
 namespace blunt::testing {
 
+// Seed 001 (Table 1) parameter sets, SI: the liver's Mooney-Rivlin law and the cortical rib bone.
+inline ParamValues seed_liver_mooney_rivlin() {
+  return {{"nu", 0.49}, {"C10", 6206}, {"C01", 6206}, {"C20", 3492}, {"C02", 3492}, {"C11", 0}};
+}
+inline ParamValues seed_cortical_bone() {
+  return {{"E", 11.5e9}, {"nu", 0.3}, {"sigma_y", 88e6}, {"E_t", 1.15e9},
+          {"beta", 0.1}, {"C", 2.5},  {"P", 7}};
+}
+
 inline MaterialCase material(const std::string& name, const std::string& law, real density,
                              ParamValues params) {
   MaterialCase m;

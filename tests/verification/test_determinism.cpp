@@ -15,18 +15,9 @@ Case impact_case(int threads) {
   Case c;
   c.run.end_time = 0.5e-3;
   c.run.threads = threads;
-  c.materials.push_back(material(
-      "liver", "mooney_rivlin", 1040,
-      {{"nu", 0.49}, {"C10", 6206}, {"C01", 6206}, {"C20", 3492}, {"C02", 3492}, {"C11", 0}}));
+  c.materials.push_back(material("liver", "mooney_rivlin", 1040, seed_liver_mooney_rivlin()));
   c.materials.back().prony = {{631, 0.28e-3}, {711, 3e-3}};
-  c.materials.push_back(material("bone", "plastic_kinematic", 2000,
-                                 {{"E", 11.5e9},
-                                  {"nu", 0.3},
-                                  {"sigma_y", 88e6},
-                                  {"E_t", 1.15e9},
-                                  {"beta", 0.1},
-                                  {"C", 2.5},
-                                  {"P", 7}}));
+  c.materials.push_back(material("bone", "plastic_kinematic", 2000, seed_cortical_bone()));
   c.parts.push_back(block_part("organ", "liver", Vec3::Zero(), Vec3(0.06, 0.04, 0.03), {16, 10, 6},
                                Formulation::tet4_anp));
   c.parts.push_back(

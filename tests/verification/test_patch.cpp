@@ -13,6 +13,8 @@ namespace {
 
 using testing::block_part;
 using testing::material;
+using testing::seed_cortical_bone;
+using testing::seed_liver_mooney_rivlin;
 
 struct PatchCase {
   std::string name;
@@ -91,20 +93,9 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         PatchCase{"elastic_tet4", "elastic", {{"E", 1e6}, {"nu", 0.3}}, Formulation::tet4},
         PatchCase{"elastic_anp", "elastic", {{"E", 1e6}, {"nu", 0.49}}, Formulation::tet4_anp},
-        PatchCase{
-            "mooney_rivlin_anp",
-            "mooney_rivlin",
-            {{"nu", 0.49}, {"C10", 6206}, {"C01", 6206}, {"C20", 3492}, {"C02", 3492}, {"C11", 0}},
-            Formulation::tet4_anp},
-        PatchCase{"plastic_kinematic_tet4",
-                  "plastic_kinematic",
-                  {{"E", 11.5e9},
-                   {"nu", 0.3},
-                   {"sigma_y", 88e6},
-                   {"E_t", 1.15e9},
-                   {"beta", 0.1},
-                   {"C", 2.5},
-                   {"P", 7}},
+        PatchCase{"mooney_rivlin_anp", "mooney_rivlin", seed_liver_mooney_rivlin(),
+                  Formulation::tet4_anp},
+        PatchCase{"plastic_kinematic_tet4", "plastic_kinematic", seed_cortical_bone(),
                   Formulation::tet4}),
     [](const ::testing::TestParamInfo<PatchCase>& info) { return info.param.name; });
 
