@@ -6,14 +6,12 @@
 #include "model/io/msh_reader.hpp"
 
 #include "model/core/error.hpp"
+#include "model/io/gmsh_session.hpp"
 
 #include <algorithm>
-#include <clocale>
 #include <cmath>
 #include <filesystem>
 #include <gmsh.h>
-#include <mutex>
-#include <omp.h>
 #include <sstream>
 #include <unordered_map>
 
@@ -25,50 +23,6 @@ constexpr int kTet4 = 4; // Gmsh element type of the 4-node tetrahedron
 // error (a regular tetrahedron has 0.118); the solver would divide by its volume.
 constexpr real kDegenerateRelativeVolume = 1e-12;
 const char* const kKey = "mesh.file";
-
-// Gmsh keeps one process-wide model and option set, so two concurrent imports would corrupt
-// each other. This mutex is blunt's only piece of global mutable state: it mirrors a global
-// that already exists inside Gmsh. Other code in blunt that calls Gmsh must not run at the same
-// time as read_msh (it cannot share this mutex without a shared header).
-std::mutex& gmsh_mutex() {
-  static std::mutex mutex;
-  return mutex;
-}
-
-// Opens and always closes a Gmsh session. gmsh::initialize (4.8) also calls
-// omp_set_num_threads(1) and sets LC_NUMERIC to "C", and finalize undoes neither: without the
-// restore below, every solver run after a mesh import would be single-threaded.
-class GmshSession {
-public:
-  GmshSession() : omp_threads_(omp_get_max_threads()), numeric_locale_(current_numeric_locale()) {
-    try {
-      gmsh::initialize(0, nullptr, /*readConfigFiles=*/false); // user gmshrc must not matter
-      gmsh::option::setNumber("General.Terminal", 0);          // print nothing
-    } catch (...) {
-      close();
-      throw;
-    }
-  }
-  ~GmshSession() { close(); }
-  GmshSession(const GmshSession&) = delete;
-  GmshSession& operator=(const GmshSession&) = delete;
-
-private:
-  static std::string current_numeric_locale() {
-    const char* name = std::setlocale(LC_NUMERIC, nullptr);
-    return name ? name : "C";
-  }
-  void close() noexcept {
-    try {
-      gmsh::finalize();
-    } catch (...) { // nothing useful to do with a failure to tear down
-    }
-    omp_set_num_threads(omp_threads_);
-    std::setlocale(LC_NUMERIC, numeric_locale_.c_str());
-  }
-  int omp_threads_;
-  std::string numeric_locale_;
-};
 
 [[noreturn]] void fail(const std::string& path, const std::string& what, const std::string& fix) {
   throw InputError({path, 0, kKey}, what, fix);
@@ -272,9 +226,8 @@ ImportedMesh read_open_model(const std::string& path, real scale) {
 
 ImportedMesh read_msh(const std::string& path, real scale) {
   check_arguments(path, scale);
-  std::lock_guard lock(gmsh_mutex());
   try {
-    GmshSession session;
+    GmshSession session; // serializes with every other Gmsh user in blunt
     open_file(path);
     return read_open_model(path, scale);
   } catch (const std::string& gmsh_error) {

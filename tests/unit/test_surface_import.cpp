@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <memory>
 #include <omp.h>
 #include <thread>
 
@@ -264,9 +265,22 @@ TEST(VolumeMesher, InwardCubeGivesPositiveTets) {
   EXPECT_GT(min_tet_volume(m), 0.0);
 }
 
+TEST(VolumeMesher, HxtCubeFillsUnitVolume) {
+  const TetMesh m = mesh_volume(unit_cube(), 0.25, "cube", TetAlgorithm::Hxt);
+  EXPECT_GT(m.tets.size(), 100u);
+  EXPECT_NEAR(total_volume(m), 1.0, 1e-9);
+  EXPECT_GT(min_tet_volume(m), 0.0);
+}
+
+// Delaunay (the default) gives the same mesh again, whatever the heap looks like in between
+// (Gmsh 4.8's HXT does not: it orders nodes by pointer).
 TEST(VolumeMesher, SameInputSameMesh) {
   const TriangleSurface s = unit_cube();
-  const TetMesh a = mesh_volume(s, 0.25, "cube"), b = mesh_volume(s, 0.25, "cube");
+  const TetMesh a = mesh_volume(s, 0.25, "cube");
+  std::vector<std::unique_ptr<char[]>> clutter;
+  for (int i = 0; i < 2000; ++i)
+    clutter.emplace_back(new char[16 + (37 * i) % 300]);
+  const TetMesh b = mesh_volume(s, 0.25, "cube");
   ASSERT_EQ(a.tets, b.tets);
   ASSERT_EQ(a.nodes.size(), b.nodes.size());
   for (std::size_t i = 0; i < a.nodes.size(); ++i)

@@ -1,0 +1,49 @@
+#include "model/io/gmsh_session.hpp"
+
+#include <clocale>
+#include <gmsh.h>
+#include <omp.h>
+
+namespace blunt {
+namespace {
+
+// The lock of every Gmsh session. This mutex is blunt's only piece of global mutable state: it
+// mirrors a global that already exists inside Gmsh (its single model and option set).
+std::mutex& gmsh_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+std::string current_numeric_locale() {
+  const char* name = std::setlocale(LC_NUMERIC, nullptr);
+  return name ? name : "C";
+}
+
+} // namespace
+
+GmshSession::GmshSession()
+    : lock_(gmsh_mutex()), omp_threads_(omp_get_max_threads()),
+      numeric_locale_(current_numeric_locale()) {
+  try {
+    gmsh::initialize(0, nullptr, /*readConfigFiles=*/false); // user gmshrc must not matter
+    gmsh::option::setNumber("General.Terminal", 0);          // print nothing
+  } catch (...) {
+    close();
+    throw; // lock_ is released as the constructed member unwinds
+  }
+}
+
+GmshSession::~GmshSession() {
+  close();
+}
+
+void GmshSession::close() noexcept {
+  try {
+    gmsh::finalize();
+  } catch (...) { // nothing useful to do with a failure to tear down
+  }
+  omp_set_num_threads(omp_threads_);
+  std::setlocale(LC_NUMERIC, numeric_locale_.c_str());
+}
+
+} // namespace blunt
