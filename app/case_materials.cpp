@@ -123,9 +123,10 @@ MaterialCase read_material(TableReader& t) {
   if (law.accepts_prony) {
     if (std::optional<TableReader> v = t.table("viscoelastic")) m.prony = read_prony(*v);
   } else if (t.contains("viscoelastic")) {
-    t.fail("viscoelastic", "law '" + m.law + "' takes no viscoelastic (Prony) terms",
-           "use a hyperelastic law (elastic or mooney_rivlin; see `blunt help materials`) or "
-           "remove viscoelastic");
+    t.fail(
+        "viscoelastic", "law '" + m.law + "' takes no viscoelastic (Prony) terms",
+        "use a hyperelastic law (elastic, mooney_rivlin or ogden; see `blunt help materials`) or "
+        "remove viscoelastic");
   }
   if (!rigid) {
     if (std::optional<TableReader> f = t.table("failure")) m.failure = read_failure(*f);

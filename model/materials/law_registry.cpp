@@ -1,6 +1,7 @@
 // The explicit table of material laws and their parameter declarations, and the law factory.
 // Parameter ranges and defaults follow LS-DYNA where it has them (MAT_003: ETAN, BETA, SRC blank
-// = 0; MAT_077_H: C20, C02, C11 blank = 0); see each law's header for the physics.
+// = 0; MAT_077_H: C20, C02, C11 blank = 0; MAT_077_O: unused terms MU_p = 0); see each law's
+// header for the physics.
 #include "model/materials/law_registry.hpp"
 
 #include <algorithm>
@@ -48,6 +49,18 @@ constexpr ParamSpec mooney_rivlin_params[] = {
     param("C11", dim::pressure, any, 0.0, "coefficient of (Ibar1 - 3)(Ibar2 - 3)"),
 };
 
+constexpr ParamSpec ogden_params[] = {
+    param("nu", dim::none, poisson_rubber, required,
+          "Poisson's ratio; sets K = 2 G0 (1 + nu) / (3 (1 - 2 nu)), G0 = sum_p mu_p alpha_p / 2"),
+    param("mu1", dim::pressure, any, required,
+          "Ogden term 1 modulus; G0 = (mu1 alpha1 + mu2 alpha2 + mu3 alpha3) / 2 > 0"),
+    param("alpha1", dim::none, any, 2.0, "Ogden term 1 exponent (non-zero)"),
+    param("mu2", dim::pressure, any, 0.0, "Ogden term 2 modulus; 0: no second term"),
+    param("alpha2", dim::none, any, 2.0, "Ogden term 2 exponent (non-zero if mu2 is)"),
+    param("mu3", dim::pressure, any, 0.0, "Ogden term 3 modulus; 0: no third term"),
+    param("alpha3", dim::none, any, 2.0, "Ogden term 3 exponent (non-zero if mu3 is)"),
+};
+
 constexpr ParamSpec plastic_kinematic_params[] = {
     param("E", dim::pressure, positive, required, "Young's modulus"),
     param("nu", dim::none, poisson, required, "Poisson's ratio"),
@@ -68,6 +81,8 @@ constexpr LawDescription catalogue[] = {
     {"mooney_rivlin",
      "second-order polynomial (Mooney-Rivlin) hyperelasticity, nearly incompressible",
      "LS-DYNA *MAT_077_H HYPERELASTIC_RUBBER with given Cij", mooney_rivlin_params, true},
+    {"ogden", "Ogden hyperelasticity in principal stretches, up to 3 terms, nearly incompressible",
+     "LS-DYNA *MAT_077_O OGDEN_RUBBER with given MU_p, ALPHA_p; Ogden 1972", ogden_params, true},
     {"plastic_kinematic",
      "elastic-plastic, linear mixed hardening, Cowper-Symonds rate scaling, finite strain "
      "(corotational Hencky)",
@@ -179,8 +194,8 @@ AnyLaw make_law(std::string_view name, real density, const ParamValues& values,
     throw std::invalid_argument("law '" + std::string(name) + "': density must be positive.");
   if (!prony.empty() && !d->accepts_prony)
     throw std::invalid_argument("law '" + std::string(name) +
-                                "' takes no Prony (viscoelastic) terms; use them with 'elastic' "
-                                "or 'mooney_rivlin'.");
+                                "' takes no Prony (viscoelastic) terms; use them with 'elastic', "
+                                "'mooney_rivlin' or 'ogden'.");
 
   const auto get = [&](std::string_view key) {
     const auto spec = std::find_if(d->params.begin(), d->params.end(),
@@ -200,6 +215,17 @@ AnyLaw make_law(std::string_view name, real density, const ParamValues& values,
                                     .C02 = get("C02"),
                                     .C11 = get("C11")};
     return with_prony<MooneyRivlinLaw>(p, prony);
+  }
+  if (name == "ogden") {
+    const OgdenLaw::Params p{.density = density,
+                             .nu = get("nu"),
+                             .mu1 = get("mu1"),
+                             .mu2 = get("mu2"),
+                             .mu3 = get("mu3"),
+                             .alpha1 = get("alpha1"),
+                             .alpha2 = get("alpha2"),
+                             .alpha3 = get("alpha3")};
+    return with_prony<OgdenLaw>(p, prony);
   }
   const PlasticKinematicLaw::Params p{.density = density,
                                       .E = get("E"),

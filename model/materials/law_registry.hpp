@@ -2,14 +2,15 @@
 // parameter (name, dimension, range, default, one-line description), and the factory that turns
 // validated parameter values into a law value.
 //
-// Case-file names: "elastic", "mooney_rivlin", "plastic_kinematic", "rigid". `density` is a
-// common key handled by the parser and is not in the parameter lists. Prony terms (`G1`..`G6`,
+// Case-file names: "elastic", "mooney_rivlin", "ogden", "plastic_kinematic", "rigid". `density` is
+// a common key handled by the parser and is not in the parameter lists. Prony terms (`G1`..`G6`,
 // `beta1`..`beta6`) compose over the hyperelastic laws; failure keys (`plastic_strain`,
 // `max_principal_strain`) belong to any deformable law.
 #pragma once
 
 #include "model/materials/elastic.hpp"
 #include "model/materials/mooney_rivlin.hpp"
+#include "model/materials/ogden.hpp"
 #include "model/materials/param_spec.hpp"
 #include "model/materials/plastic_kinematic.hpp"
 #include "model/materials/prony_term.hpp"
@@ -42,15 +43,16 @@ std::span<const ParamSpec> prony_param_specs();
 // a material gives at most one of them, or none; there is no default threshold.
 std::span<const ParamSpec> failure_param_specs();
 
-using AnyLaw = std::variant<ElasticLaw, MooneyRivlinLaw, Viscoelastic<ElasticLaw>,
-                            Viscoelastic<MooneyRivlinLaw>, PlasticKinematicLaw>;
+using AnyLaw =
+    std::variant<ElasticLaw, MooneyRivlinLaw, OgdenLaw, Viscoelastic<ElasticLaw>,
+                 Viscoelastic<MooneyRivlinLaw>, Viscoelastic<OgdenLaw>, PlasticKinematicLaw>;
 
 // Builds the law `name` from SI values keyed by ParamSpec::name (missing optional keys take their
 // defaults). `prony` non-empty wraps a hyperelastic law in Viscoelastic<>. Throws
 // std::invalid_argument with one clear sentence for an unknown law or key, a missing or
-// out-of-range value, a cross-parameter violation (E_t >= E, C10 + C01 <= 0), Prony terms on a
-// law that takes none, or "rigid" (a rigid body, handled by the solver, has no law value); the
-// caller adds the file and line.
+// out-of-range value, a cross-parameter violation (E_t >= E, C10 + C01 <= 0, an Ogden G0 <= 0 or
+// alpha_p = 0 on a term with mu_p != 0), Prony terms on a law that takes none, or "rigid" (a
+// rigid body, handled by the solver, has no law value); the caller adds the file and line.
 AnyLaw make_law(std::string_view name, real density, const ParamValues& values,
                 std::span<const PronyTerm> prony);
 

@@ -3,6 +3,7 @@
 // (J_vol = det F) at a general, non-symmetric F (FEBio FETangentDiagnostic style).
 #include "model/materials/elastic.hpp"
 #include "model/materials/mooney_rivlin.hpp"
+#include "model/materials/ogden.hpp"
 #include "model/materials/plastic_kinematic.hpp"
 #include "tests/unit/test_materials_support.hpp"
 
@@ -63,6 +64,24 @@ TEST(MaterialsEnergy, MooneyRivlinStressIsEnergyDerivative) {
                                            .C20 = 2000,
                                            .C02 = 700,
                                            .C11 = -300}),
+                          1e-6);
+}
+
+TEST(MaterialsEnergy, OgdenStressIsEnergyDerivative) {
+  // seed 000 hepatic vein, then a compressible three-term set where the deviator is not swamped
+  // by the pressure
+  check_energy_derivative(
+      OgdenLaw({.density = 1100, .nu = 0.4999, .mu1 = 0.0196e6, .alpha1 = 10.3043}), 1e-6);
+  check_energy_derivative(OgdenLaw({.density = 1000,
+                                    .nu = 0.3,
+                                    .mu1 = 3000,
+                                    .mu2 = -500,
+                                    .mu3 = 200,
+                                    .alpha1 = 3,
+                                    .alpha2 = -2,
+                                    .alpha3 = 8}),
+                          1e-6);
+  check_energy_derivative(OgdenLaw({.density = 1000, .nu = 0.2, .mu1 = 1000, .alpha1 = 10.3043}),
                           1e-6);
 }
 

@@ -4,6 +4,7 @@
 // yield (with rate effects) and a viscoelastic state with history.
 #include "model/materials/elastic.hpp"
 #include "model/materials/mooney_rivlin.hpp"
+#include "model/materials/ogden.hpp"
 #include "model/materials/plastic_kinematic.hpp"
 #include "model/materials/viscoelastic.hpp"
 #include "tests/unit/test_materials_support.hpp"
@@ -66,6 +67,22 @@ TEST(MaterialsObjectivity, Elastic) {
 
 TEST(MaterialsObjectivity, MooneyRivlin) {
   check_objective(MooneyRivlinLaw(liver));
+}
+
+TEST(MaterialsObjectivity, Ogden) {
+  // seed 000 hepatic vein (steep: alpha1 = 10.3043), a compressible three-term set whose
+  // deviator is not swamped by the pressure, and the vein with Prony history
+  const OgdenLaw::Params vein{.density = 1100, .nu = 0.4999, .mu1 = 0.0196e6, .alpha1 = 10.3043};
+  check_objective(OgdenLaw(vein));
+  check_objective(OgdenLaw({.density = 1000,
+                            .nu = 0.3,
+                            .mu1 = 3000,
+                            .mu2 = -500,
+                            .mu3 = 200,
+                            .alpha1 = 3,
+                            .alpha2 = -2,
+                            .alpha3 = 8}));
+  check_objective(Viscoelastic<OgdenLaw>(vein, prony));
 }
 
 TEST(MaterialsObjectivity, ViscoelasticWithHistory) {

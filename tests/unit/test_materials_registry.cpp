@@ -44,15 +44,15 @@ void expect_failure_value(std::string_view key, real value) {
 }
 
 TEST(MaterialsRegistry, EveryLawNameIsFoundUnknownIsNot) {
-  for (std::string_view n : {"elastic", "mooney_rivlin", "plastic_kinematic", "rigid"}) {
+  for (std::string_view n : {"elastic", "mooney_rivlin", "ogden", "plastic_kinematic", "rigid"}) {
     const LawDescription* d = find_law(n);
     ASSERT_NE(d, nullptr) << n;
     EXPECT_EQ(d->name, n);
     EXPECT_FALSE(d->summary.empty());
     EXPECT_FALSE(d->source.empty());
   }
-  EXPECT_EQ(law_catalogue().size(), 4u);
-  EXPECT_EQ(find_law("ogden"), nullptr);
+  EXPECT_EQ(law_catalogue().size(), 5u);
+  EXPECT_EQ(find_law("no_such_law"), nullptr);
   EXPECT_EQ(find_law("Elastic"), nullptr);
   EXPECT_EQ(find_law(""), nullptr);
   EXPECT_TRUE(find_law("rigid")->params.empty()); // rigid: only density
@@ -86,6 +86,19 @@ TEST(MaterialsRegistry, SpecsAreWellFormed) {
   for (const char* c : {"C20", "C02", "C11"})
     EXPECT_EQ(spec_in(mr->params, c)->default_value, 0.0);
   EXPECT_EQ(spec_in(mr->params, "C10")->dimension, dim::pressure);
+  const auto* og = find_law("ogden");
+  EXPECT_TRUE(og->accepts_prony);
+  EXPECT_FALSE(spec_in(og->params, "nu")->default_value.has_value());
+  EXPECT_FALSE(spec_in(og->params, "mu1")->default_value.has_value());
+  for (const char* m : {"mu1", "mu2", "mu3"})
+    EXPECT_EQ(spec_in(og->params, m)->dimension, dim::pressure) << m;
+  for (const char* m : {"mu2", "mu3"})
+    EXPECT_EQ(spec_in(og->params, m)->default_value, 0.0) << m;
+  for (const char* a : {"alpha1", "alpha2", "alpha3"}) {
+    EXPECT_EQ(spec_in(og->params, a)->dimension, dim::none) << a;
+    EXPECT_EQ(spec_in(og->params, a)->default_value, 2.0) << a;
+  }
+  EXPECT_EQ(range_text(*spec_in(og->params, "nu")), "[0, 0.5)");
   EXPECT_EQ(prony_param_specs().size(), 12u);
   for (int i = 1; i <= 6; ++i) {
     const std::string n = std::to_string(i);
@@ -213,6 +226,23 @@ TEST(MaterialsRegistry, Seed000MaterialsAreExpressible) {
                                    {"C02", 0.02672 * MPa}},
                                   prony);
   EXPECT_TRUE(std::holds_alternative<Viscoelastic<MooneyRivlinLaw>>(parenchyma));
+  // hepatic vein: Ogden (MAT_077_O), one term; mu2, mu3 default to 0, so G0 = mu1 alpha1 / 2
+  const AnyLaw vein =
+      build("ogden", 1100, {{"nu", 0.4999}, {"mu1", 0.0196 * MPa}, {"alpha1", 10.3043}});
+  ASSERT_TRUE(std::holds_alternative<OgdenLaw>(vein));
+  const auto& ov = std::get<OgdenLaw>(vein);
+  EXPECT_EQ(ov.params().mu1, 0.0196 * MPa);
+  EXPECT_EQ(ov.params().alpha1, 10.3043);
+  EXPECT_EQ(ov.params().mu2, 0);
+  EXPECT_EQ(ov.term_count(), 1);
+  const real G0 = 0.5 * 0.0196 * MPa * 10.3043;
+  EXPECT_NEAR(ov.shear_modulus(), G0, 1e-9 * G0);
+  EXPECT_NEAR(ov.bulk_modulus(), 2 * G0 * 1.4999 / (3 * 0.0002), 1e-9 * G0 / 0.0002);
+  // the same vein with Prony terms
+  const AnyLaw vein_visco =
+      build("ogden", 1100, {{"nu", 0.4999}, {"mu1", 0.0196 * MPa}, {"alpha1", 10.3043}}, prony);
+  ASSERT_TRUE(std::holds_alternative<Viscoelastic<OgdenLaw>>(vein_visco));
+  EXPECT_EQ(std::get<Viscoelastic<OgdenLaw>>(vein_visco).params().count, 3);
   // blood: elastic, nu = 0.4999
   EXPECT_TRUE(
       std::holds_alternative<ElasticLaw>(build("elastic", 1100, {{"E", 3 * MPa}, {"nu", 0.4999}})));
@@ -241,7 +271,20 @@ TEST(MaterialsRegistry, FactoryRejectsWithClearMessages) {
   const std::string pr = message_of([&] { make_law("plastic_kinematic", 2000, ok, prony); });
   EXPECT_NE(pr.find("Prony"), std::string::npos) << pr;
 
-  EXPECT_NE(message_of([&] { make_law("ogden", 1000, {}, {}); }).find("unknown material law"),
+  const std::string unknown_law = message_of([&] { make_law("no_such_law", 1000, {}, {}); });
+  EXPECT_NE(unknown_law.find("unknown material law"), std::string::npos) << unknown_law;
+  EXPECT_NE(unknown_law.find("ogden"), std::string::npos) << unknown_law; // lists the known laws
+  const std::string g0 = message_of([&] {
+    make_law("ogden", 1100, {{"nu", 0.4999}, {"mu1", -0.0196 * MPa}, {"alpha1", 10.3043}}, {});
+  });
+  EXPECT_NE(g0.find("G0"), std::string::npos) << g0;
+  const std::string alpha = message_of([&] {
+    make_law("ogden", 1100, {{"nu", 0.4999}, {"mu1", 0.0196 * MPa}, {"alpha1", 0}}, {});
+  });
+  EXPECT_NE(alpha.find("alpha"), std::string::npos) << alpha;
+  EXPECT_NE(message_of([&] {
+              make_law("ogden", 1100, {{"nu", 0.4999}}, {});
+            }).find("'mu1'"),
             std::string::npos);
   EXPECT_NE(message_of([&] { make_law("rigid", 8000, {}, {}); }).find("rigid"), std::string::npos);
   const std::string unknown_key = message_of([&] {

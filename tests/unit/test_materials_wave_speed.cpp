@@ -5,6 +5,7 @@
 // rho0 c^2 = max_n lambda_max(q(n)), for 40 random F with |F - I|_ij <= 0.3.
 #include "model/materials/elastic.hpp"
 #include "model/materials/mooney_rivlin.hpp"
+#include "model/materials/ogden.hpp"
 #include "model/materials/plastic_kinematic.hpp"
 #include "model/materials/viscoelastic.hpp"
 #include "tests/unit/test_materials_support.hpp"
@@ -89,6 +90,23 @@ TEST(MaterialsWaveSpeed, MooneyRivlinBoundsTheAcousticSpeed) {
                                     .C20 = 2000,
                                     .C02 = 700,
                                     .C11 = -300}),
+                   0.3);
+}
+
+TEST(MaterialsWaveSpeed, OgdenBoundsTheAcousticSpeed) {
+  // seed 000 hepatic vein, and compressible sets where the shear part matters: the steep
+  // one-term law and three terms with a negative exponent
+  check_wave_speed(OgdenLaw({.density = 1100, .nu = 0.4999, .mu1 = 0.0196e6, .alpha1 = 10.3043}),
+                   0.3);
+  check_wave_speed(OgdenLaw({.density = 1100, .nu = 0.2, .mu1 = 0.0196e6, .alpha1 = 10.3043}), 0.3);
+  check_wave_speed(OgdenLaw({.density = 1000,
+                             .nu = 0.2,
+                             .mu1 = 3000,
+                             .mu2 = -500,
+                             .mu3 = 200,
+                             .alpha1 = 3,
+                             .alpha2 = -2,
+                             .alpha3 = 8}),
                    0.3);
 }
 
