@@ -1,5 +1,6 @@
 #include "model/io/gmsh_session.hpp"
 
+#include <algorithm>
 #include <clocale>
 #include <gmsh.h>
 #include <omp.h>
@@ -44,6 +45,18 @@ void GmshSession::close() noexcept {
   }
   omp_set_num_threads(omp_threads_);
   std::setlocale(LC_NUMERIC, numeric_locale_.c_str());
+}
+
+std::unordered_map<std::size_t, index_t>
+dense_node_ids(const std::vector<std::size_t>& element_nodes) {
+  std::vector<std::size_t> used = element_nodes;
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  std::unordered_map<std::size_t, index_t> id;
+  id.reserve(used.size());
+  for (std::size_t i = 0; i < used.size(); ++i)
+    id.emplace(used[i], static_cast<index_t>(i));
+  return id;
 }
 
 } // namespace blunt

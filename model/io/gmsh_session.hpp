@@ -2,8 +2,13 @@
 // Gmsh C++ API in blunt goes through (model/io/msh_reader.cpp, model/mesh/volume_mesher.cpp).
 #pragma once
 
+#include "model/core/types.hpp"
+
+#include <cstddef>
 #include <mutex>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 namespace blunt {
 
@@ -31,5 +36,11 @@ private:
   int omp_threads_;
   std::string numeric_locale_;
 };
+
+// Dense 0-based indices, in ascending tag order, for the Gmsh node tags that appear in
+// `element_nodes` (the flat node list of getElementsByType). Nodes no element uses get none:
+// they would have no mass in the solver.
+std::unordered_map<std::size_t, index_t>
+dense_node_ids(const std::vector<std::size_t>& element_nodes);
 
 } // namespace blunt

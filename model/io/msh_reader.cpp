@@ -85,19 +85,6 @@ TetTable read_tets(const std::string& path) {
   return t;
 }
 
-// Dense 0-based indices for the nodes the tetrahedra use, in ascending tag order. Nodes no
-// tetrahedron uses are dropped: they would have no mass in the solver.
-std::unordered_map<std::size_t, index_t> dense_node_ids(const TetTable& t) {
-  std::vector<std::size_t> used = t.nodes;
-  std::sort(used.begin(), used.end());
-  used.erase(std::unique(used.begin(), used.end()), used.end());
-  std::unordered_map<std::size_t, index_t> id;
-  id.reserve(used.size());
-  for (std::size_t i = 0; i < used.size(); ++i)
-    id.emplace(used[i], static_cast<index_t>(i));
-  return id;
-}
-
 std::vector<Vec3> node_positions(const std::string& path,
                                  const std::unordered_map<std::size_t, index_t>& id, real scale) {
   std::vector<std::size_t> tags;
@@ -209,7 +196,7 @@ void check_volumes(const std::string& path, const TetTable& t, const ImportedMes
 ImportedMesh read_open_model(const std::string& path, real scale) {
   check_volume_element_types(path);
   const TetTable t = read_tets(path);
-  const auto id = dense_node_ids(t);
+  const auto id = dense_node_ids(t.nodes);
   ImportedMesh mesh;
   mesh.nodes = node_positions(path, id, scale);
   mesh.tets.resize(t.tags.size());

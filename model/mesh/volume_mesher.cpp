@@ -98,21 +98,15 @@ TetMesh extract_tets(const std::string& source) {
   TetTable t;
   gmsh::model::mesh::getElementsByType(kTet4, t.tags, t.nodes);
   if (t.tags.empty()) fail(source, "Gmsh made no tetrahedra from the surface");
-  std::vector<std::size_t> used = t.nodes;
-  std::sort(used.begin(), used.end());
-  used.erase(std::unique(used.begin(), used.end()), used.end());
-  std::unordered_map<std::size_t, index_t> id;
-  id.reserve(used.size());
-  for (std::size_t i = 0; i < used.size(); ++i)
-    id.emplace(used[i], static_cast<index_t>(i));
+  const std::unordered_map<std::size_t, index_t> id = dense_node_ids(t.nodes);
 
   std::vector<std::size_t> tags;
   std::vector<double> coords, parametric;
   gmsh::model::mesh::getNodes(tags, coords, parametric, -1, -1, /*includeBoundary=*/false,
                               /*returnParametricCoord=*/false);
   TetMesh mesh;
-  mesh.nodes.resize(used.size());
-  std::vector<bool> seen(used.size(), false);
+  mesh.nodes.resize(id.size());
+  std::vector<bool> seen(id.size(), false);
   for (std::size_t i = 0; i < tags.size(); ++i) {
     auto it = id.find(tags[i]);
     if (it == id.end()) continue;
