@@ -166,8 +166,7 @@ void build_local_numbering(TetBlock& b, size_t model_nodes) {
       b.local_node_elems[fill[b.local_nodes[e][k]]++] = static_cast<index_t>(e);
 }
 
-void build_rigid_body(const Case& c, const PartCase& pc, int part, Model& m,
-                      const std::vector<index_t>& nodes) {
+void build_rigid_body(const PartCase& pc, int part, Model& m, const std::vector<index_t>& nodes) {
   RigidBody body;
   body.name = pc.name;
   body.part = part;
@@ -213,7 +212,6 @@ void build_rigid_body(const Case& c, const PartCase& pc, int part, Model& m,
     const Vec3 r = m.x0[n] - center;
     m.v0[n] = rc.velocity + rc.angular_velocity.cross(r);
   }
-  (void)c;
   m.rigid_bodies.push_back(std::move(body));
 }
 
@@ -359,7 +357,7 @@ std::shared_ptr<const Model> build_model(const Case& c) {
   for (size_t p = 0; p < c.parts.size(); ++p) {
     if (m.materials[m.parts[p].material].law_name != "rigid") continue;
     m.parts[p].rigid_body = static_cast<int>(m.rigid_bodies.size());
-    build_rigid_body(c, c.parts[p], static_cast<int>(p), m, a.part_nodes[p]);
+    build_rigid_body(c.parts[p], static_cast<int>(p), m, a.part_nodes[p]);
     std::vector<index_t> ids;
     for (const auto& t : a.part_tets[p]) {
       ids.push_back(topo_tet++);

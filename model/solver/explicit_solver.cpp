@@ -80,7 +80,14 @@ struct OutputClock { // due times for history rows and frames
 } // namespace
 
 RunStatistics run_model(const Model& m, Observer& observer) {
-  if (m.run.threads > 0) omp_set_num_threads(m.run.threads);
+  // The case's thread count holds for this run only; the caller's setting is restored after.
+  struct ThreadCount {
+    int saved = omp_get_max_threads();
+    explicit ThreadCount(int wanted) {
+      if (wanted > 0) omp_set_num_threads(wanted);
+    }
+    ~ThreadCount() { omp_set_num_threads(saved); }
+  } thread_count(m.run.threads);
   RunStatistics stats;
   stats.threads = omp_get_max_threads();
   const auto wall_start = std::chrono::steady_clock::now();
