@@ -15,7 +15,7 @@ using namespace blunt;
 
 // 24 x 24 x 29 cells x 6 tets = 100,224 tets of 10 mm, a soft-tissue sized block.
 Case block_case(const std::string& law, const ParamValues& params, Formulation formulation,
-                std::vector<PronyTerm> prony = {}) {
+                std::vector<PronyTerm> prony = {}, std::array<int, 3> cells = {24, 24, 29}) {
   Case c;
   c.file = "bench";
   c.run.end_time = 1;
@@ -30,7 +30,7 @@ Case block_case(const std::string& law, const ParamValues& params, Formulation f
   p.name = "block";
   p.material = "m";
   p.formulation = formulation;
-  p.block = BlockSource{Vec3::Zero(), Vec3(0.24, 0.24, 0.29), {24, 24, 29}};
+  p.block = BlockSource{Vec3::Zero(), 0.01 * Vec3(cells[0], cells[1], cells[2]), cells};
   c.parts.push_back(p);
   return c;
 }
@@ -76,6 +76,11 @@ void BM_mooney_rivlin_tet4(benchmark::State& st) {
 void BM_mooney_rivlin_anp(benchmark::State& st) {
   run_steps(st, block_case("mooney_rivlin", mooney, Formulation::tet4_anp));
 }
+// 2,400 tets: the whole model stays in cache, which shows how much of the large block's cost is
+// memory traffic.
+void BM_mooney_rivlin_anp_in_cache(benchmark::State& st) {
+  run_steps(st, block_case("mooney_rivlin", mooney, Formulation::tet4_anp, {}, {10, 8, 5}));
+}
 void BM_mooney_rivlin_prony_anp(benchmark::State& st) {
   run_steps(st, block_case("mooney_rivlin", mooney, Formulation::tet4_anp,
                            {{631, 0.28e-3}, {711, 3e-3}}));
@@ -89,6 +94,7 @@ void BM_plastic_kinematic_tet4(benchmark::State& st) {
 BENCHMARK(BM_elastic_tet4)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_mooney_rivlin_tet4)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_mooney_rivlin_anp)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_mooney_rivlin_anp_in_cache)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_mooney_rivlin_prony_anp)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_plastic_kinematic_tet4)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 

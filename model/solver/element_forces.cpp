@@ -27,7 +27,7 @@ void average_nodal_jacobians(const TetBlock& b, const std::vector<Vec3>& x, Bloc
     for (index_t k = b.local_node_elem_offsets[a]; k < b.local_node_elem_offsets[a + 1]; ++k)
       v += s.current_volume[b.local_node_elems[k]];
     const real v0 = s.nodal_volume0[a];
-    s.nodal_J[a] = v0 > 0 ? v / v0 : 1;
+    s.nodal_J[b.local_to_global[a]] = v0 > 0 ? v / v0 : 1;
   }
 }
 
@@ -82,9 +82,8 @@ ElementPassResult block_kernel(const Law& law, std::vector<typename Law::State>&
     }
     real J_vol = J;
     if constexpr (averaged_pressure) {
-      const auto& loc = b.local_nodes[e];
-      J_vol =
-          0.25 * (s.nodal_J[loc[0]] + s.nodal_J[loc[1]] + s.nodal_J[loc[2]] + s.nodal_J[loc[3]]);
+      J_vol = 0.25 *
+              (s.nodal_J[conn[0]] + s.nodal_J[conn[1]] + s.nodal_J[conn[2]] + s.nodal_J[conn[3]]);
     }
 
     LawOutput out;
