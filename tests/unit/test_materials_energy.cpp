@@ -72,15 +72,7 @@ TEST(MaterialsEnergy, OgdenStressIsEnergyDerivative) {
   // by the pressure
   check_energy_derivative(
       OgdenLaw({.density = 1100, .nu = 0.4999, .mu1 = 0.0196e6, .alpha1 = 10.3043}), 1e-6);
-  check_energy_derivative(OgdenLaw({.density = 1000,
-                                    .nu = 0.3,
-                                    .mu1 = 3000,
-                                    .mu2 = -500,
-                                    .mu3 = 200,
-                                    .alpha1 = 3,
-                                    .alpha2 = -2,
-                                    .alpha3 = 8}),
-                          1e-6);
+  check_energy_derivative(test::three_term_ogden(0.3), 1e-6);
   check_energy_derivative(OgdenLaw({.density = 1000, .nu = 0.2, .mu1 = 1000, .alpha1 = 10.3043}),
                           1e-6);
 }

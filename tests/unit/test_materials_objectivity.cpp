@@ -74,14 +74,7 @@ TEST(MaterialsObjectivity, Ogden) {
   // deviator is not swamped by the pressure, and the vein with Prony history
   const OgdenLaw::Params vein{.density = 1100, .nu = 0.4999, .mu1 = 0.0196e6, .alpha1 = 10.3043};
   check_objective(OgdenLaw(vein));
-  check_objective(OgdenLaw({.density = 1000,
-                            .nu = 0.3,
-                            .mu1 = 3000,
-                            .mu2 = -500,
-                            .mu3 = 200,
-                            .alpha1 = 3,
-                            .alpha2 = -2,
-                            .alpha3 = 8}));
+  check_objective(test::three_term_ogden(0.3));
   check_objective(Viscoelastic<OgdenLaw>(vein, prony));
 }
 

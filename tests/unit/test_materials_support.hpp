@@ -5,6 +5,7 @@
 #pragma once
 
 #include "model/materials/law.hpp"
+#include "model/materials/ogden.hpp"
 
 #include <cmath>
 #include <functional>
@@ -12,6 +13,18 @@
 namespace blunt::test {
 
 inline constexpr double pi = 3.14159265358979323846;
+
+// A three-term Ogden set with a negative exponent, the hard case for the spectral stress.
+inline OgdenLaw three_term_ogden(real nu) {
+  return OgdenLaw({.density = 1000,
+                   .nu = nu,
+                   .mu1 = 3000,
+                   .mu2 = -500,
+                   .mu3 = 200,
+                   .alpha1 = 3,
+                   .alpha2 = -2,
+                   .alpha3 = 8});
+}
 
 // One step of `law` from its state `s` to F; J_vol = det F unless given. The tests spell out
 // the previous F of the path they drive, but it is not an input: laws keep the history they

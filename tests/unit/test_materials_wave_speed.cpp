@@ -99,15 +99,7 @@ TEST(MaterialsWaveSpeed, OgdenBoundsTheAcousticSpeed) {
   check_wave_speed(OgdenLaw({.density = 1100, .nu = 0.4999, .mu1 = 0.0196e6, .alpha1 = 10.3043}),
                    0.3);
   check_wave_speed(OgdenLaw({.density = 1100, .nu = 0.2, .mu1 = 0.0196e6, .alpha1 = 10.3043}), 0.3);
-  check_wave_speed(OgdenLaw({.density = 1000,
-                             .nu = 0.2,
-                             .mu1 = 3000,
-                             .mu2 = -500,
-                             .mu3 = 200,
-                             .alpha1 = 3,
-                             .alpha2 = -2,
-                             .alpha3 = 8}),
-                   0.3);
+  check_wave_speed(test::three_term_ogden(0.2), 0.3);
 }
 
 TEST(MaterialsWaveSpeed, ViscoelasticBoundsTheInstantaneousAcousticSpeed) {
