@@ -60,6 +60,22 @@ inline VelocityCase velocity(const std::string& name, NodeSelection nodes, Vec3 
   return VelocityCase{std::move(nodes), v, dofs, name};
 }
 
+// History channels: the node nearest a point, a part, or a fix / prescribed velocity's reaction.
+inline HistoryCase node_history(const std::string& name, Vec3 point) {
+  HistoryCase h;
+  h.kind = HistoryCase::Kind::node;
+  h.name = name;
+  h.point = point;
+  return h;
+}
+inline HistoryCase target_history(HistoryCase::Kind kind, const std::string& name) {
+  HistoryCase h;
+  h.kind = kind;
+  h.name = name;
+  h.target = name;
+  return h;
+}
+
 // Keeps the history table and the frames of a run.
 class RecordingObserver : public Observer {
 public:

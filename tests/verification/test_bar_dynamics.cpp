@@ -30,12 +30,7 @@ TEST(BarWave, FrontTravelsAtDilatationalSpeed) {
   c.fixes.push_back(fix("lateral", box(lo, hi), {false, true, true}));
   c.prescribed_velocities.push_back(velocity("striker", box(Vec3(-1, -1, -1), Vec3(1e-9, 1, 1)),
                                              Vec3(1, 0, 0), {true, false, false}));
-  HistoryCase a, b;
-  a.name = "a";
-  a.point = Vec3(0.05, 0, 0);
-  b.name = "b";
-  b.point = Vec3(0.15, 0, 0);
-  c.histories = {a, b};
+  c.histories = {node_history("a", Vec3(0.05, 0, 0)), node_history("b", Vec3(0.15, 0, 0))};
   RecordingObserver rec;
   const RunStatistics st = run_model(*build_model(c), rec);
   ASSERT_TRUE(st.completed) << st.stop_reason;

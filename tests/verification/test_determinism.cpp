@@ -31,10 +31,7 @@ Case impact_case(int threads) {
   c.initial_velocities.push_back(velocity("swing", box(Vec3(0.12, -1, -1), Vec3(1, 1, 1)),
                                           Vec3(0, 0, 20), {true, true, true}));
   c.gravity = Vec3(0, 0, -9.81);
-  HistoryCase h;
-  h.name = "probe";
-  h.point = Vec3(0.01, 0.02, 0.03);
-  c.histories.push_back(h);
+  c.histories.push_back(node_history("probe", Vec3(0.01, 0.02, 0.03)));
   return c;
 }
 

@@ -16,10 +16,7 @@ TEST(Gravity, UnsupportedBlockFallsFreelyAndGravityWorkBecomesKineticEnergy) {
   c.materials.push_back(material("gel", "elastic", 1000, {{"E", 1e5}, {"nu", 0.3}}));
   c.parts.push_back(block_part("block", "gel", Vec3::Zero(), Vec3(0.02, 0.02, 0.02), {2, 2, 2}));
   c.gravity = Vec3(0, 0, -9.81);
-  HistoryCase h;
-  h.name = "corner";
-  h.point = Vec3(0, 0, 0);
-  c.histories.push_back(h);
+  c.histories.push_back(node_history("corner", Vec3(0, 0, 0)));
   RecordingObserver rec;
   ASSERT_TRUE(run_model(*build_model(c), rec).completed);
   const auto& last = rec.rows.back();
@@ -43,11 +40,7 @@ Case rigid_case() {
   c.parts.push_back(block_part("fist", "steel", Vec3::Zero(), Vec3(0.09, 0.05, 0.03), {3, 2, 1}));
   c.parts.back().rigid.angular_velocity = Vec3(3, 40, 0.5); // close to the unstable middle axis
   c.parts.back().rigid.velocity = Vec3(1, 0, 0);
-  HistoryCase h;
-  h.kind = HistoryCase::Kind::part;
-  h.name = "fist";
-  h.target = "fist";
-  c.histories.push_back(h);
+  c.histories.push_back(target_history(HistoryCase::Kind::part, "fist"));
   return c;
 }
 

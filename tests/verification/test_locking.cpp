@@ -64,11 +64,7 @@ real compression_modulus(Platens platens, Formulation f, real nu) {
   }
   platen.rise_time = 0.1 * load_time;
   c.prescribed_velocities.push_back(platen);
-  HistoryCase h;
-  h.kind = HistoryCase::Kind::boundary;
-  h.name = "platen";
-  h.target = "platen";
-  c.histories.push_back(h);
+  c.histories.push_back(target_history(HistoryCase::Kind::boundary, "platen"));
   RecordingObserver rec;
   const RunStatistics st = run_model(*build_model(c), rec);
   EXPECT_TRUE(st.completed) << st.stop_reason;
