@@ -51,17 +51,17 @@ std::string plural(const std::string& noun) {
              plural(kind) + ": " + quoted_list(known) + "; " + how_to_add);
 }
 
+// Keys that select nodes; exactly one of them is given.
+constexpr std::array<std::string_view, 3> selection_keys{"part", "box", "node_set"};
+
+} // namespace
+
 std::string checked_part(TableReader& t, std::string_view key, const std::string& name,
                          const Case& c) {
   if (!find_part(c, name))
     unknown_name(t, key, "part", name, part_names(c), "parts are defined by [[part]] tables");
   return name;
 }
-
-// Keys that select nodes; exactly one of them is given.
-constexpr std::array<std::string_view, 3> selection_keys{"part", "box", "node_set"};
-
-} // namespace
 
 NodeSelection read_node_selection(TableReader& t, const Case& so_far) {
   int given = 0;

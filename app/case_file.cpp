@@ -107,6 +107,12 @@ Case parse_case_text(std::string text, const std::string& path) {
   if (std::optional<TableReader> gravity = root.table("gravity"))
     c.gravity = read_gravity(*gravity);
 
+  NameRegistry contact_names("contact");
+  for (TableReader& t : root.tables("contact")) {
+    c.contacts.push_back(read_contact(t, c));
+    contact_names.add(c.contacts.back().name, name_location(t));
+  }
+
   NameRegistry history_names("history");
   for (TableReader& t : root.tables("history")) {
     c.histories.push_back(read_history(t, c));

@@ -18,9 +18,13 @@ FixCase read_fix(TableReader& t, const Case& so_far);
 VelocityCase read_velocity(TableReader& t, const Case& so_far, bool prescribed);
 Vec3 read_gravity(TableReader& t);
 HistoryCase read_history(TableReader& t, const Case& so_far);
+ContactCase read_contact(TableReader& t, const Case& so_far);
 
 // Shared by the readers above.
 NodeSelection read_node_selection(TableReader& t, const Case& so_far);
 std::array<bool, 3> read_dofs(TableReader& t);
+// `name` when a part of that name was read, else an error with a did-you-mean and the list.
+std::string checked_part(TableReader& t, std::string_view key, const std::string& name,
+                         const Case& c);
 
 } // namespace blunt

@@ -229,6 +229,15 @@ std::optional<std::array<int, 3>> TableReader::int_triple(std::string_view key) 
   return out;
 }
 
+std::optional<bool> TableReader::boolean(std::string_view key) {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  if (!n->is_boolean())
+    fail(key, "expected true or false, got " + toml_type_name(*n),
+         "write " + std::string(key) + " = true or " + std::string(key) + " = false (no quotes)");
+  return n->as_boolean()->get();
+}
+
 std::optional<std::array<bool, 3>> TableReader::bool_triple(std::string_view key) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;

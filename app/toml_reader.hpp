@@ -50,6 +50,7 @@ public:
   std::optional<long long> integer(std::string_view key);
   std::optional<Vec3> vector(std::string_view key, Dimension d);
   std::optional<std::array<int, 3>> int_triple(std::string_view key);
+  std::optional<bool> boolean(std::string_view key);
   std::optional<std::array<bool, 3>> bool_triple(std::string_view key);
   std::optional<std::vector<std::string>> string_list(std::string_view key);
   std::optional<TableReader> table(std::string_view key); // [key] or key = { ... }

@@ -1,6 +1,7 @@
 // Case -> Model: meshes every part, precomputes shape gradients, volumes, lumped masses, mass
 // scaling, rigid-body properties, node selections and the node-corner gather lists. Every check
 // that can fail on user input happens here, before the first step.
+#include "model/build/build_contacts.hpp"
 #include "model/build/model.hpp"
 #include "model/build/node_selection.hpp"
 #include "model/elements/tet4.hpp"
@@ -266,6 +267,8 @@ std::shared_ptr<const Model> build_model(const Case& c) {
 
   const size_t node_count = a.nodes.size();
   m.x0 = a.nodes;
+  // Contact first: resolving overlaps may move nodes before any reference geometry is taken.
+  build_contacts(c, part_index, a.part_tets, m);
   m.v0.assign(node_count, Vec3::Zero());
   m.mass.assign(node_count, 0);
   m.node_rigid_body.assign(node_count, -1);

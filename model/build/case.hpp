@@ -91,6 +91,27 @@ struct HistoryCase {
   InputLocation where;
 };
 
+// Coulomb friction with an exponential decay from the static to the dynamic coefficient as the
+// sliding speed grows (LS-DYNA FS, FD, DC): mu = dynamic + (static - dynamic) exp(-decay |v|).
+struct FrictionCase {
+  real static_coefficient = 0;
+  real dynamic_coefficient = 0;
+  real decay = 0; // s/m
+};
+
+// Penalty contact between the surfaces of two parts, node-to-face in both directions (LS-DYNA
+// *CONTACT_AUTOMATIC_SURFACE_TO_SURFACE).
+struct ContactCase {
+  std::string name; // column prefix of the pair's force in histories.csv
+  std::string part_a, part_b;
+  FrictionCase friction;
+  real penalty_scale = 0.1; // LS-DYNA SLSFAC: fraction of the face's element stiffness
+  bool soft = false;        // LS-DYNA SOFT=1: at least the stiffness of nodal mass over dt^2
+  real soft_scale = 0.1;    // LS-DYNA SOFSCL
+  enum class InitialPenetration { refuse, move } initial_penetration = InitialPenetration::refuse;
+  InputLocation where;
+};
+
 struct RunCase {
   real end_time = 0;         // s
   real frame_interval = 0;   // s; 0: first and last frame only
@@ -114,6 +135,7 @@ struct Case {
   std::vector<VelocityCase> prescribed_velocities;
   Vec3 gravity = Vec3::Zero();
   std::vector<HistoryCase> histories;
+  std::vector<ContactCase> contacts;
 };
 
 } // namespace blunt

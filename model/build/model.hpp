@@ -4,6 +4,8 @@
 #pragma once
 
 #include "model/build/case.hpp"
+#include "model/contact/contact_pair.hpp"
+#include "model/contact/contact_surface.hpp"
 #include "model/elements/tet4.hpp"
 #include "model/materials/law_registry.hpp"
 #include "model/solver/run.hpp"
@@ -107,6 +109,9 @@ struct Model {
   std::vector<RigidBody> rigid_bodies;
   std::vector<NodeConstraint> constraints; // fixes first, then prescribed velocities
   std::vector<HistoryChannel> histories;
+
+  std::vector<ContactSurface> contact_surfaces; // one per part that takes part in contact
+  std::vector<ContactPair> contacts;
 
   ModelSummary summary;
   // Tets of every part (deformable and rigid) for output.

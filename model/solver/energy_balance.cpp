@@ -34,13 +34,15 @@ EnergyReport energy_report(const Model& model, const SolverState& s) {
   for (const PartSummary& p : model.summary.parts)
     r.added_mass += p.added_mass;
   r.eroded_mass = s.energy.eroded_mass;
+  r.contact = s.contact.work;
+  r.friction = s.contact.friction_work;
   return r;
 }
 
 real energy_error(const EnergyReport& now, const EnergyReport& initial) {
-  const real scale =
-      std::max({std::abs(initial.total()), now.kinetic, std::abs(now.internal),
-                std::abs(now.external_work), now.dissipated + now.bulk_viscous, real(1e-30)});
+  const real scale = std::max(
+      {std::abs(initial.total()), now.kinetic, std::abs(now.internal), std::abs(now.external_work),
+       now.dissipated + now.bulk_viscous + std::abs(now.contact), real(1e-30)});
   return (now.total() - initial.total()) / scale;
 }
 

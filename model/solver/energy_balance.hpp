@@ -1,5 +1,6 @@
 // The energy balance reported in every history row (as LS-DYNA glstat / OpenRadioss ref.extract):
-//   kinetic + internal + dissipated + bulk_viscous + eroded - external_work = initial total
+//   kinetic + internal + dissipated + bulk_viscous + eroded + contact - external_work
+//     = initial total
 // `internal` is the recoverable energy of alive elements: integrated internal work minus what
 // was dissipated (plasticity, viscoelasticity, bulk viscosity) or removed by erosion.
 #pragma once
@@ -15,10 +16,12 @@ struct EnergyReport {
   real bulk_viscous = 0;
   real eroded = 0;        // stored and kinetic energy of eroded elements
   real external_work = 0; // gravity and constraint reactions
+  real contact = 0;       // taken by contact forces: penalty springs and friction
+  real friction = 0;      // the friction part of `contact`
   real added_mass = 0;    // kg, by mass scaling
   real eroded_mass = 0;   // kg
   real total() const {
-    return kinetic + internal + dissipated + bulk_viscous + eroded - external_work;
+    return kinetic + internal + dissipated + bulk_viscous + eroded + contact - external_work;
   }
 };
 

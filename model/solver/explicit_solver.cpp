@@ -1,6 +1,7 @@
 // Central-difference time loop (see docs/time_loop.md for the order of phases):
 //   v(n+1/2) = v(n-1/2) + dt_avg f(n)/m ; constraints ; x(n+1) = x(n) + dt v(n+1/2) ;
 //   f(n+1) from the elements ; dt(n+1) = safety * min over elements.
+#include "model/contact/penalty_contact.hpp"
 #include "model/elements/tet4.hpp"
 #include "model/solver/energy_balance.hpp"
 #include "model/solver/outputs.hpp"
@@ -111,6 +112,7 @@ RunStatistics run_model(const Model& m, Observer& observer) {
   ElementPassSettings settings{0, m.run.bulk_viscosity_quadratic, m.run.bulk_viscosity_linear,
                                true};
   ElementPassResult pass = compute_internal_forces(m, s, settings);
+  compute_contact_forces(m, s, 0);
   EnergyReport energy0;
   bool have_energy0 = false;
   real dt_prev = 0, first_dt = 0;
@@ -127,7 +129,10 @@ RunStatistics run_model(const Model& m, Observer& observer) {
       failure = describe_inversion(m, s, pass.inverted);
     else if (pass.non_finite)
       failure = "non-finite stress at t = " + format_time(s.time) + " s: the run went unstable";
-    if (pass.failed > 0) erode_failed_elements(m, s);
+    if (pass.failed > 0) {
+      erode_failed_elements(m, s);
+      refresh_contact_surfaces(m, s);
+    }
 
     const real dt_stable = m.run.dt_safety * pass.min_dt;
     if (s.step == 0) first_dt = dt_stable;
@@ -182,6 +187,7 @@ RunStatistics run_model(const Model& m, Observer& observer) {
     settings.dt = dt;
     settings.store_outputs = frame_clock.due(s.time, end);
     pass = compute_internal_forces(m, s, settings);
+    compute_contact_forces(m, s, dt);
 
     if ((s.step & 63) == 0 && wall_seconds() - last_progress > 0.5) {
       last_progress = wall_seconds();

@@ -32,6 +32,8 @@ std::vector<std::string> history_columns(const Model& model) {
                                 "bulk_viscous_work",
                                 "eroded_energy",
                                 "external_work",
+                                "contact_energy",
+                                "friction_work",
                                 "added_mass",
                                 "eroded_mass",
                                 "energy_error"};
@@ -51,14 +53,21 @@ std::vector<std::string> history_columns(const Model& model) {
       break;
     }
   }
+  // Per contact pair (as LS-DYNA rcforc): the resultant contact force on the first part, the
+  // deepest penetration and the number of slave nodes in contact.
+  for (const ContactPair& pair : model.contacts) {
+    append_vec(cols, pair.name + ".f");
+    cols.push_back(pair.name + ".penetration");
+    cols.push_back(pair.name + ".nodes");
+  }
   return cols;
 }
 
 std::vector<real> history_row(const Model& model, const SolverState& s, real dt,
                               const EnergyReport& e, real energy_error) {
-  std::vector<real> row{s.time,         dt,       e.kinetic,       e.internal,   e.dissipated,
-                        e.bulk_viscous, e.eroded, e.external_work, e.added_mass, e.eroded_mass,
-                        energy_error};
+  std::vector<real> row{
+      s.time,          dt,        e.kinetic,  e.internal,   e.dissipated,  e.bulk_viscous, e.eroded,
+      e.external_work, e.contact, e.friction, e.added_mass, e.eroded_mass, energy_error};
   const auto push = [&](const Vec3& v) { row.insert(row.end(), {v.x(), v.y(), v.z()}); };
   for (const HistoryChannel& h : model.histories) {
     switch (h.kind) {
@@ -102,6 +111,11 @@ std::vector<real> history_row(const Model& model, const SolverState& s, real dt,
       break;
     }
     }
+  }
+  for (const ContactPairState& pair : s.contact.pairs) {
+    push(pair.force_on_a);
+    row.push_back(pair.max_penetration);
+    row.push_back(static_cast<real>(pair.active_nodes));
   }
   return row;
 }

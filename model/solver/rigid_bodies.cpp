@@ -54,8 +54,9 @@ void advance_rigid_momenta(const Model& model, real dt_before, real dt_after, So
     Vec3 force = body.mass * model.gravity;
     Vec3 torque = Vec3::Zero();
     for (const index_t n : body.nodes) {
-      force += s.f_int[n];
-      torque += (s.x[n] - rs.center).cross(s.f_int[n]);
+      const Vec3 f = s.f_int[n] + s.f_contact[n];
+      force += f;
+      torque += (s.x[n] - rs.center).cross(f);
     }
     force = masked(force, body.free_translation);
     torque = masked(torque, body.free_rotation);

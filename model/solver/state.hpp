@@ -3,6 +3,7 @@
 #pragma once
 
 #include "model/build/model.hpp"
+#include "model/contact/contact_state.hpp"
 
 #include <variant>
 #include <vector>
@@ -66,6 +67,9 @@ struct SolverState {
   std::vector<Vec3> reaction; // constraint reaction at each node (zero elsewhere)
   std::vector<BlockState> blocks;
   std::vector<RigidBodyState> rigid;
+  std::vector<Vec3> f_contact;      // contact force at t_n (zero away from contact surfaces)
+  std::vector<Vec3> f_contact_prev; // at t_{n-1}, for the contact-work trapezoid
+  ContactState contact;
   EnergyAccounts energy;
 };
 

@@ -1,5 +1,6 @@
 #include "model/solver/step_phases.hpp"
 
+#include "model/contact/penalty_contact.hpp"
 #include "model/solver/rigid_bodies.hpp"
 
 #include <algorithm>
@@ -17,6 +18,9 @@ SolverState initial_state(const Model& m) {
   s.mass = m.mass;
   s.node_work.assign(n, 0);
   s.reaction.assign(n, Vec3::Zero());
+  s.f_contact.assign(n, Vec3::Zero());
+  s.f_contact_prev.assign(n, Vec3::Zero());
+  s.contact = initial_contact_state(m);
   s.corner_force.assign(static_cast<size_t>(m.corner_count), Vec3::Zero());
   for (const TetBlock& b : m.blocks) {
     BlockState bs;
@@ -96,7 +100,7 @@ void update_velocities(const Model& m, real dt_before, real dt_after, SolverStat
       s.v_full[i] = s.v[i];
       continue;
     }
-    const Vec3 a = s.f_int[i] / s.mass[i] + m.gravity;
+    const Vec3 a = (s.f_int[i] + s.f_contact[i]) / s.mass[i] + m.gravity;
     s.v_full[i] = s.v[i] + dt_before * a;
     s.v[i] += dt_v * a;
   }

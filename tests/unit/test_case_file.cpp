@@ -307,10 +307,10 @@ nu = 0.3
 }
 
 TEST_F(CaseFileTest, UnknownSectionIsNamed) {
-  const std::string text = minimal + "\n[contact]\npenalty = 1\n";
+  const std::string text = minimal + "\n[airbag]\npressure = 1\n";
   const InputError e = error_of(text);
-  EXPECT_EQ(e.where().key, "contact");
-  EXPECT_EQ(e.where().line, line_with(text, "[contact]"));
+  EXPECT_EQ(e.where().key, "airbag");
+  EXPECT_EQ(e.where().line, line_with(text, "[airbag]"));
   EXPECT_TRUE(contains(e.what(), "allowed keys here: title, run, material, part")) << e.what();
 }
 

@@ -1,0 +1,105 @@
+#include "model/contact/contact_surface.hpp"
+
+#include "model/elements/tet4.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+namespace blunt {
+
+namespace {
+
+// Outward faces of a positively oriented tet (x1-x0) x (x2-x0) . (x3-x0) > 0: each triple's
+// normal (b-a) x (c-a) points away from the fourth node.
+constexpr std::array<std::array<int, 3>, 4> outward_faces{
+    {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}}};
+
+bool alive_at(const std::vector<unsigned char>& alive, size_t t) {
+  return alive.empty() || alive[t] != 0;
+}
+
+} // namespace
+
+void extract_boundary(ContactSurface& s, const std::vector<unsigned char>& tet_alive) {
+  struct Entry {
+    std::array<index_t, 3> key; // sorted nodes
+    index_t tet;
+    int face;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(4 * s.tets.size());
+  for (size_t t = 0; t < s.tets.size(); ++t) {
+    if (!alive_at(tet_alive, t)) continue;
+    for (int f = 0; f < 4; ++f) {
+      std::array<index_t, 3> key;
+      for (int k = 0; k < 3; ++k)
+        key[k] = s.tets[t][outward_faces[f][k]];
+      std::sort(key.begin(), key.end());
+      entries.push_back({key, static_cast<index_t>(t), f});
+    }
+  }
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    return std::tie(a.key, a.tet, a.face) < std::tie(b.key, b.tet, b.face);
+  });
+  s.faces.clear();
+  s.face_tet.clear();
+  s.nodes.clear();
+  for (size_t i = 0; i < entries.size();) {
+    size_t j = i + 1;
+    while (j < entries.size() && entries[j].key == entries[i].key)
+      ++j;
+    if (j == i + 1) { // a face of one tet only: on the boundary
+      const auto& tet = s.tets[entries[i].tet];
+      const auto& local = outward_faces[entries[i].face];
+      s.faces.push_back({tet[local[0]], tet[local[1]], tet[local[2]]});
+      s.face_tet.push_back(entries[i].tet);
+      s.nodes.insert(s.nodes.end(), entries[i].key.begin(), entries[i].key.end());
+    }
+    i = j;
+  }
+  std::sort(s.nodes.begin(), s.nodes.end());
+  s.nodes.erase(std::unique(s.nodes.begin(), s.nodes.end()), s.nodes.end());
+}
+
+void compute_penalty_data(ContactSurface& s, const std::vector<Vec3>& x,
+                          const std::vector<unsigned char>& tet_alive) {
+  const size_t nf = s.faces.size();
+  s.face_stiffness.assign(nf, 0);
+  s.face_depth_limit.assign(nf, 0);
+  s.face_size.assign(nf, 0);
+  std::vector<real> node_area(s.nodes.size(), 0), node_volume(s.nodes.size(), 0);
+  const auto slot = [&](index_t n) {
+    return static_cast<size_t>(std::lower_bound(s.nodes.begin(), s.nodes.end(), n) -
+                               s.nodes.begin());
+  };
+  for (size_t f = 0; f < nf; ++f) {
+    const auto& face = s.faces[f];
+    const Vec3 &a = x[face[0]], &b = x[face[1]], &c = x[face[2]];
+    const real area = 0.5 * (b - a).cross(c - a).norm();
+    const auto& t = s.tets[s.face_tet[f]];
+    const std::array<Vec3, 4> X{x[t[0]], x[t[1]], x[t[2]], x[t[3]]};
+    const real volume = std::abs(tet4::signed_volume(X[0], X[1], X[2], X[3]));
+    s.face_stiffness[f] = volume > 0 ? s.modulus * area * area / volume : 0;
+    s.face_depth_limit[f] = 0.5 * tet4::min_altitude(X, volume);
+    s.face_size[f] =
+        std::sqrt(std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()}));
+    for (const index_t n : face)
+      node_area[slot(n)] += area / 3;
+  }
+  for (size_t t = 0; t < s.tets.size(); ++t) {
+    if (!tet_alive.empty() && !tet_alive[t]) continue;
+    const auto& e = s.tets[t];
+    const real v = std::abs(tet4::signed_volume(x[e[0]], x[e[1]], x[e[2]], x[e[3]]));
+    for (const index_t n : e) {
+      const size_t k = slot(n);
+      if (k < s.nodes.size() && s.nodes[k] == n) node_volume[k] += 0.25 * v;
+    }
+  }
+  s.node_stiffness.assign(s.nodes.size(), 0);
+  for (size_t k = 0; k < s.nodes.size(); ++k)
+    if (node_volume[k] > 0)
+      s.node_stiffness[k] = s.modulus * node_area[k] * node_area[k] / node_volume[k];
+}
+
+} // namespace blunt

@@ -1,0 +1,219 @@
+#include "model/contact/penalty_contact.hpp"
+
+#include "model/contact/closest_point.hpp"
+#include "model/contact/coulomb_friction.hpp"
+#include "model/solver/parallel.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+
+namespace blunt {
+
+namespace {
+
+real contact_stiffness(const ContactPair& pair, const ContactSurface& slave, size_t slot,
+                       const ContactSurface& master, index_t face, const std::vector<real>& mass,
+                       real dt0) {
+  const real k_slave = slave.node_stiffness[slot], k_master = master.face_stiffness[face];
+  real k = slave.rigid ? k_master : master.rigid ? k_slave : std::min(k_slave, k_master);
+  k *= pair.penalty_scale;
+  if (!(dt0 > 0)) return k;
+  const auto& f = master.faces[face];
+  const real m_slave = mass[slave.nodes[slot]];
+  const real m_master = (mass[f[0]] + mass[f[1]] + mass[f[2]]) / 3;
+  const real m_star = slave.rigid    ? m_master
+                      : master.rigid ? m_slave
+                                     : m_slave * m_master / (m_slave + m_master);
+  const real mass_over_dt2 = m_star / (dt0 * dt0);
+  if (pair.soft) k = std::max(k, 0.5 * pair.soft_scale * mass_over_dt2);
+  // Never stiffer than a spring of period 4 pi steps on the node (omega dt <= 0.5): the
+  // central-difference limit is omega dt < 2, and near it every impact pumps energy in. The
+  // M A^2 / V estimate exceeds this at corner nodes, whose tributary volume is small.
+  return std::min(k, 0.25 * mass_over_dt2);
+}
+
+void detect_side(const Model& m, const ContactPair& pair, const ContactSurface& slave,
+                 const ContactSurface& master, SolverState& s, ContactSide& side, real dt) {
+  const auto ns = static_cast<index_t>(slave.nodes.size());
+  side.hits.assign(static_cast<size_t>(ns), ContactHit{});
+  side.tangential_force.resize(static_cast<size_t>(ns), Vec3::Zero());
+  const real dt0 = m.summary.initial_dt;
+#pragma omp parallel for schedule(static) if (ns >= parallel_threshold)
+  for (index_t k = 0; k < ns; ++k) {
+    const index_t n = slave.nodes[k];
+    ContactHit& hit = side.hits[k];
+    if (!slave.rigid && !(s.mass[n] > 0)) continue; // an orphan node left by erosion
+    // The face nearest to the node decides (LS-DYNA's closest-segment search): a node is in
+    // contact when it lies behind that face, by less than its depth limit. Where several faces
+    // are equally near (the nearest point is on their common edge or vertex), the one the node
+    // is most in front of decides, which is exact at convex edges.
+    real nearest = std::numeric_limits<real>::infinity();
+    TriangleProjection best_projection;
+    for (index_t c = side.candidates.offsets[k]; c < side.candidates.offsets[k + 1]; ++c) {
+      const index_t f = side.candidates.faces[c];
+      const auto& face = master.faces[f];
+      if (face[0] == n || face[1] == n || face[2] == n) continue; // bonded parts share nodes
+      const Vec3 &xa = s.x[face[0]], &xb = s.x[face[1]], &xc = s.x[face[2]];
+      const real distance = (closest_point_on_triangle(s.x[n], xa, xb, xc) - s.x[n]).norm();
+      const bool tie = hit.face >= 0 && std::abs(distance - nearest) <= 1e-9 * nearest;
+      if (distance > nearest && !tie) continue;
+      const TriangleProjection p = project_onto_triangle(s.x[n], xa, xb, xc);
+      if (tie && p.signed_distance <= best_projection.signed_distance) continue;
+      nearest = std::min(nearest, distance);
+      best_projection = p;
+      hit.face = f;
+    }
+    const real best = -best_projection.signed_distance;
+    if (hit.face >= 0 && (best <= 0 || best > master.face_depth_limit[hit.face])) hit.face = -1;
+    if (hit.face < 0) {
+      side.tangential_force[k] = Vec3::Zero();
+      continue;
+    }
+    const auto& face = master.faces[hit.face];
+    hit.weights = clipped_weights(best_projection.weights);
+    hit.penetration = best;
+    const real stiffness = contact_stiffness(pair, slave, k, master, hit.face, s.mass, dt0);
+    const real normal_force = stiffness * best;
+    Vec3 face_velocity = Vec3::Zero();
+    for (int a = 0; a < 3; ++a)
+      face_velocity += hit.weights[a] * s.v[face[a]];
+    const FrictionUpdate friction =
+        coulomb_update(pair.friction, side.tangential_force[k], best_projection.normal,
+                       s.v[n] - face_velocity, dt, stiffness, normal_force);
+    side.tangential_force[k] = friction.force;
+    hit.force = normal_force * best_projection.normal + friction.force;
+    hit.slip_work = friction.slip_work;
+  }
+}
+
+void search_if_due(const ContactPair& pair, const ContactState& cs, ContactPairState& ps,
+                   const std::vector<Vec3>& x, long& searches) {
+  const std::array<const ContactSurface*, 2> surface{&cs.surfaces[pair.surface_a],
+                                                     &cs.surfaces[pair.surface_b]};
+  if (!ps.search_due) {
+    real moved = 0;
+    for (int side = 0; side < 2; ++side) {
+      real most = 0;
+      const auto& nodes = surface[side]->nodes;
+      for (size_t k = 0; k < nodes.size(); ++k)
+        most = std::max(most, (x[nodes[k]] - ps.x_at_search[side][k]).squaredNorm());
+      moved += std::sqrt(most);
+    }
+    ps.search_due = moved > pair.margin;
+  }
+  if (!ps.search_due) return;
+  ps.sides[0].candidates = find_candidates(*surface[0], *surface[1], x, pair.margin);
+  ps.sides[1].candidates = find_candidates(*surface[1], *surface[0], x, pair.margin);
+  for (int side = 0; side < 2; ++side) {
+    ps.x_at_search[side].clear();
+    for (const index_t n : surface[side]->nodes)
+      ps.x_at_search[side].push_back(x[n]);
+  }
+  ps.search_due = false;
+  ++searches;
+}
+
+// Union of the nodes of every contact surface, ascending.
+void collect_nodes(const ContactState& cs, std::vector<index_t>& nodes) {
+  for (const ContactSurface& surface : cs.surfaces)
+    nodes.insert(nodes.end(), surface.nodes.begin(), surface.nodes.end());
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+}
+
+} // namespace
+
+ContactState initial_contact_state(const Model& m) {
+  ContactState cs;
+  cs.surfaces = m.contact_surfaces;
+  cs.pairs.resize(m.contacts.size());
+  collect_nodes(cs, cs.nodes);
+  return cs;
+}
+
+void compute_contact_forces(const Model& m, SolverState& s, real dt) {
+  if (m.contacts.empty()) return;
+  ContactState& cs = s.contact;
+  std::swap(s.f_contact_prev, s.f_contact);
+  for (const index_t n : cs.nodes)
+    s.f_contact[n] = Vec3::Zero();
+  for (size_t p = 0; p < m.contacts.size(); ++p) {
+    const ContactPair& pair = m.contacts[p];
+    ContactPairState& ps = cs.pairs[p];
+    search_if_due(pair, cs, ps, s.x, cs.searches);
+    const ContactSurface& a = cs.surfaces[pair.surface_a];
+    const ContactSurface& b = cs.surfaces[pair.surface_b];
+    detect_side(m, pair, a, b, s, ps.sides[0], dt);
+    detect_side(m, pair, b, a, s, ps.sides[1], dt);
+    // Scatter in a fixed order (side, then slave node), so that forces do not depend on the
+    // thread count.
+    ps.force_on_a = Vec3::Zero();
+    ps.max_penetration = 0;
+    ps.active_nodes = 0;
+    for (int side = 0; side < 2; ++side) {
+      const ContactSurface& slave = side == 0 ? a : b;
+      const ContactSurface& master = side == 0 ? b : a;
+      const ContactSide& cside = ps.sides[side];
+      for (size_t k = 0; k < cside.hits.size(); ++k) {
+        const ContactHit& hit = cside.hits[k];
+        if (hit.face < 0) continue;
+        s.f_contact[slave.nodes[k]] += hit.force;
+        const auto& face = master.faces[hit.face];
+        for (int i = 0; i < 3; ++i)
+          s.f_contact[face[i]] -= hit.weights[i] * hit.force;
+        ps.force_on_a += side == 0 ? hit.force : Vec3(-hit.force);
+        ps.max_penetration = std::max(ps.max_penetration, hit.penetration);
+        ++ps.active_nodes;
+
+        cs.friction_work += hit.slip_work;
+      }
+    }
+  }
+  // Energy the contact forces took over the step: trapezoid rule on f . v, as for the internal
+  // work, so that a penalty spring's stored energy is integrated exactly.
+  real power = 0;
+  for (const index_t n : cs.nodes)
+    power += (s.f_contact_prev[n] + s.f_contact[n]).dot(s.v[n]);
+  cs.work -= 0.5 * dt * power;
+}
+
+void refresh_contact_surfaces(const Model& m, SolverState& s) {
+  if (m.contacts.empty()) return;
+  ContactState& cs = s.contact;
+  bool changed = false;
+  for (size_t i = 0; i < cs.surfaces.size(); ++i) {
+    ContactSurface& surface = cs.surfaces[i];
+    if (surface.rigid) continue;
+    for (size_t b = 0; b < m.blocks.size(); ++b) {
+      if (m.blocks[b].part != surface.part) continue;
+      const std::vector<unsigned char>& alive = s.blocks[b].alive;
+      if (std::count(alive.begin(), alive.end(), 0) == 0) continue;
+      const std::vector<index_t> old_nodes = surface.nodes;
+      extract_boundary(surface, alive);
+      compute_penalty_data(surface, m.x0, alive);
+      // Carry the friction force of nodes that stay on the surface.
+      for (size_t p = 0; p < m.contacts.size(); ++p) {
+        const ContactPair& pair = m.contacts[p];
+        for (int side = 0; side < 2; ++side) {
+          if ((side == 0 ? pair.surface_a : pair.surface_b) != static_cast<int>(i)) continue;
+          ContactSide& cside = cs.pairs[p].sides[side];
+          std::vector<Vec3> carried(surface.nodes.size(), Vec3::Zero());
+          for (size_t k = 0; k < old_nodes.size() && k < cside.tangential_force.size(); ++k) {
+            const auto it =
+                std::lower_bound(surface.nodes.begin(), surface.nodes.end(), old_nodes[k]);
+            if (it != surface.nodes.end() && *it == old_nodes[k])
+              carried[it - surface.nodes.begin()] = cside.tangential_force[k];
+          }
+          cside.tangential_force = std::move(carried);
+        }
+        if (pair.surface_a == static_cast<int>(i) || pair.surface_b == static_cast<int>(i))
+          cs.pairs[p].search_due = true;
+      }
+      changed = true;
+    }
+  }
+  if (changed) collect_nodes(cs, cs.nodes); // grows only: nodes that left keep their last force
+}
+
+} // namespace blunt

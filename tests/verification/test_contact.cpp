@@ -1,0 +1,226 @@
+// Penalty contact: momentum exchange between two free bodies (equal and opposite forces),
+// energy through an elastic rebound, Coulomb friction deceleration mu g, frictionless sliding,
+// penetration under a fast rigid plate, and the start-overlap check.
+#include "model/contact/initial_penetration.hpp"
+#include "tests/support/model_cases.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <gtest/gtest.h>
+
+namespace blunt {
+namespace {
+
+using namespace blunt::testing;
+
+ContactCase contact(const std::string& a, const std::string& b, real mu = 0) {
+  ContactCase c;
+  c.name = a + "_" + b;
+  c.part_a = a;
+  c.part_b = b;
+  c.friction.static_coefficient = mu;
+  c.friction.dynamic_coefficient = mu;
+  c.where.file = "test";
+  return c;
+}
+
+// A fixed rigid slab whose top face is the plane z = 0.
+PartCase ground(const std::string& material) {
+  PartCase p =
+      block_part("ground", material, Vec3(-0.1, -0.1, -0.02), Vec3(0.2, 0.2, 0.02), {4, 4, 1});
+  p.rigid.free_translation = {false, false, false};
+  p.rigid.free_rotation = {false, false, false};
+  return p;
+}
+
+NodeSelection part_nodes(const std::string& part) {
+  NodeSelection s;
+  s.kind = NodeSelection::Kind::part;
+  s.name = part;
+  return s;
+}
+
+real max_abs(const std::vector<real>& v) {
+  real m = 0;
+  for (const real x : v)
+    m = std::max(m, std::abs(x));
+  return m;
+}
+
+// A soft block flies into a free rigid plate: no external force acts on the two, so their total
+// momentum must stay what it was, which holds only if the contact forces on the two sides are
+// equal and opposite. The impact is elastic: the energy balance closes within 2 % throughout.
+TEST(Contact, FreeImpactConservesMomentumAndEnergy) {
+  Case c;
+  c.run.end_time = 6e-3;
+  c.run.history_interval = 5e-5;
+  c.run.bulk_viscosity_linear = 0; // an elastic rebound: keep the bulk viscosity's losses out
+  c.run.bulk_viscosity_quadratic = 0;
+  c.materials.push_back(material("rubber", "elastic", 1000, {{"E", 2e6}, {"nu", 0.3}}));
+  c.materials.push_back(material("steel", "rigid", 7800, {}));
+  c.parts.push_back(
+      block_part("block", "rubber", Vec3(0, 0, 0.001), Vec3(0.02, 0.02, 0.02), {4, 4, 4}));
+  c.parts.push_back(
+      block_part("plate", "steel", Vec3(-0.01, -0.01, -0.005), Vec3(0.04, 0.04, 0.005), {2, 2, 1}));
+  c.initial_velocities.push_back(
+      velocity("throw", part_nodes("block"), Vec3(0.3, 0, -2), {true, true, true}));
+  c.contacts.push_back(contact("plate", "block"));
+  c.histories.push_back(target_history(HistoryCase::Kind::part, "block"));
+  c.histories.push_back(target_history(HistoryCase::Kind::part, "plate"));
+  const auto model = build_model(c);
+  RecordingObserver rec;
+  ASSERT_TRUE(run_model(*model, rec).completed);
+
+  const real block_mass = 1000 * 8e-6, plate_mass = model->rigid_bodies[0].mass;
+  const auto momentum = [&](size_t row, int d) {
+    const char* axis[] = {"x", "y", "z"};
+    return block_mass * rec.rows[row][rec.column(std::string("block.v") + axis[d])] +
+           plate_mass * rec.rows[row][rec.column(std::string("plate.v") + axis[d])];
+  };
+  const real p0 = block_mass * 2;
+  for (size_t r = 0; r < rec.rows.size(); ++r)
+    for (int d = 0; d < 3; ++d)
+      EXPECT_NEAR(momentum(r, d), momentum(0, d), 1e-9 * p0) << "row " << r << " axis " << d;
+
+  // The impact did happen: the plate picked up downward momentum, the block bounced.
+  const auto plate_vz = rec.series("plate.vz");
+  EXPECT_LT(plate_vz.back(), -0.1 * p0 / plate_mass);
+  EXPECT_GT(rec.series("block.vz").back(), 0);
+  const auto force = rec.series("plate_block.fz");
+  EXPECT_LT(*std::min_element(force.begin(), force.end()), -10); // the block pushes the plate down
+  EXPECT_NEAR(force.back(), 0, 1e-12);                           // and has left it
+  EXPECT_LT(max_abs(rec.series("energy_error")), 0.02);
+  const auto contact_energy = rec.series("contact_energy");
+  EXPECT_GT(max_abs(contact_energy), 1e-3 * 0.5 * block_mass * 4);    // the springs did take energy
+  EXPECT_NEAR(contact_energy.back(), 0, 1e-3 * 0.5 * block_mass * 4); // and gave it back
+}
+
+Case sliding_case(real mu, real end_time) {
+  Case c;
+  c.run.end_time = end_time;
+  c.run.history_interval = 1e-3;
+  c.gravity = Vec3(0, 0, -9.81);
+  c.materials.push_back(material("gel", "elastic", 1000, {{"E", 1e7}, {"nu", 0.3}}));
+  c.materials.push_back(material("steel", "rigid", 7800, {}));
+  c.parts.push_back(
+      block_part("block", "gel", Vec3(-0.06, -0.01, 0), Vec3(0.02, 0.02, 0.02), {2, 2, 2}));
+  c.parts.push_back(ground("steel"));
+  c.initial_velocities.push_back(
+      velocity("push", part_nodes("block"), Vec3(1, 0, 0), {true, false, false}));
+  c.contacts.push_back(contact("ground", "block", mu));
+  c.histories.push_back(target_history(HistoryCase::Kind::part, "block"));
+  return c;
+}
+
+// Least-squares slope of y(t) over rows with t in [t0, t1].
+real slope(const RecordingObserver& rec, const std::string& y, real t0, real t1) {
+  const auto t = rec.series("time"), v = rec.series(y);
+  real st = 0, sv = 0, stt = 0, stv = 0, n = 0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < t0 || t[i] > t1) continue;
+    st += t[i], sv += v[i], stt += t[i] * t[i], stv += t[i] * v[i], n += 1;
+  }
+  return (n * stv - st * sv) / (n * stt - st * st);
+}
+
+TEST(Contact, BlockSlidingOnAPlaneDeceleratesAtMuG) {
+  const real mu = 0.3;
+  RecordingObserver rec;
+  ASSERT_TRUE(run_model(*build_model(sliding_case(mu, 0.25)), rec).completed);
+  // Over 0.05..0.25 s the block slides (it would stop at 1 / (mu g) = 0.34 s).
+  const real a = slope(rec, "block.vx", 0.05, 0.25);
+  EXPECT_NEAR(a / (-mu * 9.81), 1.0, 0.03) << "deceleration " << a;
+  EXPECT_GT(rec.series("friction_work").back(), 0);
+  EXPECT_LT(max_abs(rec.series("energy_error")), 0.02);
+}
+
+TEST(Contact, FrictionlessSlidingKeepsTheTangentialVelocity) {
+  RecordingObserver rec;
+  ASSERT_TRUE(run_model(*build_model(sliding_case(0, 0.1)), rec).completed);
+  const auto vx = rec.series("block.vx");
+  for (const real v : vx)
+    EXPECT_NEAR(v, 1.0, 1e-6);
+  const auto fx = rec.series("ground_block.fx"), fy = rec.series("ground_block.fy");
+  const auto fz = rec.series("ground_block.fz");
+  EXPECT_GT(max_abs(fz), 0.5 * 8e-3 * 9.81); // the ground does carry the block
+  // What is left comes from the ground's nodes pressing on the block's slightly tilted faces
+  // (the contact works both ways), not from friction.
+  EXPECT_LT(max_abs(fx), 1e-4 * max_abs(fz));
+  EXPECT_LT(max_abs(fy), 1e-4 * max_abs(fz));
+  EXPECT_EQ(rec.series("friction_work").back(), 0);
+}
+
+// A 23.4 kg rigid plate (the Sparks drop-tower plate) strikes a block of liver parenchyma at
+// 8 m/s: the contact holds the block's surface to within 10 % of its element size. The
+// parenchyma is seed 000's (Table 1, nu = 0.4999), whose wave speed is ~630 m/s. (A penalty
+// cannot stop a node faster than about v dt / 0.5 with omega dt <= 0.5; for seed 001's
+// nu = 0.49 liver, c = 35 m/s, that alone is 2.4 mm at 8 m/s, a quarter of the element.)
+TEST(Contact, PenetrationUnderAFastRigidPlateStaysBelowATenthOfTheElementSize) {
+  Case c;
+  c.run.end_time = 2e-3;
+  c.run.history_interval = 2e-5;
+  c.materials.push_back(material("liver", "mooney_rivlin", 1100,
+                                 {{"nu", 0.4999},
+                                  {"C10", 0.0222e6},
+                                  {"C01", 0.0214e6},
+                                  {"C11", 0.02601e6},
+                                  {"C20", 0.021245e6},
+                                  {"C02", 0.02672e6}}));
+  c.materials.push_back(material("steel", "rigid", 7800, {}));
+  const real h = 0.06 / 6;
+  c.parts.push_back(block_part("block", "liver", Vec3(-0.03, -0.03, 0), Vec3(0.06, 0.06, 0.06),
+                               {6, 6, 6}, Formulation::tet4_anp));
+  c.parts.push_back(
+      block_part("plate", "steel", Vec3(-0.05, -0.05, 0.0605), Vec3(0.1, 0.1, 0.01), {2, 2, 1}));
+  c.parts.back().rigid.mass = 23.4;
+  c.parts.back().rigid.velocity = Vec3(0, 0, -8);
+  c.parts.back().rigid.free_translation = {false, false, true};
+  c.parts.back().rigid.free_rotation = {false, false, false};
+  c.fixes.push_back(fix("base", box(Vec3(-1, -1, -1e-4), Vec3(1, 1, 1e-4)), {true, true, true}));
+  for (const bool soft : {false, true}) {
+    c.contacts = {contact("plate", "block", 0.5)};
+    c.contacts.back().soft = soft;
+    RecordingObserver rec;
+    ASSERT_TRUE(run_model(*build_model(c), rec).completed);
+    const auto pen = rec.series("plate_block.penetration");
+    const real deepest = *std::max_element(pen.begin(), pen.end());
+    EXPECT_LT(deepest, 0.1 * h) << (soft ? "soft" : "segment") << " stiffness";
+    EXPECT_GT(deepest, 0);
+    const auto fz = rec.series("plate_block.fz");
+    EXPECT_GT(*std::max_element(fz.begin(), fz.end()), 100); // the block pushes the plate up
+    EXPECT_LT(max_abs(rec.series("energy_error")), 0.05);
+  }
+}
+
+TEST(Contact, OverlapAtTheStartIsRefusedWithPartsAndDepth) {
+  Case c;
+  c.run.end_time = 1e-4;
+  c.materials.push_back(material("gel", "elastic", 1000, {{"E", 1e6}, {"nu", 0.3}}));
+  c.parts.push_back(block_part("lower", "gel", Vec3(0, 0, 0), Vec3(0.02, 0.02, 0.02), {2, 2, 2}));
+  c.parts.push_back(
+      block_part("upper", "gel", Vec3(0.001, 0.001, 0.018), Vec3(0.018, 0.018, 0.02), {2, 2, 2}));
+  c.contacts.push_back(contact("lower", "upper"));
+  c.contacts.back().where.line = 42;
+  try {
+    build_model(c);
+    FAIL() << "overlap not detected";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.where().line, 42);
+    EXPECT_NE(what.find("'upper' and 'lower' overlap"), std::string::npos) << what;
+    EXPECT_NE(what.find("up to 1 mm deep"), std::string::npos) << what;
+    EXPECT_NE(what.find("initial_penetration"), std::string::npos) << what;
+  }
+  // "move" pushes the penetrating nodes out: afterwards no node of either lies inside the other.
+  c.contacts.back().initial_penetration = ContactCase::InitialPenetration::move;
+  const auto model = build_model(c);
+  const ContactSurface& lower = model->contact_surfaces[0];
+  const ContactSurface& upper = model->contact_surfaces[1];
+  EXPECT_TRUE(find_penetrations(upper, lower, model->x0).empty());
+  EXPECT_TRUE(find_penetrations(lower, upper, model->x0).empty());
+  RecordingObserver rec;
+  EXPECT_TRUE(run_model(*model, rec).completed);
+}
+
+} // namespace
+} // namespace blunt
