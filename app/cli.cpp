@@ -2,6 +2,7 @@
 
 #include "app/commands.hpp"
 #include "app/help.hpp"
+#include "app/validate_command.hpp"
 #include "blunt_version.hpp"
 
 #include <CLI/CLI.hpp>
@@ -31,6 +32,19 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
       app.add_subcommand("check", "validate a case (parse and build) without running");
   check->add_option("case", check_path, "case file (TOML)")->required();
 
+  ValidateOptions validate_options;
+  CLI::App* validate =
+      app.add_subcommand("validate", "run a validation set and compare with its measurements");
+  validate->add_option("set", validate_options.set_path, "validation set (TOML)")->required();
+  validate->add_option("-o,--output", validate_options.output_dir,
+                       "output directory (default: out/<set name>)");
+  validate
+      ->add_option("-j,--jobs", validate_options.jobs,
+                   "cases run at once, one process each (default: one per core)")
+      ->check(CLI::NonNegativeNumber);
+  validate->add_option("--blunt", validate_options.executable,
+                       "blunt binary that runs the cases (default: this one)");
+
   std::string topic;
   CLI::App* help = app.add_subcommand("help", "reference: `blunt help materials`");
   help->add_option("topic", topic, "materials")->check(CLI::IsMember({"materials"}));
@@ -50,13 +64,15 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
     return run_command(run_options, out, err);
   }
   if (check->parsed()) return check_command(check_path, out, err);
+  if (validate->parsed()) return validate_command(validate_options, out, err);
   if (topic == "materials") {
     print_materials_help(out);
     return exit_code::ok;
   }
   out << "help topics:\n  blunt help materials   material laws and their parameters\n"
          "\nsubcommands:\n  blunt run CASE.toml [-o DIR] [--threads N] [--quiet]\n"
-         "  blunt check CASE.toml\n";
+         "  blunt check CASE.toml\n"
+         "  blunt validate SET.toml [-o DIR] [-j JOBS]\n";
   return exit_code::ok;
 }
 

@@ -1,0 +1,20 @@
+// `blunt validate SET.toml`: runs every case of a validation set, in parallel processes, and
+// writes the comparison table and its summary (mean signed, mean absolute and RMS error) next to
+// the seed study's own reconstruction errors.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+namespace blunt {
+
+struct ValidateOptions {
+  std::string set_path;
+  std::string output_dir; // empty: out/<set name>
+  int jobs = 0;           // processes at a time; 0: one per core
+  std::string executable; // the blunt binary to run the cases with; empty: this process's
+};
+
+int validate_command(const ValidateOptions& options, std::ostream& out, std::ostream& err);
+
+} // namespace blunt

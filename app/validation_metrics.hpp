@@ -1,0 +1,23 @@
+// What a validation case's run gives for one comparison, from its histories.csv and
+// report.json (see Comparison in app/validation_set.hpp).
+#pragma once
+
+#include "app/csv_table.hpp"
+#include "app/validation_set.hpp"
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+namespace blunt {
+
+struct Simulated {
+  std::optional<double> value; // nullopt: not defined (e.g. the measured strain was not reached)
+  std::string note;            // why not, or what was read (e.g. the height used)
+};
+
+// `measured_strain` is the row's strain (already scaled to a fraction) for at_strain.
+Simulated evaluate(const Comparison& c, const CsvTable& histories, const nlohmann::json& report,
+                   double measured_strain);
+
+} // namespace blunt

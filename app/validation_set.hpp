@@ -1,0 +1,55 @@
+// A validation set: measured experiments (a CSV table with its source), a case template whose
+// {{placeholders}} take each row's values, and what to compare (cases/validation/README.md).
+#pragma once
+
+#include "app/csv_table.hpp"
+
+#include <string>
+#include <vector>
+
+namespace blunt {
+
+struct TemplateParameter { // {{name}} <- the row's `column`, written as "<value> <unit>"
+  std::string name, column, unit;
+};
+
+struct Comparison {
+  enum class Kind {
+    peak,     // the largest value of `value` (times sign) over the run
+    at_strain // `value` when the compression reaches the row's measured strain
+  } kind = Kind::peak;
+  std::string name;
+  std::string measured_column; // measured value in the data table
+  std::string seed_column;     // the seed study's own simulated value (optional)
+  std::string value;           // histories.csv column
+  double sign = 1;
+  // at_strain: compression = |travel - travel at first contact| over the initial height of
+  // `height_part` (its bounding box along z, from report.json); the row's strain is
+  // strain_column times strain_scale (0.01 for a column in per cent).
+  std::string travel, strain_column, height_part;
+  double strain_scale = 1;
+};
+
+struct ValidationSet {
+  std::string file, title;
+  std::string template_path, template_text;
+  std::string id_column;
+  std::vector<std::string> cases; // ids to run; all rows when empty
+  std::vector<TemplateParameter> parameters;
+  std::vector<Comparison> comparisons;
+  std::vector<std::string> seed_reported; // the seed's own published error figures, as text
+  std::string source;                     // where the measurements come from
+  CsvTable data;
+};
+
+// Throws InputError naming the file, line and key for any problem with the set, its template
+// or its table (a missing column, an unknown case id, a placeholder without a parameter).
+ValidationSet read_validation_set(const std::string& path);
+
+// The case file of one row: every {{name}} replaced by the row's value and unit, {{id}} by the
+// row's id and {{template_dir}} by the template's directory (absolute).
+std::string expand_template(const ValidationSet& set, size_t row);
+
+size_t row_of(const ValidationSet& set, const std::string& id);
+
+} // namespace blunt

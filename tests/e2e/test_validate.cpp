@@ -1,0 +1,129 @@
+// `blunt validate`: a set whose "measurements" are closed-form values (the kinetic energy of a
+// rigid body in free flight, 1/2 m v^2) comes back with zero error, a row whose measurement is
+// deliberately doubled comes back at exactly -50 %, and the summary statistics follow; the
+// at_strain comparison interpolates the value at the measured compression.
+#include "app/cli.hpp"
+#include "app/validation_metrics.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <unistd.h>
+
+namespace blunt {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Validate, ClosedFormSetComesBackWithItsKnownErrors) {
+  const fs::path dir = fs::temp_directory_path() / ("blunt_validate_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "data");
+  std::ofstream(dir / "data/flight.csv") << "# closed form: kinetic energy 1/2 m v^2\n"
+                                            "id,mass_g,velocity_m_s,ke_J\n"
+                                            "A,500,2,1\n"
+                                            "B,250,4,2\n"
+                                            "C,1000,1,1\n"; // measured doubled: -50 %
+  std::ofstream(dir / "flight.case.toml") << R"(title = "flight {{id}}"
+[run]
+end_time = "1 ms"
+[[material]]
+name = "steel"
+law = "rigid"
+density = 7800
+[[part]]
+name = "body"
+material = "steel"
+block = { origin = [0, 0, 0], size = [0.02, 0.02, 0.02], divisions = [1, 1, 1] }
+rigid = { mass = {{mass}}, velocity = [{{velocity}}, 0, 0] }
+[[history]]
+name = "body"
+part = "body"
+)";
+  std::ofstream(dir / "flight.toml") << R"(title = "free flight"
+data = "data/flight.csv"
+template = "flight.case.toml"
+id = "id"
+seed_reported = ["none: a closed-form test"]
+[parameters]
+mass = { column = "mass_g", unit = "g" }
+velocity = { column = "velocity_m_s", unit = "m/s" }
+[[compare]]
+name = "kinetic_energy"
+measured = "ke_J"
+value = "body.kinetic_energy"
+)";
+  std::ostringstream out, err;
+  const int code = run_cli({"blunt", "validate", (dir / "flight.toml").string(), "-o",
+                            (dir / "out").string(), "--blunt", BLUNT_EXECUTABLE, "-j", "2"},
+                           out, err);
+  ASSERT_EQ(code, 0) << err.str() << out.str();
+  nlohmann::json report;
+  std::ifstream(dir / "out/report.json") >> report;
+  const auto& s = report["summary"][0];
+  EXPECT_EQ(s["cases"], 3);
+  EXPECT_NEAR(s["mean_signed_error_pct"].get<double>(), -50.0 / 3, 1e-6);
+  EXPECT_NEAR(s["mean_absolute_error_pct"].get<double>(), 50.0 / 3, 1e-6);
+  EXPECT_NEAR(s["rms_error_pct"].get<double>(), std::sqrt(2500.0 / 3), 1e-6);
+  std::ifstream table(dir / "out/validation.csv");
+  std::string text((std::istreambuf_iterator<char>(table)), {});
+  EXPECT_NE(text.find("A,kinetic_energy,1,1.000,0.00"), std::string::npos) << text;
+  EXPECT_NE(text.find("C,kinetic_energy,1,0.500,-50.00"), std::string::npos) << text;
+  EXPECT_TRUE(fs::exists(dir / "out/summary.md"));
+  fs::remove_all(dir);
+}
+
+TEST(Validate, MissingPlaceholderValueNamesTheTemplate) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("blunt_validate_bad_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "t.csv") << "id,x\nA,1\n";
+  std::ofstream(dir / "case.toml") << "title = \"{{speed}}\"\n";
+  std::ofstream(dir / "set.toml")
+      << "data = \"t.csv\"\ntemplate = \"case.toml\"\nid = \"id\"\n[[compare]]\nname = \"x\"\n"
+         "measured = \"x\"\nvalue = \"time\"\n";
+  std::ostringstream out, err;
+  EXPECT_EQ(
+      run_cli({"blunt", "validate", (dir / "set.toml").string(), "-o", (dir / "out").string()}, out,
+              err),
+      2);
+  EXPECT_NE(err.str().find("{{speed}}"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("case.toml"), std::string::npos) << err.str();
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST(ValidationMetrics, ValueAtStrainIsInterpolatedFromFirstContact) {
+  CsvTable h;
+  h.header = {"time", "f", "u"};
+  // Contact begins at row 1 (u = -0.001); the height is 0.1 m, so 20 % strain is reached at
+  // u = -0.021, halfway between rows 3 and 4.
+  const std::vector<std::array<double, 3>> rows{{0, 0, 0},       {1, 10, -0.001}, {2, 20, -0.011},
+                                                {3, 30, -0.016}, {4, 50, -0.026}, {5, 40, -0.03}};
+  for (const auto& r : rows) {
+    h.rows.push_back({std::to_string(r[0]), std::to_string(r[1]), std::to_string(r[2])});
+    h.row_lines.push_back(static_cast<int>(h.rows.size()) + 1);
+  }
+  nlohmann::json report;
+  report["model"]["parts"] = nlohmann::json::array(
+      {{{"name", "liver"}, {"bounding_box", {{"min", {0, 0, 0.02}}, {"max", {0, 0, 0.12}}}}}});
+  Comparison c;
+  c.kind = Comparison::Kind::at_strain;
+  c.value = "f";
+  c.travel = "u";
+  c.height_part = "liver";
+  const Simulated s = evaluate(c, h, report, 0.2);
+  ASSERT_TRUE(s.value.has_value()) << s.note;
+  EXPECT_NEAR(*s.value, 40, 1e-9);
+  const Simulated too_far = evaluate(c, h, report, 0.5);
+  EXPECT_FALSE(too_far.value.has_value());
+  EXPECT_NE(too_far.note.find("not reached"), std::string::npos) << too_far.note;
+  c.kind = Comparison::Kind::peak;
+  EXPECT_NEAR(*evaluate(c, h, report, 0).value, 50, 1e-12);
+}
+
+} // namespace
+} // namespace blunt
