@@ -121,6 +121,7 @@ struct RunCase {
   real bulk_viscosity_linear = 0.06;   // LS-DYNA Q2
   real mass_scaling_dt = 0;            // s; 0: off
   int threads = 0;                     // 0: OpenMP default
+  real mass_damping = 0; // 1/s: a force -mass_damping m v on every node (settling only)
 };
 
 struct Case {

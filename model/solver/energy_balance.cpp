@@ -12,6 +12,7 @@ EnergyReport energy_report(const Model& model, const SolverState& s) {
   real internal_work = 0, gravity_work = 0;
   for (size_t n = 0; n < model.x0.size(); ++n) {
     internal_work += s.node_work[n];
+    r.damping += s.node_damping_work[n];
     if (model.node_rigid_body[n] >= 0) continue;
     r.kinetic += 0.5 * s.mass[n] * s.v_full[n].squaredNorm();
     gravity_work += s.mass[n] * model.gravity.dot(s.x[n] - model.x0[n]);

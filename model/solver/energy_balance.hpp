@@ -1,5 +1,5 @@
 // The energy balance reported in every history row (as LS-DYNA glstat / OpenRadioss ref.extract):
-//   kinetic + internal + dissipated + bulk_viscous + eroded + contact - external_work
+//   kinetic + internal + dissipated + bulk_viscous + eroded + contact + damping - external_work
 //     = initial total
 // `internal` is the recoverable energy of alive elements: integrated internal work minus what
 // was dissipated (plasticity, viscoelasticity, bulk viscosity) or removed by erosion.
@@ -18,10 +18,12 @@ struct EnergyReport {
   real external_work = 0; // gravity and constraint reactions
   real contact = 0;       // taken by contact forces: penalty springs and friction
   real friction = 0;      // the friction part of `contact`
+  real damping = 0;       // removed by mass damping (settling runs)
   real added_mass = 0;    // kg, by mass scaling
   real eroded_mass = 0;   // kg
   real total() const {
-    return kinetic + internal + dissipated + bulk_viscous + eroded + contact - external_work;
+    return kinetic + internal + dissipated + bulk_viscous + eroded + contact + damping -
+           external_work;
   }
 };
 

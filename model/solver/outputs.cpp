@@ -34,6 +34,7 @@ std::vector<std::string> history_columns(const Model& model) {
                                 "external_work",
                                 "contact_energy",
                                 "friction_work",
+                                "damping_work",
                                 "added_mass",
                                 "eroded_mass",
                                 "energy_error"};
@@ -65,9 +66,9 @@ std::vector<std::string> history_columns(const Model& model) {
 
 std::vector<real> history_row(const Model& model, const SolverState& s, real dt,
                               const EnergyReport& e, real energy_error) {
-  std::vector<real> row{
-      s.time,          dt,        e.kinetic,  e.internal,   e.dissipated,  e.bulk_viscous, e.eroded,
-      e.external_work, e.contact, e.friction, e.added_mass, e.eroded_mass, energy_error};
+  std::vector<real> row{s.time,         dt,           e.kinetic,       e.internal,  e.dissipated,
+                        e.bulk_viscous, e.eroded,     e.external_work, e.contact,   e.friction,
+                        e.damping,      e.added_mass, e.eroded_mass,   energy_error};
   const auto push = [&](const Vec3& v) { row.insert(row.end(), {v.x(), v.y(), v.z()}); };
   for (const HistoryChannel& h : model.histories) {
     switch (h.kind) {

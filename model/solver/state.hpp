@@ -57,12 +57,14 @@ struct EnergyAccounts {           // all J, cumulative from t = 0
 struct SolverState {
   real time = 0;
   long step = 0;
-  std::vector<Vec3> x, v;       // positions at t_n, velocities at t_{n+1/2}
-  std::vector<Vec3> v_full;     // velocities at t_n (for kinetic energy and output)
-  std::vector<Vec3> f_int;      // internal force at t_n (gathered from corners)
-  std::vector<Vec3> f_int_prev; // internal force at t_{n-1}, for the internal-work trapezoid
-  std::vector<real> mass;       // lumped mass; reduced when elements erode
-  std::vector<real> node_work;  // cumulative internal work per node, J
+  std::vector<Vec3> x, v;              // positions at t_n, velocities at t_{n+1/2}
+  std::vector<Vec3> v_full;            // velocities at t_n (for kinetic energy and output)
+  std::vector<Vec3> f_int;             // internal force at t_n (gathered from corners)
+  std::vector<Vec3> f_int_prev;        // internal force at t_{n-1}, for the internal-work trapezoid
+  std::vector<real> mass;              // lumped mass; reduced when elements erode
+  std::vector<real> node_work;         // cumulative internal work per node, J
+  std::vector<real> node_damping_work; // cumulative work of mass damping per node, J
+  std::vector<real> node_damping_pending; // its part after t_n, booked at the next step
   std::vector<Vec3> corner_force;
   std::vector<Vec3> reaction; // constraint reaction at each node (zero elsewhere)
   std::vector<BlockState> blocks;

@@ -17,6 +17,8 @@ SolverState initial_state(const Model& m) {
   s.f_int_prev.assign(n, Vec3::Zero());
   s.mass = m.mass;
   s.node_work.assign(n, 0);
+  s.node_damping_work.assign(n, 0);
+  s.node_damping_pending.assign(n, 0);
   s.reaction.assign(n, Vec3::Zero());
   s.f_contact.assign(n, Vec3::Zero());
   s.f_contact_prev.assign(n, Vec3::Zero());
@@ -94,6 +96,7 @@ void update_velocities(const Model& m, real dt_before, real dt_after, SolverStat
   s.energy.external_work += s.energy.pending_external_work;
   s.energy.pending_external_work = 0;
   const auto n = static_cast<index_t>(m.x0.size());
+  const real alpha = m.run.mass_damping;
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
   for (index_t i = 0; i < n; ++i) {
     if (m.node_rigid_body[i] >= 0 || s.mass[i] <= 0) {
@@ -101,6 +104,21 @@ void update_velocities(const Model& m, real dt_before, real dt_after, SolverStat
       continue;
     }
     const Vec3 a = (s.f_int[i] + s.f_contact[i]) / s.mass[i] + m.gravity;
+    if (alpha > 0) { // mass damping -alpha v, centred in time (decay exact to O(alpha dt)^3)
+      const Vec3 v_old = s.v[i];
+      const auto centred = [&](real h) {
+        return Vec3(((1 - 0.5 * alpha * h) * v_old + h * a) / (1 + 0.5 * alpha * h));
+      };
+      s.v[i] = centred(dt_v);
+      s.v_full[i] = centred(dt_before);
+      // The work of the step's damping force, alpha m v_mid^2 dt; the part after t_n is booked
+      // at the next step, so that the balance at t_n is synchronous.
+      const real work = alpha * s.mass[i] * (0.5 * (v_old + s.v[i])).squaredNorm() * dt_v;
+      const real after = dt_v > 0 ? work * dt_after / dt_v : 0;
+      s.node_damping_work[i] += s.node_damping_pending[i] + work - after;
+      s.node_damping_pending[i] = after;
+      continue;
+    }
     s.v_full[i] = s.v[i] + dt_before * a;
     s.v[i] += dt_v * a;
   }
