@@ -90,8 +90,8 @@ Case parse_case_text(std::string text, const std::string& path) {
   }
   if (c.parts.empty())
     missing_section(root, "part",
-                    "add a [[part]] table with name, material and a block = { ... } or "
-                    "mesh = { file = ... }");
+                    "add a [[part]] table with name, material and one of block = { ... }, "
+                    "mesh = { file = ... }, surface = { file = ... } or shape = { kind = ... }");
 
   NameRegistry boundary_names("fix or prescribed_velocity");
   for (TableReader& t : root.tables("fix")) {

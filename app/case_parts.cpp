@@ -1,5 +1,5 @@
-// [[part]]: name, material, formulation, the geometry (block = { ... } or mesh = { ... }) and,
-// for parts of a rigid material, rigid = { ... }.
+// [[part]]: name, material, formulation, the geometry (block, mesh, surface or shape: see
+// case_geometry.cpp) and, for parts of a rigid material, rigid = { ... }.
 #include "app/case_sections.hpp"
 #include "app/dimension_names.hpp"
 #include "app/suggest.hpp"
@@ -39,62 +39,6 @@ Formulation read_formulation(TableReader& t) {
   t.fail("formulation", "unknown formulation '" + f + "'",
          "use \"tet4\" (linear tetrahedron) or \"tet4_anp\" (averaged nodal pressure, free of "
          "volumetric locking; use it for nearly incompressible tissue, nu >= 0.45)");
-}
-
-BlockSource read_block(TableReader& b) {
-  BlockSource block;
-  block.origin = b.vector("origin", dim::length).value_or(Vec3::Zero());
-  const std::optional<Vec3> size = b.vector("size", dim::length);
-  if (!size)
-    b.fail_missing("size", "missing required key 'size'",
-                   "add size = [\"100 mm\", \"10 mm\", \"10 mm\"] (edge lengths along x, y, z)");
-  for (int i = 0; i < 3; ++i)
-    if (!((*size)[i] > 0))
-      b.fail("size",
-             "every edge length must be positive, got " + format_si((*size)[i], dim::length) +
-                 " along " + std::string(1, "xyz"[i]),
-             "give three positive lengths, e.g. size = [\"100 mm\", \"10 mm\", \"10 mm\"]");
-  block.size = *size;
-  const std::optional<std::array<int, 3>> divisions = b.int_triple("divisions");
-  if (!divisions)
-    b.fail_missing("divisions", "missing required key 'divisions'",
-                   "add divisions = [20, 2, 2] (cells along x, y, z; each cell is split into 6 "
-                   "tetrahedra)");
-  long long cells = 1;
-  for (int n : *divisions) {
-    if (n < 1)
-      b.fail("divisions", "every division count must be at least 1, got " + std::to_string(n),
-             "give three whole numbers >= 1, e.g. divisions = [20, 2, 2]");
-    cells *= n;
-    if (6 * cells > std::numeric_limits<index_t>::max())
-      b.fail("divisions", "the block would have more tetrahedra than blunt can index",
-             "use fewer divisions");
-  }
-  block.divisions = *divisions;
-  b.check_unknown_keys();
-  return block;
-}
-
-MeshSource read_mesh(TableReader& m, const std::filesystem::path& case_dir) {
-  MeshSource mesh;
-  const std::string file = m.required_string("file", "organ.msh");
-  std::filesystem::path resolved(file);
-  if (resolved.is_relative()) resolved = case_dir / resolved;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(resolved, ec))
-    m.fail("file", "mesh file '" + resolved.string() + "' not found",
-           "check the name; a relative path is taken from the case file's directory" +
-               (case_dir.empty() ? std::string() : " (" + case_dir.string() + ")"));
-  mesh.file = resolved.lexically_normal().string();
-  mesh.group = m.string("group").value_or("");
-  // The length of one file unit: scale = "1 mm" (or 0.001) for a mesh written in millimetres.
-  mesh.scale = m.quantity("scale", dim::length).value_or(1.0);
-  if (!(mesh.scale > 0))
-    m.fail("scale", "scale must be a positive length",
-           "give the length of one unit of the file's coordinates, e.g. scale = \"1 mm\" for a "
-           "mesh in millimetres (default: 1 m)");
-  m.check_unknown_keys();
-  return mesh;
 }
 
 void check_positive_components(TableReader& r, std::string_view key, const Vec3& v) {
@@ -137,16 +81,7 @@ PartCase read_part(TableReader& t, const Case& so_far, const std::filesystem::pa
   p.material = material.name;
   p.formulation = read_formulation(t);
 
-  std::optional<TableReader> block = t.table("block");
-  std::optional<TableReader> mesh = t.table("mesh");
-  if (block && mesh)
-    t.fail("mesh", "a part takes either block or mesh, not both", "remove one of them");
-  if (!block && !mesh)
-    t.fail_missing("block", "part '" + p.name + "' has no geometry",
-                   "add block = { origin = [0, 0, 0], size = [\"100 mm\", \"10 mm\", \"10 mm\"], "
-                   "divisions = [20, 2, 2] } or mesh = { file = \"part.msh\", group = \"name\" }");
-  if (block) p.block = read_block(*block);
-  if (mesh) p.mesh = read_mesh(*mesh, case_dir);
+  read_geometry(t, p, case_dir);
 
   const bool rigid = material.law == "rigid";
   if (rigid) {

@@ -19,6 +19,9 @@ VelocityCase read_velocity(TableReader& t, const Case& so_far, bool prescribed);
 Vec3 read_gravity(TableReader& t);
 HistoryCase read_history(TableReader& t, const Case& so_far);
 
+// The part's one geometry source: block, mesh, surface or shape (app/case_geometry.cpp).
+void read_geometry(TableReader& t, PartCase& p, const std::filesystem::path& case_dir);
+
 // Shared by the readers above.
 NodeSelection read_node_selection(TableReader& t, const Case& so_far);
 std::array<bool, 3> read_dofs(TableReader& t);

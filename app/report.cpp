@@ -85,6 +85,39 @@ json material_echo(const MaterialCase& m) {
   return j;
 }
 
+json surface_echo(const SurfaceSource& s) {
+  json j{{"file", s.file},
+         {"scale", value_with_unit(s.scale, dim::length)},
+         {"element_size", value_with_unit(s.element_size, dim::length)}};
+  j["mass"] = s.mass ? value_with_unit(*s.mass, dim::mass) : json("as the file's size gives");
+  j["rotate"] = vector_with_unit(s.rotate, dim::angle);
+  j["rotate"]["description"] = "about x, then y, then z (world axes) about the centroid";
+  j["bottom_center"] =
+      s.bottom_center ? vector_with_unit(*s.bottom_center, dim::length) : json("not moved");
+  return j;
+}
+
+json shape_echo(const ShapeSource& s) {
+  json j{{"kind", shape_kind_name(s)}};
+  if (const auto* c = std::get_if<CylinderShape>(&s.shape)) {
+    j["base_center"] = vector_with_unit(c->base_center, dim::length);
+    j["axis"] = vec(c->axis);
+    j["radius"] = value_with_unit(c->radius, dim::length);
+    j["height"] = value_with_unit(c->height, dim::length);
+  } else if (const auto* b = std::get_if<BoxShape>(&s.shape)) {
+    j["center"] = vector_with_unit(b->center, dim::length);
+    j["size"] = vector_with_unit(b->size, dim::length);
+  } else if (const auto* f = std::get_if<FistShape>(&s.shape)) {
+    j["center"] = vector_with_unit(f->center, dim::length);
+    j["size"] = vector_with_unit(f->size, dim::length);
+    j["size"]["description"] = "width across the knuckles, height, depth";
+    j["edge_radius"] = value_with_unit(f->edge_radius, dim::length);
+    j["facing"] = vec(f->facing);
+  }
+  j["element_size"] = value_with_unit(s.element_size, dim::length);
+  return j;
+}
+
 json part_echo(const PartCase& p, bool rigid) {
   json j{{"name", p.name},
          {"material", p.material},
@@ -97,6 +130,8 @@ json part_echo(const PartCase& p, bool rigid) {
     j["mesh"] = {{"file", p.mesh->file},
                  {"group", p.mesh->group},
                  {"scale", value_with_unit(p.mesh->scale, dim::length)}};
+  if (p.surface) j["surface"] = surface_echo(*p.surface);
+  if (p.shape) j["shape"] = shape_echo(*p.shape);
   if (rigid) {
     const RigidCase& r = p.rigid;
     json rj{{"velocity", vector_with_unit(r.velocity, dim::velocity)},
@@ -201,14 +236,28 @@ json input_echo(const Case& c) {
 
 json model_summary_json(const ModelSummary& s) {
   json parts = json::array();
-  for (const PartSummary& p : s.parts)
-    parts.push_back({{"name", p.name},
-                     {"law", p.law},
-                     {"formulation", p.formulation},
-                     {"elements", p.elements},
-                     {"volume", value_with_unit(p.volume, Dimension{3, 0, 0})},
-                     {"mass", value_with_unit(p.mass, dim::mass)},
-                     {"added_mass", value_with_unit(p.added_mass, dim::mass)}});
+  const Dimension volume{3, 0, 0};
+  for (const PartSummary& p : s.parts) {
+    json j{
+        {"name", p.name},
+        {"law", p.law},
+        {"formulation", p.formulation},
+        {"geometry", p.geometry},
+        {"elements", p.elements},
+        {"volume", value_with_unit(p.volume, volume)},
+        {"mass", value_with_unit(p.mass, dim::mass)},
+        {"added_mass", value_with_unit(p.added_mass, dim::mass)},
+        {"bounding_box",
+         {{"min", vec(p.box_min)}, {"max", vec(p.box_max)}, {"unit", si_unit_name(dim::length)}}}};
+    if (p.geometry == "surface") {
+      j["surface_volume"] = value_with_unit(p.surface_volume, volume);
+      j["surface_volume"]["description"] = "enclosed by the surface after scaling and rotation";
+      j["meshed_volume"] = value_with_unit(p.meshed_volume, volume);
+      j["meshed_volume"]["description"] =
+          "of the tetrahedra as meshed, before the scaling to the exact mass (with mass)";
+    }
+    parts.push_back(j);
+  }
   return {{"nodes", s.nodes},
           {"elements", s.elements},
           {"initial_dt", value_with_unit(s.initial_dt, dim::time)},

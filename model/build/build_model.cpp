@@ -3,9 +3,11 @@
 // that can fail on user input happens here, before the first step.
 #include "model/build/model.hpp"
 #include "model/build/node_selection.hpp"
+#include "model/build/part_geometry.hpp"
 #include "model/elements/tet4.hpp"
 #include "model/io/msh_reader.hpp"
 #include "model/mesh/block_generator.hpp"
+#include "model/mesh/surface_transform.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -31,25 +33,46 @@ struct Assembly {
   std::vector<std::vector<std::array<index_t, 4>>> part_tets; // per part
   std::map<std::string, std::vector<index_t>, std::less<>> node_sets;
   std::vector<std::vector<index_t>> part_nodes; // ascending, per part
+  std::vector<SurfaceMeshing> surfaces;         // per part; filled for surface parts
 };
 
-void mesh_part(const PartCase& pc, size_t part, std::map<std::string, FileMesh>& files,
-               Assembly& a) {
+// A mesh of the part's own (no node shared with another part).
+void append_mesh(const TetMesh& mesh, size_t part, Assembly& a) {
+  const auto offset = static_cast<index_t>(a.nodes.size());
+  a.nodes.insert(a.nodes.end(), mesh.nodes.begin(), mesh.nodes.end());
+  for (auto t : mesh.tets) {
+    for (auto& n : t)
+      n += offset;
+    a.part_tets[part].push_back(t);
+  }
+}
+
+const char* geometry_name(const PartCase& pc) {
+  if (pc.block) return "block";
+  if (pc.mesh) return "mesh";
+  if (pc.surface) return "surface";
+  if (pc.shape) return shape_kind_name(*pc.shape);
+  return "none";
+}
+
+void mesh_part(const PartCase& pc, size_t part, real density,
+               std::map<std::string, FileMesh>& files, Assembly& a) {
   auto& tets = a.part_tets[part];
   if (pc.block) {
-    const TetMesh block = generate_block(pc.block->origin, pc.block->size, pc.block->divisions);
-    const auto offset = static_cast<index_t>(a.nodes.size());
-    a.nodes.insert(a.nodes.end(), block.nodes.begin(), block.nodes.end());
-    for (auto t : block.tets) {
-      for (auto& n : t)
-        n += offset;
-      tets.push_back(t);
-    }
+    append_mesh(generate_block(pc.block->origin, pc.block->size, pc.block->divisions), part, a);
+    return;
+  }
+  if (pc.surface) {
+    append_mesh(mesh_surface_part(pc, density, a.surfaces[part]), part, a);
+    return;
+  }
+  if (pc.shape) {
+    append_mesh(mesh_shape_part(pc), part, a);
     return;
   }
   if (!pc.mesh)
     throw InputError(pc.where, "part '" + pc.name + "' has no geometry",
-                     "give it a block = {...} or a mesh = { file = ... }");
+                     "give it one of block, mesh, surface or shape = { ... }");
   auto it = files.find(pc.mesh->file);
   if (it == files.end()) {
     FileMesh fm;
@@ -244,6 +267,7 @@ std::shared_ptr<const Model> build_model(const Case& c) {
 
   Assembly a;
   a.part_tets.resize(c.parts.size());
+  a.surfaces.resize(c.parts.size());
   std::map<std::string, FileMesh> files;
   std::map<std::string, int, std::less<>> part_index;
   for (size_t p = 0; p < c.parts.size(); ++p) {
@@ -260,7 +284,7 @@ std::shared_ptr<const Model> build_model(const Case& c) {
     part.formulation = pc.formulation;
     part_index[pc.name] = static_cast<int>(p);
     m.parts.push_back(part);
-    mesh_part(pc, p, files, a);
+    mesh_part(pc, p, m.materials[mi->second].density, files, a);
   }
   collect_node_sets(files, a);
 
@@ -302,6 +326,15 @@ std::shared_ptr<const Model> build_model(const Case& c) {
     auto& pn = a.part_nodes[p];
     std::sort(pn.begin(), pn.end());
     pn.erase(std::unique(pn.begin(), pn.end()), pn.end());
+    ps.geometry = geometry_name(c.parts[p]);
+    std::vector<Vec3> points;
+    for (const index_t n : pn)
+      points.push_back(m.x0[n]);
+    const BoundingBox box = bounding_box(points);
+    ps.box_min = box.min;
+    ps.box_max = box.max;
+    ps.surface_volume = a.surfaces[p].surface_volume;
+    ps.meshed_volume = a.surfaces[p].meshed_volume;
   }
 
   // Deformable parts become blocks (topology tets first, in block order); rigid parts follow.

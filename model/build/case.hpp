@@ -9,10 +9,12 @@
 #include "model/materials/failure.hpp"
 #include "model/materials/param_spec.hpp"
 #include "model/materials/prony_term.hpp"
+#include "model/mesh/shape_mesher.hpp"
 
 #include <array>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace blunt {
@@ -42,6 +44,33 @@ struct MeshSource {  // tetrahedra of one 3D physical group of a Gmsh .msh file
   real scale = 1;    // factor from the file's coordinates to metres (0.001 for a file in mm)
 };
 
+// A closed triangle surface (any format assimp reads: STL, OBJ, PLY, ...) meshed into
+// tetrahedra. In order: file units to metres, uniform scaling to `mass`, rotation, meshing,
+// then (with `mass`) a last uniform scaling of the tetrahedra to the exact mass, then the
+// translation to `bottom_center`.
+struct SurfaceSource {
+  std::string file;                  // resolved path
+  real scale = 1;                    // length of one file unit, m
+  real element_size = 0;             // m
+  std::optional<real> mass;          // kg, with the part material's density
+  Vec3 rotate = Vec3::Zero();        // rad about x, then y, then z (world axes), about the centroid
+  std::optional<Vec3> bottom_center; // m: where the bottom-face centre of the bounding box goes
+  InputLocation where;               // the file key of the surface = { ... } entry
+};
+
+// A built-in solid (model/mesh/shape_mesher.hpp) meshed into tetrahedra.
+struct ShapeSource {
+  std::variant<CylinderShape, BoxShape, FistShape> shape;
+  real element_size = 0; // m
+  InputLocation where;   // the kind key of the shape = { ... } entry
+};
+
+// "cylinder", "plate" or "fist": the case-file name of the shape's kind.
+inline const char* shape_kind_name(const ShapeSource& s) {
+  constexpr const char* names[] = {"cylinder", "plate", "fist"};
+  return names[s.shape.index()];
+}
+
 struct RigidCase {
   std::optional<real> mass;    // kg; nullopt: from density and volume
   std::optional<Vec3> center;  // m; nullopt: centre of mass of the mesh
@@ -58,7 +87,9 @@ struct PartCase {
   Formulation formulation = Formulation::tet4;
   std::optional<BlockSource> block;
   std::optional<MeshSource> mesh;
-  RigidCase rigid; // used when the material's law is "rigid"
+  std::optional<SurfaceSource> surface;
+  std::optional<ShapeSource> shape; // exactly one of block, mesh, surface and shape is set
+  RigidCase rigid;                  // used when the material's law is "rigid"
   InputLocation where;
 };
 

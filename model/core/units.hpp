@@ -27,6 +27,10 @@ inline constexpr Dimension force{1, 1, -2};     // N
 inline constexpr Dimension energy{2, 1, -2};    // J
 inline constexpr Dimension inertia{2, 1, 0};    // kg m^2
 inline constexpr Dimension angular_velocity{0, 0, -1};
+// Angles are dimensionless in SI (1 rad = 1 m/m), so an angle is a plain number in radians and
+// "rad" and "deg" (pi/180) are units of the dimensionless quantity. The alias only names intent;
+// it cannot tell an angle from a ratio such as Poisson's (neither could the SI).
+inline constexpr Dimension angle = none;
 } // namespace dim
 
 // SI unit name of a dimension, e.g. "Pa", "kg/m^3", "m/s"; "1" for dimensionless.
@@ -38,7 +42,8 @@ struct Quantity {
 };
 
 // Parses "<number> <unit expression>". Unit expressions are products and quotients of known
-// units with integer powers: "GPa", "kg/m^3", "g/cm^3", "mm/ms", "1/s", "kg*m^2". Returns
+// units with integer powers: "GPa", "kg/m^3", "g/cm^3", "mm/ms", "1/s", "kg*m^2", "90 deg",
+// "20 rad/s". Returns
 // nullopt and fills `error` when the string is not understood.
 std::optional<Quantity> parse_quantity(std::string_view text, std::string& error);
 

@@ -1,20 +1,16 @@
 // Tetrahedral meshes of closed organ surfaces, through Gmsh: the surface is split into patches
-// Gmsh can parametrize, re-meshed at the element size, and filled with tetrahedra (HXT).
+// Gmsh can parametrize, re-meshed at the element size, and filled with tetrahedra (Delaunay by
+// default, see TetAlgorithm in gmsh_tets.hpp).
 #pragma once
 
 #include "model/core/types.hpp"
 #include "model/io/surface_reader.hpp"
 #include "model/mesh/block_generator.hpp"
+#include "model/mesh/gmsh_tets.hpp"
 
 #include <string>
 
 namespace blunt {
-
-// Gmsh's 3D algorithms. Delaunay (Mesh.Algorithm3D = 1) gives the same mesh on every call.
-// HXT (10, Gmsh's parallel Delaunay, run single-threaded here) is faster on fine meshes but, in
-// Gmsh 4.8, not repeatable within one process: its Gmsh glue orders the boundary nodes by
-// pointer (std::set<MVertex*>), so the second call on the same surface can give another mesh.
-enum class TetAlgorithm { Delaunay, Hxt };
 
 // Linear tetrahedra filling `surface` (SI coordinates, one closed, manifold, consistently
 // oriented piece; an inward surface is flipped first) with edges of about `element_size`.

@@ -17,9 +17,15 @@ struct PartSummary {
   std::string law;
   std::string formulation; // "tet4", "tet4_anp" or "rigid"
   long elements = 0;
-  real volume = 0;     // m^3
-  real mass = 0;       // kg, physical (before mass scaling)
-  real added_mass = 0; // kg, added by mass scaling
+  real volume = 0;      // m^3
+  real mass = 0;        // kg, physical (before mass scaling)
+  real added_mass = 0;  // kg, added by mass scaling
+  std::string geometry; // "block", "mesh", "surface", or the shape: "cylinder", "plate", "fist"
+  Vec3 box_min = Vec3::Zero(), box_max = Vec3::Zero(); // bounding box at t = 0, m
+  // Surface parts only (0 otherwise): the volume the scaled, rotated surface encloses, and that
+  // of the tetrahedra as meshed, before the scaling to the exact mass, m^3.
+  real surface_volume = 0;
+  real meshed_volume = 0;
 };
 
 struct ModelSummary {

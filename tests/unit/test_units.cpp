@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <gtest/gtest.h>
+#include <numbers>
 
 namespace blunt {
 namespace {
@@ -70,6 +71,14 @@ TEST(Units, NumbersWithoutUnitsAreDimensionless) {
   expect_si("  -2e3  ", -2000.0, dim::none);
   expect_si("+4", 4.0, dim::none);
   expect_si("1e-3s", 1e-3, dim::time); // the exponent belongs to the number
+}
+
+TEST(Units, AnglesAreDimensionlessRadians) {
+  expect_si("90 deg", std::numbers::pi / 2, dim::angle);
+  expect_si("-45 deg", -std::numbers::pi / 4, dim::angle);
+  expect_si("1.5 rad", 1.5, dim::angle);
+  expect_si("360 deg/s", 2 * std::numbers::pi, dim::angular_velocity);
+  EXPECT_EQ(dim::angle, dim::none);
 }
 
 TEST(Units, RejectsBadStrings) {

@@ -1,0 +1,54 @@
+#include "model/build/part_geometry.hpp"
+
+#include "model/core/error.hpp"
+#include "model/io/surface_reader.hpp"
+#include "model/mesh/gmsh_tets.hpp"
+#include "model/mesh/shape_mesher.hpp"
+#include "model/mesh/surface_transform.hpp"
+#include "model/mesh/volume_mesher.hpp"
+
+namespace blunt {
+namespace {
+
+// The library's error (which names the surface file or the shape) under the case-file entry
+// that asked for it: "case.toml:12: key 'part[1].surface.file': liver.obj: <problem>".
+InputError at_case_entry(const InputLocation& entry, const InputError& e) {
+  const std::string place =
+      e.where().file + (e.where().line > 0 ? ":" + std::to_string(e.where().line) : "");
+  return InputError(entry, place.empty() ? e.problem() : place + ": " + e.problem(), e.fix());
+}
+
+} // namespace
+
+TetMesh mesh_surface_part(const PartCase& part, real density, SurfaceMeshing& info) {
+  const SurfaceSource& src = *part.surface;
+  try {
+    TriangleSurface surface = read_surface(src.file, src.scale);
+    if (src.mass) scale_to_mass(surface, density, *src.mass, src.file);
+    if (src.rotate != Vec3::Zero()) rotate_about_centroid(surface, src.rotate);
+    TetMesh mesh = mesh_volume(surface, src.element_size, src.file); // checks the surface
+    info.surface_volume = std::abs(enclosed_solid(surface).volume);
+    info.meshed_volume = mesh_volume_of(mesh);
+    if (src.mass) scale_to_volume(mesh, *src.mass / density);
+    if (src.bottom_center) place_bottom_center(mesh, *src.bottom_center);
+    return mesh;
+  } catch (const InputError& e) {
+    throw at_case_entry(src.where, e);
+  }
+}
+
+TetMesh mesh_shape_part(const PartCase& part) {
+  const ShapeSource& src = *part.shape;
+  const std::string name = shape_kind_name(src);
+  try {
+    if (const auto* c = std::get_if<CylinderShape>(&src.shape))
+      return mesh_cylinder(*c, src.element_size, name);
+    if (const auto* b = std::get_if<BoxShape>(&src.shape))
+      return mesh_box(*b, src.element_size, name);
+    return mesh_fist(std::get<FistShape>(src.shape), src.element_size, name);
+  } catch (const InputError& e) {
+    throw at_case_entry(src.where, e);
+  }
+}
+
+} // namespace blunt

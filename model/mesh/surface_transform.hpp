@@ -1,0 +1,43 @@
+// Placing an imported organ: the solid a closed surface encloses (volume, centroid), rotating the
+// surface about that centroid, and moving or resizing the tetrahedra meshed from it.
+#pragma once
+
+#include "model/core/types.hpp"
+#include "model/io/surface_reader.hpp"
+#include "model/mesh/block_generator.hpp"
+
+namespace blunt {
+
+struct EnclosedSolid {
+  real volume = 0; // negative when the normals point inward
+  Vec3 centroid = Vec3::Zero();
+};
+
+// Volume and centroid of the solid a closed, consistently oriented surface encloses (divergence
+// theorem on tetrahedra from a point near the surface). Meaningless for an open surface: check
+// it first (require_closed_manifold).
+EnclosedSolid enclosed_solid(const TriangleSurface& surface);
+
+// Rotation by angles.x() about the x axis, then angles.y() about y, then angles.z() about z
+// (fixed world axes, radians, right-handed): R = Rz Ry Rx.
+Mat3 xyz_rotation(const Vec3& angles);
+
+// Rotates every vertex by xyz_rotation(angles) about the enclosed solid's centroid.
+void rotate_about_centroid(TriangleSurface& surface, const Vec3& angles);
+
+// Axis-aligned bounding box of the nodes.
+struct BoundingBox {
+  Vec3 min = Vec3::Zero(), max = Vec3::Zero();
+  Vec3 bottom_center() const { return {(min.x() + max.x()) / 2, (min.y() + max.y()) / 2, min.z()}; }
+};
+BoundingBox bounding_box(const std::vector<Vec3>& points);
+
+// Scales the tetrahedra uniformly about their volume centroid so that their volume becomes
+// `target_volume` (> 0); returns the length factor.
+real scale_to_volume(TetMesh& mesh, real target_volume);
+
+// Translates the mesh so that the centre of the bottom face (lowest z) of its bounding box lies
+// at `point`.
+void place_bottom_center(TetMesh& mesh, const Vec3& point);
+
+} // namespace blunt
