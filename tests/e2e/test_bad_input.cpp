@@ -50,6 +50,11 @@ name = "tip"
 node = ["100 mm", "5 mm", "5 mm"]
 )";
 
+// The bar's geometry line of good_case.
+const std::string good_block =
+    "block = { origin = [0, 0, 0], size = [\"100 mm\", \"10 mm\", \"10 mm\"], divisions = [8, 1, "
+    "2] }";
+
 struct CliResult {
   int code = -1;
   std::string out, err;
@@ -200,17 +205,109 @@ $EndElements
 
 TEST_F(BadInputTest, InvertedElementInMesh) {
   write("inverted.msh", inverted_msh);
-  const std::string text =
-      replaced(replaced(good_case,
-                        "block = { origin = [0, 0, 0], size = [\"100 mm\", \"10 mm\", \"10 mm\"], "
-                        "divisions = [8, 1, 2] }",
-                        "mesh = { file = \"inverted.msh\", group = \"organ\" }"),
-               "[[initial_velocity]]\npart = \"bar\"\nvelocity = [\"1 m/s\", 0, 0]\n", "");
+  const std::string text = replaced(
+      replaced(good_case, good_block, "mesh = { file = \"inverted.msh\", group = \"organ\" }"),
+      "[[initial_velocity]]\npart = \"bar\"\nvelocity = [\"1 m/s\", 0, 0]\n", "");
   const CliResult r = run_case(text);
   // The mesh reader names the mesh file and the element (Gmsh gives no line number); the build
   // adds the case-file place that asked for the mesh.
   expect_input_error(r, line_with(text, "[[part]]"), "part[1].mesh.file");
   EXPECT_NE(r.err.find("inverted.msh"), std::string::npos) << r.err;
+}
+
+// The good case with its bar's block replaced by `geometry`.
+std::string with_geometry(const std::string& geometry) {
+  return replaced(good_case, good_block, geometry);
+}
+
+std::string cube_surface(const std::string& file) {
+  return "surface = { file = \"" + file + "\", scale = \"10 mm\", element_size = \"4 mm\" }";
+}
+
+// A broken surface from tests/data, next to the case file: the error names the case file, the
+// line and key of the surface entry, the surface file and what is wrong with it.
+TEST_F(BadInputTest, BrokenSurfacesNameTheCaseEntryAndTheSurfaceFile) {
+  const std::pair<const char*, const char*> broken[] = {
+      {"cube_open.obj", "3 open edges"},
+      {"cube_non_manifold.obj", "non-manifold"},
+      {"cube_degenerate.obj", "degenerate"},
+      {"cube_self_intersecting.obj", "Gmsh cannot mesh the surface"},
+  };
+  for (const auto& [file, problem] : broken) {
+    SCOPED_TRACE(file);
+    fs::copy_file(fs::path(BLUNT_SOURCE_DIR) / "tests/data" / file, dir_ / file,
+                  fs::copy_options::overwrite_existing);
+    const std::string text = with_geometry(cube_surface(file));
+    const CliResult r = run_case(text);
+    expect_input_error(r, line_with(text, "surface = {"), "part[1].surface.file");
+    EXPECT_NE(r.err.find((dir_ / file).string() + ": "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(problem), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(BadInputTest, MissingSurfaceFile) {
+  const std::string text = with_geometry(cube_surface("no_such_organ.stl"));
+  const CliResult r = run_case(text);
+  expect_input_error(r, line_with(text, "surface = {"), "part[1].surface.file");
+  EXPECT_NE(r.err.find("no_such_organ.stl' not found"), std::string::npos) << r.err;
+}
+
+TEST_F(BadInputTest, NonPositiveElementSizeOrMass) {
+  fs::copy_file(fs::path(BLUNT_SOURCE_DIR) / "tests/data/cube_closed.obj", dir_ / "cube.obj");
+  const std::pair<std::string, std::string> bad[] = {
+      {"element_size = \"0 mm\"", "part[1].surface.element_size"},
+      {"element_size = \"4 mm\", mass = \"-1 kg\"", "part[1].surface.mass"},
+  };
+  for (const auto& [keys, key] : bad) {
+    const std::string text = with_geometry("surface = { file = \"cube.obj\", " + keys + " }");
+    const CliResult r = run_case(text);
+    expect_input_error(r, line_with(text, "surface = {"), key);
+    EXPECT_NE(r.err.find("positive"), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(BadInputTest, UnknownShapeKindListsTheKinds) {
+  const std::string text =
+      with_geometry("shape = { kind = \"sphere\", radius = \"50 mm\", element_size = \"10 mm\" }");
+  const CliResult r = run_case(text);
+  expect_input_error(r, line_with(text, "shape = {"), "part[1].shape.kind");
+  EXPECT_NE(r.err.find("unknown shape kind 'sphere'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cylinder"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("plate"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("fist"), std::string::npos) << r.err;
+}
+
+TEST_F(BadInputTest, MissingOrNonPositiveShapeDimensions) {
+  const std::pair<std::string, std::string> bad[] = {
+      {"kind = \"cylinder\", height = \"50 mm\", element_size = \"10 mm\"", "part[1].shape.radius"},
+      {"kind = \"cylinder\", radius = \"-5 mm\", height = \"50 mm\", element_size = \"10 mm\"",
+       "part[1].shape.radius"},
+      {"kind = \"cylinder\", radius = \"5 mm\", height = \"50 mm\", axis = [0, 0, 0], "
+       "element_size = \"10 mm\"",
+       "part[1].shape.axis"},
+      {"kind = \"plate\", size = [\"100 mm\", 0, \"10 mm\"], element_size = \"10 mm\"",
+       "part[1].shape.size"},
+      {"kind = \"plate\", size = [\"100 mm\", \"100 mm\", \"10 mm\"]",
+       "part[1].shape.element_size"},
+      {"kind = \"fist\", edge_radius = \"45 mm\"", "part[1].shape.edge_radius"},
+      {"kind = \"fist\", radius = \"45 mm\"", "part[1].shape.radius"}, // not a fist key
+  };
+  for (const auto& [keys, key] : bad) {
+    SCOPED_TRACE(keys);
+    const std::string text = with_geometry("shape = { " + keys + " }");
+    const CliResult r = run_case(text);
+    expect_input_error(r, line_with(text, "shape = {"), key);
+  }
+}
+
+TEST_F(BadInputTest, TwoGeometriesInOnePart) {
+  const std::string text = replaced(
+      good_case, good_block,
+      good_block + "\nshape = { kind = \"plate\", size = [\"100 mm\", \"10 mm\", \"10 mm\"], "
+                   "element_size = \"5 mm\" }");
+  const CliResult r = run_case(text);
+  expect_input_error(r, line_with(text, "shape = {"), "part[1].shape");
+  EXPECT_NE(r.err.find("has both block and shape"), std::string::npos) << r.err;
 }
 
 TEST_F(BadInputTest, ExecutableReportsOnStderrWithExitCode2) {
