@@ -9,7 +9,6 @@
 
 #include <array>
 #include <limits>
-#include <numbers>
 
 namespace blunt {
 namespace {
@@ -147,7 +146,13 @@ SurfaceSource read_surface(TableReader& s, const std::filesystem::path& case_dir
              "file's size");
     surface.mass = *mass;
   }
-  surface.rotate = s.vector("rotate", dim::angle).value_or(Vec3::Zero());
+  try {
+    surface.rotate = s.vector("rotate", dim::angle).value_or(Vec3::Zero());
+  } catch (const InputError& e) { // the reader's fix speaks of dimensionless numbers
+    throw InputError(e.where(), e.problem(),
+                     "give three angles, about x, then y, then z, e.g. rotate = [\"90 deg\", 0, "
+                     "\"-30 deg\"] (plain numbers are radians)");
+  }
   surface.bottom_center = s.vector("bottom_center", dim::length);
   s.check_unknown_keys();
   return surface;

@@ -1,11 +1,7 @@
 // [[part]]: name, material, formulation, the geometry (block, mesh, surface or shape: see
 // case_geometry.cpp) and, for parts of a rigid material, rigid = { ... }.
 #include "app/case_sections.hpp"
-#include "app/dimension_names.hpp"
 #include "app/suggest.hpp"
-
-#include <algorithm>
-#include <limits>
 
 namespace blunt {
 namespace {

@@ -266,6 +266,18 @@ TEST_F(BadInputTest, NonPositiveElementSizeOrMass) {
   }
 }
 
+TEST_F(BadInputTest, RotateTakesThreeAngles) {
+  fs::copy_file(fs::path(BLUNT_SOURCE_DIR) / "tests/data/cube_closed.obj", dir_ / "cube.obj");
+  for (const std::string rotate : {"\"90 deg\"", "[\"90 degrees\", 0, 0]", "[\"1 mm\", 0, 0]"}) {
+    const std::string text = with_geometry("surface = { file = \"cube.obj\", element_size = 0.2, "
+                                           "rotate = " +
+                                           rotate + " }");
+    const CliResult r = run_case(text);
+    expect_input_error(r, line_with(text, "surface = {"), "part[1].surface.rotate");
+    EXPECT_NE(r.err.find("rotate = [\"90 deg\""), std::string::npos) << r.err;
+  }
+}
+
 TEST_F(BadInputTest, UnknownShapeKindListsTheKinds) {
   const std::string text =
       with_geometry("shape = { kind = \"sphere\", radius = \"50 mm\", element_size = \"10 mm\" }");

@@ -5,6 +5,7 @@
 #include "model/core/error.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -485,7 +486,7 @@ TEST_F(CaseFileTest, DuplicateNamesAreRejected) {
   EXPECT_TRUE(contains(e.what(), "duplicate material name 'steel'")) << e.what();
 }
 
-TEST_F(CaseFileTest, BlockAndMeshAreExclusiveAndMeshMustExist) {
+TEST_F(CaseFileTest, GeometrySourcesAreExclusiveAndFilesMustExist) {
   std::string both = minimal;
   both.insert(both.find("block = {"), "mesh = { file = \"bar.msh\" }\n");
   EXPECT_EQ(error_of(both).where().key, "part[1].mesh");
@@ -495,6 +496,63 @@ TEST_F(CaseFileTest, BlockAndMeshAreExclusiveAndMeshMustExist) {
   const InputError e = error_of(missing);
   EXPECT_EQ(e.where().key, "part[1].mesh.file");
   EXPECT_TRUE(contains(e.what(), "nowhere.msh")) << e.what();
+  std::string block_and_surface = minimal;
+  block_and_surface.insert(block_and_surface.find("block = {"),
+                           "surface = { file = \"bar.stl\", element_size = 0.01 }\n");
+  EXPECT_EQ(error_of(block_and_surface).where().key, "part[1].surface");
+  const std::string none = run_block + steel + "\n[[part]]\nname = \"bar\"\nmaterial = \"steel\"\n";
+  const InputError e2 = error_of(none);
+  EXPECT_EQ(e2.where().key, "part[1].block");
+  EXPECT_TRUE(contains(e2.fix(), "shape = {")) << e2.what();
+}
+
+TEST_F(CaseFileTest, SurfaceAndShapeKeysAreReadInSi) {
+  write("liver.stl", "placeholder: the parser only checks that the file exists\n");
+  const std::string part = "\n[[part]]\nname = \"p%\"\nmaterial = \"steel\"\n";
+  const auto named = [&](int i) {
+    return std::string(part).replace(part.find('%'), 1, std::to_string(i));
+  };
+  const Case c = read(
+      run_block + steel + named(1) +
+      "surface = { file = \"liver.stl\", scale = \"1 mm\", element_size = \"8 mm\", mass = "
+      "\"1.588 kg\", rotate = [\"90 deg\", 0, \"-0.5 rad\"], bottom_center = [\"1 mm\", 0, 0] }\n" +
+      named(2) + "surface = { file = \"liver.stl\", element_size = 0.01 }\n" + named(3) +
+      "shape = { kind = \"cylinder\", radius = \"60 mm\", height = \"50 mm\", axis = [0, 3, 4], "
+      "element_size = \"10 mm\" }\n" +
+      named(4) +
+      "shape = { kind = \"plate\", size = [\"150 mm\", \"150 mm\", \"10 mm\"], element_size = \"20 "
+      "mm\" }\n" +
+      named(5) + "shape = { kind = \"fist\" }\n");
+  ASSERT_EQ(c.parts.size(), 5u);
+  const SurfaceSource& s = *c.parts[0].surface;
+  EXPECT_EQ(s.file, (dir_ / "liver.stl").lexically_normal().string());
+  EXPECT_DOUBLE_EQ(s.scale, 1e-3);
+  EXPECT_DOUBLE_EQ(s.element_size, 8e-3);
+  EXPECT_DOUBLE_EQ(*s.mass, 1.588);
+  EXPECT_NEAR(s.rotate.x(), std::acos(0.0), 1e-15);
+  EXPECT_EQ(s.rotate.y(), 0);
+  EXPECT_EQ(s.rotate.z(), -0.5);
+  EXPECT_EQ(*s.bottom_center, Vec3(1e-3, 0, 0));
+  EXPECT_EQ(s.where.key, "part[1].surface.file");
+  EXPECT_EQ(s.where.line, line_with(c.text, "surface = {"));
+  const SurfaceSource& plain = *c.parts[1].surface; // defaults
+  EXPECT_EQ(plain.scale, 1);
+  EXPECT_FALSE(plain.mass);
+  EXPECT_EQ(plain.rotate, Vec3::Zero());
+  EXPECT_FALSE(plain.bottom_center);
+  const auto& cyl = std::get<CylinderShape>(c.parts[2].shape->shape);
+  EXPECT_EQ(cyl.base_center, Vec3::Zero());
+  EXPECT_LT((cyl.axis - Vec3(0, 0.6, 0.8)).norm(), 1e-15); // normalized
+  EXPECT_DOUBLE_EQ(cyl.radius, 0.06);
+  EXPECT_DOUBLE_EQ(cyl.height, 0.05);
+  EXPECT_DOUBLE_EQ(c.parts[2].shape->element_size, 0.01);
+  EXPECT_EQ(std::get<BoxShape>(c.parts[3].shape->shape).size, Vec3(0.15, 0.15, 0.01));
+  const auto& fist = std::get<FistShape>(c.parts[4].shape->shape); // every default
+  EXPECT_EQ(fist.size, Vec3(0.09, 0.1, 0.08));
+  EXPECT_EQ(fist.edge_radius, 0.02);
+  EXPECT_EQ(fist.facing, Vec3(-1, 0, 0));
+  EXPECT_EQ(c.parts[4].shape->element_size, 0.01);
+  EXPECT_STREQ(shape_kind_name(*c.parts[4].shape), "fist");
 }
 
 TEST_F(CaseFileTest, RigidTableOnlyForRigidMaterials) {
