@@ -26,25 +26,23 @@ struct UnitSymbol {
 
 constexpr Dimension power_dim{2, 1, -3}; // W
 
+// One degree in radians; angles are dimensionless (see dim::angle).
+constexpr double degree = std::numbers::pi / 180;
+
 // Prefixed units are listed one by one rather than parsed from prefix + base, so that "mm" is
 // never read as milli-metre-metre nor "min" as milli-inch. "u" and the micro signs mean 1e-6.
 constexpr auto unit_table = std::to_array<UnitSymbol>({
-    {"m", 1.0, dim::length},        {"cm", 1e-2, dim::length},
-    {"mm", 1e-3, dim::length},      {"um", 1e-6, dim::length},
-    {"\u00b5m", 1e-6, dim::length}, {"\u03bcm", 1e-6, dim::length},
-    {"km", 1e3, dim::length},       {"kg", 1.0, dim::mass},
-    {"g", 1e-3, dim::mass},         {"mg", 1e-6, dim::mass},
-    {"t", 1e3, dim::mass},          {"s", 1.0, dim::time},
-    {"ms", 1e-3, dim::time},        {"us", 1e-6, dim::time},
-    {"\u00b5s", 1e-6, dim::time},   {"\u03bcs", 1e-6, dim::time},
-    {"ns", 1e-9, dim::time},        {"Pa", 1.0, dim::pressure},
-    {"kPa", 1e3, dim::pressure},    {"MPa", 1e6, dim::pressure},
-    {"GPa", 1e9, dim::pressure},    {"N", 1.0, dim::force},
-    {"kN", 1e3, dim::force},        {"mN", 1e-3, dim::force},
-    {"J", 1.0, dim::energy},        {"kJ", 1e3, dim::energy},
-    {"mJ", 1e-3, dim::energy},      {"W", 1.0, power_dim},
-    {"Hz", 1.0, dim::rate},         {"kHz", 1e3, dim::rate},
-    {"rad", 1.0, dim::angle},       {"deg", std::numbers::pi / 180, dim::angle},
+    {"m", 1.0, dim::length},      {"cm", 1e-2, dim::length},      {"mm", 1e-3, dim::length},
+    {"um", 1e-6, dim::length},    {"\u00b5m", 1e-6, dim::length}, {"\u03bcm", 1e-6, dim::length},
+    {"km", 1e3, dim::length},     {"kg", 1.0, dim::mass},         {"g", 1e-3, dim::mass},
+    {"mg", 1e-6, dim::mass},      {"t", 1e3, dim::mass},          {"s", 1.0, dim::time},
+    {"ms", 1e-3, dim::time},      {"us", 1e-6, dim::time},        {"\u00b5s", 1e-6, dim::time},
+    {"\u03bcs", 1e-6, dim::time}, {"ns", 1e-9, dim::time},        {"Pa", 1.0, dim::pressure},
+    {"kPa", 1e3, dim::pressure},  {"MPa", 1e6, dim::pressure},    {"GPa", 1e9, dim::pressure},
+    {"N", 1.0, dim::force},       {"kN", 1e3, dim::force},        {"mN", 1e-3, dim::force},
+    {"J", 1.0, dim::energy},      {"kJ", 1e3, dim::energy},       {"mJ", 1e-3, dim::energy},
+    {"W", 1.0, power_dim},        {"Hz", 1.0, dim::rate},         {"kHz", 1e3, dim::rate},
+    {"rad", 1.0, dim::angle},     {"deg", degree, dim::angle},
 });
 
 const UnitSymbol* find_symbol(std::string_view s) {
