@@ -13,6 +13,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <numbers>
 
 namespace blunt {
 namespace {
@@ -24,6 +25,9 @@ struct UnitSymbol {
 };
 
 constexpr Dimension power_dim{2, 1, -3}; // W
+
+// One degree in radians; angles are dimensionless (see dim::angle).
+constexpr double degree = std::numbers::pi / 180;
 
 // Prefixed units are listed one by one rather than parsed from prefix + base, so that "mm" is
 // never read as milli-metre-metre nor "min" as milli-inch. "u" and the micro signs mean 1e-6.
@@ -38,7 +42,7 @@ constexpr auto unit_table = std::to_array<UnitSymbol>({
     {"N", 1.0, dim::force},       {"kN", 1e3, dim::force},        {"mN", 1e-3, dim::force},
     {"J", 1.0, dim::energy},      {"kJ", 1e3, dim::energy},       {"mJ", 1e-3, dim::energy},
     {"W", 1.0, power_dim},        {"Hz", 1.0, dim::rate},         {"kHz", 1e3, dim::rate},
-    {"rad", 1.0, dim::none},
+    {"rad", 1.0, dim::angle},     {"deg", degree, dim::angle},
 });
 
 const UnitSymbol* find_symbol(std::string_view s) {
