@@ -113,6 +113,8 @@ Case parse_case_text(std::string text, const std::string& path) {
     contact_names.add(c.contacts.back().name, name_location(t));
   }
 
+  if (std::optional<TableReader> settle = root.table("settle")) c.settle = read_settle(*settle, c);
+
   NameRegistry history_names("history");
   for (TableReader& t : root.tables("history")) {
     c.histories.push_back(read_history(t, c));

@@ -88,6 +88,17 @@ PartCase read_part(TableReader& t, const Case& so_far, const std::filesystem::pa
                "' has law '" + material.law + "'",
            "remove rigid from this part, or give it a material with law = \"rigid\"");
   }
+  if (std::optional<TableReader> place = t.table("place")) {
+    PlacementCase pl;
+    pl.where = place->where();
+    pl.above = checked_part(*place, "above", place->required_string("above", "liver"), so_far);
+    pl.gap = place->quantity("gap", dim::length).value_or(0.0);
+    if (!(pl.gap >= 0))
+      place->fail("gap", "gap must not be negative",
+                  "give the clearance above the other part, e.g. gap = \"0.5 mm\"");
+    place->check_unknown_keys();
+    p.place = pl;
+  }
   t.check_unknown_keys();
   return p;
 }

@@ -23,6 +23,10 @@ RunCase read_run_section(TableReader& t) {
     run.bulk_viscosity_linear = bv->param(find_spec(bulk_viscosity_specs(), "linear"));
     bv->check_unknown_keys();
   }
+  if (std::optional<std::string> part = t.string("end_on_rebound")) {
+    run.end_on_rebound = *part;
+    run.end_on_rebound_where = t.where("end_on_rebound");
+  }
   if (std::optional<long long> threads = t.integer("threads")) {
     if (*threads < 0 || *threads > 4096)
       t.fail("threads", "threads must be between 0 and 4096, got " + std::to_string(*threads),

@@ -19,6 +19,7 @@ VelocityCase read_velocity(TableReader& t, const Case& so_far, bool prescribed);
 Vec3 read_gravity(TableReader& t);
 HistoryCase read_history(TableReader& t, const Case& so_far);
 ContactCase read_contact(TableReader& t, const Case& so_far);
+SettleCase read_settle(TableReader& t, const Case& so_far);
 
 // The part's one geometry source: block, mesh, surface or shape (app/case_geometry.cpp).
 void read_geometry(TableReader& t, PartCase& p, const std::filesystem::path& case_dir);

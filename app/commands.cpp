@@ -30,6 +30,22 @@ int report_input_error(const InputError& e, std::ostream& err) {
   return exit_code::input;
 }
 
+// The settling stage's history rows, kept until the output directory exists.
+class SettleHistory : public Observer {
+public:
+  void on_start(const FrameTopology&, const std::vector<std::string>& c) override { columns = c; }
+  void on_history(std::span<const real> row) override { rows.emplace_back(row.begin(), row.end()); }
+  void write(const fs::path& path) const {
+    HistoryWriter w(path.string());
+    w.on_start({}, columns);
+    for (const auto& r : rows)
+      w.on_history(r);
+    w.finish();
+  }
+  std::vector<std::string> columns;
+  std::vector<std::vector<real>> rows;
+};
+
 struct RunOutcome {
   RunStatistics stats;
   OutputFiles files;
@@ -77,15 +93,23 @@ int run_command(const RunOptions& options, std::ostream& out, std::ostream& err)
     OutputDirectory dir(options.output_dir.empty() ? default_output_dir(options.case_path)
                                                    : fs::path(options.output_dir));
     dir.check_replaceable();
-    const std::shared_ptr<const Model> model = build_model(c);
+    SettleHistory settle_history;
+    std::optional<SettledGeometry> settled;
+    if (c.settle) settled = settle_parts(c, settle_history);
+    const std::shared_ptr<const Model> model = build_model(c, settled ? &*settled : nullptr);
     const ModelSummary summary = summarize(*model);
 
     const fs::path stage = dir.begin();
+    if (settled) {
+      fs::create_directories(stage / "settle");
+      settle_history.write(stage / "settle" / "histories.csv");
+    }
     RunOutcome outcome;
     try {
       outcome = run_with_writers(*model, stage, options.progress, err);
-      write_json_file((stage / "report.json").string(),
-                      make_report(c, summary, outcome.stats, outcome.files));
+      nlohmann::ordered_json report = make_report(c, summary, outcome.stats, outcome.files);
+      if (settled) report["settle"] = settle_report(*settled);
+      write_json_file((stage / "report.json").string(), report);
       dir.commit();
     } catch (const std::exception& e) { // e.g. the disk filled up: say where the rest is
       err << "error: " << e.what() << "\n  what was written is in " << stage.string() << "/\n";
@@ -114,7 +138,8 @@ int run_command(const RunOptions& options, std::ostream& out, std::ostream& err)
 int check_command(const std::string& case_path, std::ostream& out, std::ostream& err) {
   try {
     const Case c = read_case_file(case_path);
-    const std::shared_ptr<const Model> model = build_model(c);
+    // A check does not settle: it builds the model on the unsettled geometry.
+    const std::shared_ptr<const Model> model = build_model(c, nullptr);
     const ModelSummary s = summarize(*model);
     out << case_path << ": ok (" << c.materials.size() << " materials, " << c.parts.size()
         << " parts, " << s.nodes << " nodes, " << s.elements << " elements, initial dt "

@@ -264,6 +264,17 @@ json model_summary_json(const ModelSummary& s) {
           {"parts", parts}};
 }
 
+nlohmann::ordered_json settle_report(const SettledGeometry& g) {
+  return {{"histories", "settle/histories.csv"},
+          {"end_time", value_with_unit(g.stats.end_time, dim::time)},
+          {"steps", g.stats.steps},
+          {"wall_seconds", g.stats.wall_seconds},
+          {"final_kinetic_energy", value_with_unit(g.final_kinetic_energy, dim::energy)},
+          {"peak_kinetic_energy", value_with_unit(g.peak_kinetic_energy, dim::energy)},
+          {"gravity_work", value_with_unit(g.gravity_work, dim::energy)},
+          {"description", "the settled shape is the stress-free reference of the run"}};
+}
+
 json run_statistics_json(const RunStatistics& s) {
   return {{"completed", s.completed},
           {"stop_reason", s.stop_reason},

@@ -26,6 +26,9 @@ nlohmann::ordered_json provenance_json(const Case& c);
 nlohmann::ordered_json make_report(const Case& c, const ModelSummary& model,
                                    const RunStatistics& run, const OutputFiles& files);
 
+// How a [settle] stage ended: time, steps, kinetic energy at the end against its peak.
+nlohmann::ordered_json settle_report(const SettledGeometry& settled);
+
 // Writes `report` to `path` through a temporary file and a rename (never half a report).
 void write_json_file(const std::string& path, const nlohmann::ordered_json& report);
 

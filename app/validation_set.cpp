@@ -106,6 +106,7 @@ ValidationSet read_validation_set(const std::string& path) {
       tp.name = name;
       tp.column = p->required_string("column", "mass_g");
       tp.unit = p->string("unit").value_or("");
+      tp.scale = p->quantity("scale", dim::none).value_or(1.0);
       if (set.data.column(tp.column) < 0)
         p->fail("column", "the data table has no column '" + tp.column + "'",
                 "use a column of " + set.data.file);
@@ -157,7 +158,7 @@ std::string expand_template(const ValidationSet& set, size_t row) {
       throw InputError({set.data.file, set.data.row_lines[row], p.column},
                        "'" + field + "' is not a number", "correct the table");
     replace_all("{{" + p.name + "}}",
-                "\"" + value_text(*v) + (p.unit.empty() ? "" : " " + p.unit) + "\"");
+                "\"" + value_text(p.scale * *v) + (p.unit.empty() ? "" : " " + p.unit) + "\"");
   }
   replace_all("{{id}}", set.data.rows[row][set.data.column(set.id_column)]);
   replace_all("{{template_dir}}",

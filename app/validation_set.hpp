@@ -9,8 +9,9 @@
 
 namespace blunt {
 
-struct TemplateParameter { // {{name}} <- the row's `column`, written as "<value> <unit>"
+struct TemplateParameter { // {{name}} <- the row's `column` times scale, as "<value> <unit>"
   std::string name, column, unit;
+  double scale = 1; // e.g. -1 for a speed that becomes a downward velocity
 };
 
 struct Comparison {

@@ -17,6 +17,13 @@ real mean_face_size(const ContactSurface& s) {
   return s.face_size.empty() ? 0 : sum / static_cast<real>(s.face_size.size());
 }
 
+real mean_edge(const ContactSurface& s, const std::vector<Vec3>& x) {
+  real sum = 0;
+  for (const auto& f : s.faces)
+    sum += (x[f[1]] - x[f[0]]).norm();
+  return s.faces.empty() ? 0 : sum / static_cast<real>(s.faces.size());
+}
+
 std::string millimetres(real metres) {
   std::ostringstream o;
   o.precision(3);
@@ -32,7 +39,11 @@ void check_initial_penetration(const ContactCase& cc, const ContactSurface& a,
     const ContactSurface& master = side == 0 ? b : a;
     const std::string& slave_name = side == 0 ? cc.part_a : cc.part_b;
     const std::string& master_name = side == 0 ? cc.part_b : cc.part_a;
-    const std::vector<Penetration> found = find_penetrations(slave, master, m.x0);
+    // Overlaps far below the element size are ignored: a settled organ starts with its contact
+    // springs on the base compressed by a few micrometres, as they were at rest.
+    const real tolerance = 1e-3 * std::min(mean_edge(a, m.x0), mean_edge(b, m.x0));
+    std::vector<Penetration> found = find_penetrations(slave, master, m.x0);
+    std::erase_if(found, [&](const Penetration& p) { return p.depth <= tolerance; });
     if (found.empty()) continue;
     real deepest = 0;
     Vec3 where = Vec3::Zero();

@@ -239,9 +239,75 @@ void build_rigid_body(const PartCase& pc, int part, Model& m, const std::vector<
   m.rigid_bodies.push_back(std::move(body));
 }
 
+std::vector<index_t> nodes_of(const std::vector<std::array<index_t, 4>>& tets) {
+  std::vector<index_t> nodes;
+  for (const auto& t : tets)
+    nodes.insert(nodes.end(), t.begin(), t.end());
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  return nodes;
+}
+
+void apply_settled_positions(const Case& c, const SettledGeometry& settled, Assembly& a) {
+  for (size_t p = 0; p < c.parts.size(); ++p) {
+    const auto it = settled.positions.find(c.parts[p].name);
+    if (it == settled.positions.end()) continue;
+    const std::vector<index_t> nodes = nodes_of(a.part_tets[p]);
+    if (nodes.size() != it->second.size())
+      throw InputError(c.parts[p].where,
+                       "part '" + c.parts[p].name + "' has " + std::to_string(nodes.size()) +
+                           " nodes but settled with " + std::to_string(it->second.size()),
+                       "a settling part must not share nodes with parts outside the stage");
+    for (size_t k = 0; k < nodes.size(); ++k)
+      a.nodes[nodes[k]] = it->second[k];
+  }
+}
+
+// place = { above = ..., gap = ... }, in part order (a part may be placed above a placed one).
+void place_parts(const Case& c, const std::map<std::string, int, std::less<>>& part_index,
+                 Assembly& a) {
+  for (size_t p = 0; p < c.parts.size(); ++p) {
+    if (!c.parts[p].place) continue;
+    const PlacementCase& pl = *c.parts[p].place;
+    const int below = part_index.at(pl.above);
+    if (below == static_cast<int>(p))
+      throw InputError(pl.where, "part '" + c.parts[p].name + "' cannot be placed above itself",
+                       "name another part");
+    real top = -std::numeric_limits<real>::infinity();
+    for (const index_t n : nodes_of(a.part_tets[below]))
+      top = std::max(top, a.nodes[n].z());
+    const std::vector<index_t> nodes = nodes_of(a.part_tets[p]);
+    for (size_t q = 0; q < c.parts.size(); ++q) {
+      if (q == p) continue;
+      const std::vector<index_t> other = nodes_of(a.part_tets[q]);
+      std::vector<index_t> shared;
+      std::set_intersection(nodes.begin(), nodes.end(), other.begin(), other.end(),
+                            std::back_inserter(shared));
+      if (!shared.empty())
+        throw InputError(pl.where,
+                         "part '" + c.parts[p].name + "' shares nodes with part '" +
+                             c.parts[q].name + "' and cannot be moved on its own",
+                         "place only parts meshed on their own (block, surface or shape)");
+    }
+    real bottom = std::numeric_limits<real>::infinity();
+    for (const index_t n : nodes)
+      bottom = std::min(bottom, a.nodes[n].z());
+    const real dz = top + pl.gap - bottom;
+    for (const index_t n : nodes)
+      a.nodes[n].z() += dz;
+  }
+}
+
 } // namespace
 
 std::shared_ptr<const Model> build_model(const Case& c) {
+  if (!c.settle) return build_model(c, nullptr);
+  Observer quiet;
+  const SettledGeometry settled = settle_parts(c, quiet);
+  return build_model(c, &settled);
+}
+
+std::shared_ptr<const Model> build_model(const Case& c, const SettledGeometry* settled) {
   auto model = std::make_shared<Model>();
   Model& m = *model;
   m.case_file = c.file;
@@ -288,6 +354,8 @@ std::shared_ptr<const Model> build_model(const Case& c) {
     mesh_part(pc, p, m.materials[mi->second].density, files, a);
   }
   collect_node_sets(files, a);
+  if (settled) apply_settled_positions(c, *settled, a);
+  place_parts(c, part_index, a);
 
   const size_t node_count = a.nodes.size();
   m.x0 = a.nodes;
@@ -340,11 +408,14 @@ std::shared_ptr<const Model> build_model(const Case& c) {
     ps.meshed_volume = a.surfaces[p].meshed_volume;
   }
 
+  m.part_nodes = a.part_nodes;
+
   // Deformable parts become blocks (topology tets first, in block order); rigid parts follow.
   index_t corner = 0, topo_tet = 0;
   m.topology.reference_positions = m.x0;
   for (const PartCase& pc : c.parts)
     m.topology.part_names.push_back(pc.name);
+  std::vector<real> added_node_mass(c.run.mass_scaling_dt > 0 ? node_count : 0, 0);
   const real safety = c.run.dt_safety;
   real initial_dt = std::numeric_limits<real>::infinity();
   for (size_t p = 0; p < c.parts.size(); ++p) {
@@ -372,8 +443,10 @@ std::shared_ptr<const Model> build_model(const Case& c) {
         b.density_scale[e] = scale;
         const real added = (scale - 1) * mat.density * b.volume0[e];
         m.summary.parts[p].added_mass += added;
-        for (const index_t n : t)
+        for (const index_t n : t) {
           m.mass[n] += 0.25 * added;
+          added_node_mass[n] += 0.25 * added;
+        }
         dt_scaled = dt_e * std::sqrt(scale);
       }
       initial_dt = std::min(initial_dt, safety * dt_scaled);
@@ -388,6 +461,11 @@ std::shared_ptr<const Model> build_model(const Case& c) {
     m.blocks.push_back(std::move(b));
   }
   m.corner_count = corner;
+  if (!added_node_mass.empty()) {
+    m.physical_mass_fraction.assign(node_count, 1);
+    for (size_t n = 0; n < node_count; ++n)
+      if (m.mass[n] > 0) m.physical_mass_fraction[n] = 1 - added_node_mass[n] / m.mass[n];
+  }
   build_gather_lists(m);
 
   for (size_t p = 0; p < c.parts.size(); ++p) {
@@ -401,6 +479,18 @@ std::shared_ptr<const Model> build_model(const Case& c) {
       m.topology.tet_part.push_back(static_cast<int>(p));
     }
     m.rigid_tets.emplace_back(static_cast<int>(p), std::move(ids));
+  }
+
+  if (!c.run.end_on_rebound.empty()) {
+    const auto it = part_index.find(c.run.end_on_rebound);
+    const int body = it == part_index.end() ? -1 : m.parts[it->second].rigid_body;
+    if (body < 0 || m.rigid_bodies[body].velocity0.squaredNorm() == 0)
+      throw InputError(c.run.end_on_rebound_where,
+                       "end_on_rebound names '" + c.run.end_on_rebound +
+                           "', which is no rigid part with an initial velocity",
+                       "name the impactor: a part of a rigid material with rigid = { velocity = "
+                       "... }");
+    m.rebound_body = body;
   }
 
   const NodeSelector selector{c, m, part_index, a.part_nodes, a.node_sets};

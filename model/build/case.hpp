@@ -81,6 +81,15 @@ struct RigidCase {
   std::array<bool, 3> free_rotation{true, true, true};
 };
 
+// Puts a part on top of another, after both are meshed (and settled): the part moves along z
+// until its lowest node is `gap` above the highest node of `above`. So an impactor can start
+// just above an organ whose height comes out of scaling, meshing and settling.
+struct PlacementCase {
+  std::string above;
+  real gap = 0; // m
+  InputLocation where;
+};
+
 struct PartCase {
   std::string name;
   std::string material;
@@ -90,6 +99,7 @@ struct PartCase {
   std::optional<SurfaceSource> surface;
   std::optional<ShapeSource> shape; // exactly one of block, mesh, surface and shape is set
   RigidCase rigid;                  // used when the material's law is "rigid"
+  std::optional<PlacementCase> place;
   InputLocation where;
 };
 
@@ -153,6 +163,23 @@ struct RunCase {
   real mass_scaling_dt = 0;            // s; 0: off
   int threads = 0;                     // 0: OpenMP default
   real mass_damping = 0; // 1/s: a force -mass_damping m v on every node (settling only)
+  // The run ends early, as completed, once this rigid part moves against its initial velocity
+  // (an impactor that has rebounded: its peak force is behind it). Empty: off.
+  std::string end_on_rebound;
+  InputLocation end_on_rebound_where;
+};
+
+// A settling stage before the run (seed 000: the organ "was allowed to fall freely under the
+// influence of gravitational force and the geometry was then extracted"): `parts` come to rest
+// under gravity on `supports`, with mass damping, and their settled shape becomes the stress-free
+// reference of the run. Parts in neither list are left out of the stage.
+struct SettleCase {
+  std::vector<std::string> parts, supports;
+  real time = 0;    // s
+  real damping = 0; // mass damping, 1/s
+  Vec3 gravity{0, 0, -9.81};
+  real mass_scaling_dt = 0; // s; 0: none (gravity acts on the physical mass only)
+  InputLocation where;
 };
 
 struct Case {
@@ -168,6 +195,7 @@ struct Case {
   Vec3 gravity = Vec3::Zero();
   std::vector<HistoryCase> histories;
   std::vector<ContactCase> contacts;
+  std::optional<SettleCase> settle;
 };
 
 } // namespace blunt

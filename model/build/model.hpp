@@ -89,6 +89,7 @@ struct HistoryChannel {
 struct Model {
   std::string case_file;
   RunCase run;
+  int rebound_body = -1; // index into rigid_bodies of run.end_on_rebound, or -1
   Vec3 gravity = Vec3::Zero();
 
   // Nodes (structure of arrays).
@@ -96,9 +97,17 @@ struct Model {
   std::vector<Vec3> v0;
   std::vector<real> mass;           // lumped mass (mass-scaled), kg
   std::vector<int> node_rigid_body; // -1 when the node belongs to no rigid body
+  // Physical share of each node's mass when mass scaling added some (empty: all physical).
+  // Gravity acts on the physical mass only, so scaling never makes a body heavier.
+  std::vector<real> physical_mass_fraction;
+
+  real gravity_fraction(index_t n) const {
+    return physical_mass_fraction.empty() ? 1 : physical_mass_fraction[n];
+  }
 
   std::vector<Material> materials;
   std::vector<Part> parts;
+  std::vector<std::vector<index_t>> part_nodes; // ascending, per part
   std::vector<TetBlock> blocks;
   index_t corner_count = 0;
   // CSR over nodes: the corner slots (4 per element, all blocks) gathered into each node, in

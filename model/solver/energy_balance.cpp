@@ -15,7 +15,8 @@ EnergyReport energy_report(const Model& model, const SolverState& s) {
     r.damping += s.node_damping_work[n];
     if (model.node_rigid_body[n] >= 0) continue;
     r.kinetic += 0.5 * s.mass[n] * s.v_full[n].squaredNorm();
-    gravity_work += s.mass[n] * model.gravity.dot(s.x[n] - model.x0[n]);
+    gravity_work += model.gravity_fraction(static_cast<index_t>(n)) * s.mass[n] *
+                    model.gravity.dot(s.x[n] - model.x0[n]);
   }
   for (size_t b = 0; b < model.rigid_bodies.size(); ++b) {
     const RigidBody& body = model.rigid_bodies[b];

@@ -148,7 +148,9 @@ RunStatistics run_model(const Model& m, Observer& observer) {
     if (failure.empty() && (dt_prev > 0 || dt > 0))
       update_velocities(m, 0.5 * dt_prev, 0.5 * dt, s);
 
-    const bool at_end = s.time >= end * (1 - 1e-12) || !failure.empty();
+    const bool rebounded = m.rebound_body >= 0 && s.rigid[m.rebound_body].velocity_full_step.dot(
+                                                      m.rigid_bodies[m.rebound_body].velocity0) < 0;
+    const bool at_end = s.time >= end * (1 - 1e-12) || !failure.empty() || rebounded;
     const bool history_due = history_clock.due(s.time, end) || at_end || s.step % 200 == 0;
     if (history_due) {
       const EnergyReport e = energy_report(m, s);

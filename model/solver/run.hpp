@@ -4,6 +4,7 @@
 #include "model/build/case.hpp"
 #include "model/solver/observer.hpp"
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,8 +49,25 @@ struct RunStatistics {
   int threads = 1;
 };
 
+// The outcome of a [settle] stage: the settled positions of each settling part's nodes (in
+// ascending node order of that part), and how the stage ended.
+struct SettledGeometry {
+  std::map<std::string, std::vector<Vec3>, std::less<>> positions;
+  RunStatistics stats;
+  real final_kinetic_energy = 0; // J, at the end of the stage
+  real peak_kinetic_energy = 0;  // J, the largest during the stage
+  real gravity_work = 0;         // J, done by gravity on the settling parts
+};
+
+// Runs the settling stage of `c` (which must have one): the settle and support parts with their
+// contacts, under the stage's gravity and mass damping. The observer sees its histories and
+// frames. Throws InputError when the stage is unstable.
+SettledGeometry settle_parts(const Case& c, Observer& observer);
+
 // Builds and validates everything; throws InputError (file, line, key, fix) on bad input.
+// A case with a [settle] stage is settled first (without outputs) unless `settled` is given.
 std::shared_ptr<const Model> build_model(const Case& c);
+std::shared_ptr<const Model> build_model(const Case& c, const SettledGeometry* settled);
 ModelSummary summarize(const Model& m);
 
 // Runs to the case's end time. Frames are pushed at the frame interval (first and last always),

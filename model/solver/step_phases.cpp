@@ -103,7 +103,7 @@ void update_velocities(const Model& m, real dt_before, real dt_after, SolverStat
       s.v_full[i] = s.v[i];
       continue;
     }
-    const Vec3 a = (s.f_int[i] + s.f_contact[i]) / s.mass[i] + m.gravity;
+    const Vec3 a = (s.f_int[i] + s.f_contact[i]) / s.mass[i] + m.gravity_fraction(i) * m.gravity;
     if (alpha > 0) { // mass damping -alpha v, centred in time (decay exact to O(alpha dt)^3)
       const Vec3 v_old = s.v[i];
       const auto centred = [&](real h) {
