@@ -202,12 +202,20 @@ ShapeSource read_shape(TableReader& s) {
     out.element_size =
         positive_length(s, "element_size", kFistElementSize,
                         "the edge length of the tetrahedra (default 10 mm)", "\"10 mm\"");
+  } else if (kind == "sphere") {
+    SphereShape b;
+    b.center = s.vector("center", dim::length).value_or(Vec3::Zero());
+    b.radius = positive_length(s, "radius", std::nullopt, "the radius", "\"50 mm\"");
+    out.shape = b;
+    out.element_size = positive_length(s, "element_size", std::nullopt,
+                                       "the edge length of the tetrahedra", "\"5 mm\"");
   } else {
-    const std::string suggestion = closest_match(kind, {"cylinder", "plate", "fist"});
+    const std::string suggestion = closest_match(kind, {"cylinder", "plate", "fist", "sphere"});
     s.fail("kind", "unknown shape kind '" + kind + "'",
            (suggestion.empty() ? "" : "did you mean '" + suggestion + "'? ") +
                "known kinds: cylinder (base_center, axis, radius, height), plate (center, size), "
-               "fist (center, size, edge_radius, facing); each takes element_size. For another "
+               "fist (center, size, edge_radius, facing), sphere (center, radius); each takes "
+               "element_size. For another "
                "solid, mesh it elsewhere and give surface = { file = ... }");
   }
   s.check_unknown_keys();

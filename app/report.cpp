@@ -107,6 +107,9 @@ json shape_echo(const ShapeSource& s) {
   } else if (const auto* b = std::get_if<BoxShape>(&s.shape)) {
     j["center"] = vector_with_unit(b->center, dim::length);
     j["size"] = vector_with_unit(b->size, dim::length);
+  } else if (const auto* b = std::get_if<SphereShape>(&s.shape)) {
+    j["center"] = vector_with_unit(b->center, dim::length);
+    j["radius"] = value_with_unit(b->radius, dim::length);
   } else if (const auto* f = std::get_if<FistShape>(&s.shape)) {
     j["center"] = vector_with_unit(f->center, dim::length);
     j["size"] = vector_with_unit(f->size, dim::length);

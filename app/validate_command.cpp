@@ -45,7 +45,7 @@ pid_t spawn_case(const std::string& exe, CaseRun& run) {
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, run.log.c_str(),
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  std::vector<std::string> args{exe,         "run", run.input.string(), "-o", run.output.string(),
+  std::vector<std::string> args{"blunt",     "run", run.input.string(), "-o", run.output.string(),
                                 "--threads", "1",   "--quiet"};
   std::vector<char*> argv;
   for (std::string& a : args)
@@ -68,6 +68,8 @@ void run_all(const std::string& exe, std::vector<CaseRun>& runs, int jobs, std::
       r.pid = spawn_case(exe, r);
       if (r.pid < 0) {
         r.exit_status = exit_code::failure;
+        std::ofstream(r.log) << "blunt validate: could not start " << exe << '\n';
+        out << "  " << r.id << ": could not start " << exe << '\n';
         ++done;
         continue;
       }
@@ -160,8 +162,8 @@ int validate_command(const ValidateOptions& options, std::ostream& out, std::ost
       r.log = stage / "cases" / (r.id + ".log");
       std::ofstream(r.input) << expand_template(set, r.row);
     }
-    const std::string exe = options.executable.empty() ? fs::read_symlink("/proc/self/exe").string()
-                                                       : options.executable;
+    // /proc/self/exe names this process's own binary even if it was rebuilt meanwhile.
+    const std::string exe = options.executable.empty() ? "/proc/self/exe" : options.executable;
     const int jobs = options.jobs > 0
                          ? options.jobs
                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));

@@ -60,14 +60,14 @@ struct SurfaceSource {
 
 // A built-in solid (model/mesh/shape_mesher.hpp) meshed into tetrahedra.
 struct ShapeSource {
-  std::variant<CylinderShape, BoxShape, FistShape> shape;
+  std::variant<CylinderShape, BoxShape, FistShape, SphereShape> shape;
   real element_size = 0; // m
   InputLocation where;   // the kind key of the shape = { ... } entry
 };
 
-// "cylinder", "plate" or "fist": the case-file name of the shape's kind.
+// "cylinder", "plate", "fist" or "sphere": the case-file name of the shape's kind.
 inline const char* shape_kind_name(const ShapeSource& s) {
-  constexpr const char* names[] = {"cylinder", "plate", "fist"};
+  constexpr const char* names[] = {"cylinder", "plate", "fist", "sphere"};
   return names[s.shape.index()];
 }
 

@@ -45,6 +45,8 @@ TetMesh mesh_shape_part(const PartCase& part) {
       return mesh_cylinder(*c, src.element_size, name);
     if (const auto* b = std::get_if<BoxShape>(&src.shape))
       return mesh_box(*b, src.element_size, name);
+    if (const auto* s = std::get_if<SphereShape>(&src.shape))
+      return mesh_sphere(*s, src.element_size, name);
     return mesh_fist(std::get<FistShape>(src.shape), src.element_size, name);
   } catch (const InputError& e) {
     throw at_case_entry(src.where, e);

@@ -115,6 +115,13 @@ TetMesh mesh_cylinder(const CylinderShape& shape, real element_size,
                     std::numbers::pi * shape.radius * shape.radius * shape.height, source_name);
 }
 
+TetMesh mesh_sphere(const SphereShape& shape, real element_size, const std::string& source_name) {
+  require_positive(source_name, "radius", shape.radius);
+  const auto build = [&] { gmsh::model::occ::addSphere(0, 0, 0, shape.radius); };
+  return mesh_solid(build, element_size, {Mat3::Identity(), shape.center},
+                    4.0 / 3.0 * std::numbers::pi * std::pow(shape.radius, 3), source_name);
+}
+
 TetMesh mesh_box(const BoxShape& shape, real element_size, const std::string& source_name) {
   for (int i = 0; i < 3; ++i)
     require_positive(source_name, std::string("size along ") + "xyz"[i], shape.size[i]);

@@ -24,6 +24,11 @@ struct BoxShape { // a rectangular plate or block, edges along x, y, z
   Vec3 size = Vec3::Zero(); // edge lengths along x, y, z, m
 };
 
+struct SphereShape { // a ball impactor, or the elastic sphere of a Hertz contact
+  Vec3 center = Vec3::Zero();
+  real radius = 0; // m
+};
+
 // A clenched fist as a box with every edge rounded: `size` is (width across the knuckles,
 // height, depth from the knuckle face back to the wrist). The knuckle (striking) face is the
 // flat face whose outward normal is `facing`; depth runs along `facing`, height along the world
@@ -47,6 +52,7 @@ struct FistShape {
 TetMesh mesh_cylinder(const CylinderShape& shape, real element_size,
                       const std::string& source_name);
 TetMesh mesh_box(const BoxShape& shape, real element_size, const std::string& source_name);
+TetMesh mesh_sphere(const SphereShape& shape, real element_size, const std::string& source_name);
 TetMesh mesh_fist(const FistShape& shape, real element_size, const std::string& source_name);
 
 // Exact volume of a box of edges a, b, c with every edge rounded at radius r (2r <= each

@@ -280,10 +280,11 @@ TEST_F(BadInputTest, RotateTakesThreeAngles) {
 
 TEST_F(BadInputTest, UnknownShapeKindListsTheKinds) {
   const std::string text =
-      with_geometry("shape = { kind = \"sphere\", radius = \"50 mm\", element_size = \"10 mm\" }");
+      with_geometry("shape = { kind = \"torus\", radius = \"50 mm\", element_size = \"10 mm\" }");
   const CliResult r = run_case(text);
   expect_input_error(r, line_with(text, "shape = {"), "part[1].shape.kind");
-  EXPECT_NE(r.err.find("unknown shape kind 'sphere'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("unknown shape kind 'torus'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sphere"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("cylinder"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("plate"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("fist"), std::string::npos) << r.err;
