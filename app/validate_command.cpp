@@ -91,7 +91,7 @@ void run_all(const std::string& exe, std::vector<CaseRun>& runs, int jobs, std::
     out << "  " << r.id << ": "
         << (r.exit_status == 0 ? "done" : "FAILED (exit " + std::to_string(r.exit_status) + ")")
         << " in " << std::fixed << std::setprecision(1) << r.wall_seconds << " s\n"
-        << std::defaultfloat;
+        << std::defaultfloat << std::flush;
   }
 }
 
@@ -246,14 +246,19 @@ int validate_command(const ValidateOptions& options, std::ostream& out, std::ost
     md << "\n## Summary\n\n| comparison | cases | mean signed % | mean absolute % | RMS % | seed "
           "cases | seed mean signed % | seed mean absolute % | seed RMS % |\n"
           "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-    for (const auto& s : summary)
+    for (const auto& s : summary) {
+      const bool seed = s["seed_cases"].get<int>() > 0;
+      const auto seed_stat = [&](const char* key) {
+        return seed ? fixed(s[key].get<double>(), 1) : std::string("-");
+      };
       md << "| " << s["comparison"].get<std::string>() << " | " << s["cases"] << " | "
          << fixed(s["mean_signed_error_pct"].get<double>(), 1) << " | "
          << fixed(s["mean_absolute_error_pct"].get<double>(), 1) << " | "
          << fixed(s["rms_error_pct"].get<double>(), 1) << " | " << s["seed_cases"] << " | "
-         << fixed(s["seed_mean_signed_error_pct"].get<double>(), 1) << " | "
-         << fixed(s["seed_mean_absolute_error_pct"].get<double>(), 1) << " | "
-         << fixed(s["seed_rms_error_pct"].get<double>(), 1) << " |\n";
+         << seed_stat("seed_mean_signed_error_pct") << " | "
+         << seed_stat("seed_mean_absolute_error_pct") << " | " << seed_stat("seed_rms_error_pct")
+         << " |\n";
+    }
     if (!set.seed_reported.empty()) {
       md << "\nThe seed study's own figures, as published:\n\n";
       for (const std::string& line : set.seed_reported)

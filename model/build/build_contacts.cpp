@@ -75,7 +75,15 @@ void check_initial_penetration(const ContactCase& cc, const ContactSurface& a,
 } // namespace
 
 void build_contacts(const Case& c, const std::map<std::string, int, std::less<>>& part_index,
-                    const std::vector<std::vector<std::array<index_t, 4>>>& part_tets, Model& m) {
+                    const std::vector<std::vector<std::array<index_t, 4>>>& part_tets, Model& m,
+                    bool settled) {
+  const auto in_settle_stage = [&](const std::string& name) {
+    return settled && c.settle &&
+           (std::find(c.settle->parts.begin(), c.settle->parts.end(), name) !=
+                c.settle->parts.end() ||
+            std::find(c.settle->supports.begin(), c.settle->supports.end(), name) !=
+                c.settle->supports.end());
+  };
   std::map<int, int> surface_of_part;
   const auto surface_for = [&](const std::string& name) {
     const int part = part_index.at(name);
@@ -119,7 +127,8 @@ void build_contacts(const Case& c, const std::map<std::string, int, std::less<>>
                            "' and '" + cc.part_b + "'",
                        "rigid-to-rigid contact is not supported; make one of them deformable or "
                        "remove the pair");
-    check_initial_penetration(cc, a, b, m);
+    if (!(in_settle_stage(cc.part_a) && in_settle_stage(cc.part_b)))
+      check_initial_penetration(cc, a, b, m);
     m.contacts.push_back(pair);
   }
   // Penalty data from the final reference positions.

@@ -360,7 +360,7 @@ std::shared_ptr<const Model> build_model(const Case& c, const SettledGeometry* s
   const size_t node_count = a.nodes.size();
   m.x0 = a.nodes;
   // Contact first: resolving overlaps may move nodes before any reference geometry is taken.
-  build_contacts(c, part_index, a.part_tets, m);
+  build_contacts(c, part_index, a.part_tets, m, settled != nullptr);
   m.v0.assign(node_count, Vec3::Zero());
   m.mass.assign(node_count, 0);
   m.node_rigid_body.assign(node_count, -1);

@@ -12,6 +12,10 @@ namespace blunt {
 
 namespace {
 
+// A slave node costs a few candidate faces' closest points, several times a node update: a
+// smaller surface is worth splitting than a node loop.
+constexpr index_t contact_parallel_threshold = parallel_threshold / 4;
+
 real contact_stiffness(const ContactPair& pair, const ContactSurface& slave, size_t slot,
                        const ContactSurface& master, index_t face, const std::vector<real>& mass,
                        real dt0) {
@@ -39,7 +43,7 @@ void detect_side(const Model& m, const ContactPair& pair, const ContactSurface& 
   side.hits.assign(static_cast<size_t>(ns), ContactHit{});
   side.tangential_force.resize(static_cast<size_t>(ns), Vec3::Zero());
   const real dt0 = m.summary.initial_dt;
-#pragma omp parallel for schedule(static) if (ns >= parallel_threshold)
+#pragma omp parallel for schedule(static) if (ns >= contact_parallel_threshold)
   for (index_t k = 0; k < ns; ++k) {
     const index_t n = slave.nodes[k];
     ContactHit& hit = side.hits[k];

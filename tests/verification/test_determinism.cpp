@@ -32,6 +32,18 @@ Case impact_case(int threads) {
                                           Vec3(0, 0, 20), {true, true, true}));
   c.gravity = Vec3(0, 0, -9.81);
   c.histories.push_back(node_history("probe", Vec3(0.01, 0.02, 0.03)));
+  // A rigid plate strikes the organ's far end, with friction: contact runs threaded too.
+  c.materials.push_back(material("steel", "rigid", 7800, {}));
+  c.parts.push_back(block_part("impactor", "steel", Vec3(0.03, -0.005, 0.0302),
+                               Vec3(0.04, 0.05, 0.01), {4, 5, 1}));
+  c.parts.back().rigid.velocity = Vec3(0.5, 0, -6);
+  c.parts.back().rigid.angular_velocity = Vec3(5, 3, 0);
+  ContactCase k;
+  k.name = "hit";
+  k.part_a = "impactor";
+  k.part_b = "organ";
+  k.friction = {0.5, 0.4, 0};
+  c.contacts.push_back(k);
   return c;
 }
 
@@ -42,6 +54,7 @@ TEST(Determinism, HistoriesBitwiseEqualForOneAndTwoThreads) {
   // Both loops must really run threaded for the comparison to mean something.
   ASSERT_GE(model->blocks[0].size(), 2 * parallel_threshold);
   ASSERT_GE(static_cast<index_t>(model->x0.size()), parallel_threshold);
+  ASSERT_GE(static_cast<index_t>(model->contact_surfaces[1].nodes.size()), parallel_threshold / 2);
   const RunStatistics s2 = run_model(*model, two);
   ASSERT_TRUE(s1.completed) << s1.stop_reason;
   ASSERT_TRUE(s2.completed) << s2.stop_reason;
@@ -55,6 +68,7 @@ TEST(Determinism, HistoriesBitwiseEqualForOneAndTwoThreads) {
   // The run did something: the probe moved and energy went into the organ.
   const int uz = one.column("probe.uz");
   EXPECT_LT(one.rows.back()[uz], -1e-3);
+  EXPECT_GT(one.rows.back()[one.column("hit.nodes")], 10); // the impactor is in contact
   ASSERT_EQ(one.frames.size(), two.frames.size());
   for (size_t f = 0; f < one.frames.size(); ++f)
     for (size_t n = 0; n < one.frames[f].positions.size(); ++n)

@@ -153,5 +153,54 @@ TEST(MassScaling, AddsTheMassThatBringsEveryElementToTheTargetStep) {
   EXPECT_NEAR(rec.rows.back()[rec.column("added_mass")], 3 * p.mass, 1e-9 * p.mass);
 }
 
+// The built-in rounded fist as a rigid impactor with seed 001's effective mass (489.393 g),
+// tumbling in free flight about an axis that is no principal axis: angular momentum about the
+// centre of mass stays what it was to 1e-9, although the angular velocity wanders.
+TEST(RigidBody, FistTumblingInFreeFlightConservesAngularMomentum) {
+  Case c;
+  c.run.end_time = 0.1;
+  c.run.history_interval = 0.01;
+  c.materials.push_back(material("bone", "rigid", 1100, {}));
+  PartCase fist;
+  fist.name = "fist";
+  fist.material = "bone";
+  fist.where.file = "test";
+  ShapeSource shape;
+  FistShape f;
+  f.size = Vec3(0.09, 0.10, 0.08);
+  f.edge_radius = 0.02;
+  shape.shape = f;
+  shape.element_size = 0.02;
+  fist.shape = shape;
+  fist.rigid.mass = 0.489393;
+  fist.rigid.velocity = Vec3(-8, 0, 0);
+  fist.rigid.angular_velocity = Vec3(20, 35, -10);
+  c.parts.push_back(fist);
+  const auto model = build_model(c);
+  const RigidBody& body = model->rigid_bodies.at(0);
+  EXPECT_NEAR(body.mass, 0.489393, 1e-12);
+  RecordingObserver rec;
+  ASSERT_TRUE(run_model(*model, rec).completed);
+  const auto L = [&](const Frame& fr) {
+    Vec3 cm = Vec3::Zero(), l = Vec3::Zero();
+    real m = 0;
+    for (const index_t n : body.nodes) {
+      m += model->mass[n];
+      cm += model->mass[n] * fr.positions[n];
+    }
+    cm /= m;
+    for (const index_t n : body.nodes)
+      l += model->mass[n] * (fr.positions[n] - cm).cross(fr.velocities[n]);
+    return Vec3(l * (body.mass / m)); // nodal masses scaled to the given mass
+  };
+  const Vec3 L0 = L(rec.frames.front()), L1 = L(rec.frames.back());
+  EXPECT_LT((L1 - L0).norm(), 1e-9 * L0.norm()) << L0.transpose() << " vs " << L1.transpose();
+  const Frame& f0 = rec.frames.front();
+  const Frame& f1 = rec.frames.back();
+  const Vec3 w0 = (f0.velocities[body.nodes[1]] - f0.velocities[body.nodes[0]]);
+  const Vec3 w1 = (f1.velocities[body.nodes[1]] - f1.velocities[body.nodes[0]]);
+  EXPECT_GT((w1 - w0).norm(), 1e-3); // it did tumble
+}
+
 } // namespace
 } // namespace blunt
