@@ -42,8 +42,7 @@ void check_initial_penetration(const ContactCase& cc, const ContactSurface& a,
     // Overlaps far below the element size are ignored: a settled organ starts with its contact
     // springs on the base compressed by a few micrometres, as they were at rest.
     const real tolerance = 1e-3 * std::min(mean_edge(a, m.x0), mean_edge(b, m.x0));
-    std::vector<Penetration> found = find_penetrations(slave, master, m.x0);
-    std::erase_if(found, [&](const Penetration& p) { return p.depth <= tolerance; });
+    const std::vector<Penetration> found = find_penetrations(slave, master, m.x0, tolerance);
     if (found.empty()) continue;
     real deepest = 0;
     Vec3 where = Vec3::Zero();

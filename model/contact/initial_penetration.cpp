@@ -10,8 +10,8 @@
 namespace blunt {
 
 std::vector<Penetration> find_penetrations(const ContactSurface& slave,
-                                           const ContactSurface& master,
-                                           const std::vector<Vec3>& x) {
+                                           const ContactSurface& master, const std::vector<Vec3>& x,
+                                           real min_depth) {
   std::vector<Penetration> out;
   if (slave.nodes.empty() || master.tets.empty()) return out;
   // Bounding boxes of the master tets, sorted by their lower x, swept against the nodes.
@@ -47,12 +47,13 @@ std::vector<Penetration> find_penetrations(const ContactSurface& slave,
       if (std::find(e.begin(), e.end(), n) != e.end()) continue;
       const std::array<Vec3, 4> X{x[e[0]], x[e[1]], x[e[2]], x[e[3]]};
       const real v = tet4::signed_volume(X[0], X[1], X[2], X[3]);
-      // Barycentric coordinates as sub-volume ratios; strictly inside when all exceed 1e-9.
+      // Barycentric coordinates as sub-volume ratios; inside or on a face when none is below
+      // -1e-9 (the depth test below drops the nodes that only touch master's surface).
       const real l0 = tet4::signed_volume(p, X[1], X[2], X[3]) / v;
       const real l1 = tet4::signed_volume(X[0], p, X[2], X[3]) / v;
       const real l2 = tet4::signed_volume(X[0], X[1], p, X[3]) / v;
       const real l3 = 1 - l0 - l1 - l2;
-      inside = std::min({l0, l1, l2, l3}) > 1e-9;
+      inside = std::min({l0, l1, l2, l3}) > -1e-9;
     }
     if (!inside) continue;
     Penetration pen;
@@ -67,7 +68,7 @@ std::vector<Penetration> find_penetrations(const ContactSurface& slave,
         pen.push = q - p;
       }
     }
-    if (std::isfinite(pen.depth)) out.push_back(pen);
+    if (std::isfinite(pen.depth) && pen.depth > min_depth) out.push_back(pen);
   }
   return out;
 }

@@ -14,10 +14,11 @@ struct Penetration {
   Vec3 push = Vec3::Zero(); // displacement onto the nearest point of that surface
 };
 
-// Nodes of `slave` strictly inside a tetrahedron of `master` (nodes the two parts share are
-// not penetrations), ascending by node.
+// Nodes of `slave` inside a tetrahedron of `master` (on its faces included, so that a node on a
+// face between two tetrahedra counts) and deeper than `min_depth` below master's surface;
+// nodes the two parts share are not penetrations. Ascending by node.
 std::vector<Penetration> find_penetrations(const ContactSurface& slave,
-                                           const ContactSurface& master,
-                                           const std::vector<Vec3>& x);
+                                           const ContactSurface& master, const std::vector<Vec3>& x,
+                                           real min_depth);
 
 } // namespace blunt

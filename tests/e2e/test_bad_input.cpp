@@ -431,5 +431,59 @@ TEST_F(BadInputTest, UsageErrorsExit1) {
   EXPECT_EQ(run({"blunt", "--help"}).code, exit_code::ok);
 }
 
+// A second bar 5 mm above the first, and a contact between them.
+std::string with_contact(const std::string& second_origin, const std::string& contact) {
+  return good_case + R"(
+[[part]]
+name = "bar2"
+material = "steel"
+block = { origin = )" +
+         second_origin +
+         R"(, size = ["100 mm", "10 mm", "10 mm"], divisions = [8, 1, 2] }
+
+[[contact]]
+)" + contact +
+         "\n";
+}
+
+TEST_F(BadInputTest, ContactNamingAMissingPart) {
+  const std::string text =
+      with_contact("[0, 0, \"15 mm\"]", "name = \"touch\"\nparts = [\"bar\", \"bar3\"]");
+  const CliResult r = run_case(text);
+  expect_input_error(r, line_with(text, "parts = [\"bar\", \"bar3\"]"), "contact[1].parts");
+  EXPECT_NE(r.err.find("unknown part 'bar3'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("known parts: 'bar', 'bar2'"), std::string::npos) << r.err;
+}
+
+TEST_F(BadInputTest, ContactPairOfOnePartOrBadFriction) {
+  const std::pair<std::string, std::string> bad[] = {
+      {"parts = [\"bar\", \"bar\"]", "contact[1].parts"},
+      {"parts = [\"bar\"]", "contact[1].parts"},
+      {"parts = [\"bar\", \"bar2\"]\nfriction = { static = -0.5 }", "contact[1].friction.static"},
+      {"parts = [\"bar\", \"bar2\"]\nfriction = { dynamic = 0.4, decya = 1 }",
+       "contact[1].friction.decya"},
+      {"parts = [\"bar\", \"bar2\"]\ninitial_penetration = \"ignore\"",
+       "contact[1].initial_penetration"}};
+  for (const auto& [entry, key] : bad) {
+    const std::string text = with_contact("[0, 0, \"15 mm\"]", entry);
+    const CliResult r = run_case(text);
+    EXPECT_EQ(r.code, exit_code::input) << entry << "\n" << r.err;
+    EXPECT_NE(r.err.find("key '" + key + "'"), std::string::npos) << entry << "\n" << r.err;
+    EXPECT_NE(r.err.find("\n  fix: "), std::string::npos) << r.err;
+    expect_nothing_written();
+  }
+}
+
+TEST_F(BadInputTest, PartsOverlappingAtTheStart) {
+  // bar2 starts 5 mm aside and 7 mm up: it overlaps the first bar (10 mm tall) by 3 mm.
+  const std::string text =
+      with_contact("[0, \"5 mm\", \"7 mm\"]", "name = \"touch\"\nparts = [\"bar\", \"bar2\"]");
+  const CliResult r = run_case(text);
+  expect_input_error(r, line_with(text, "[[contact]]"), "contact[1]");
+  EXPECT_NE(r.err.find("overlap at the start"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("3 mm deep"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("initial_penetration = \"move\""), std::string::npos) << r.err;
+}
+
 } // namespace
 } // namespace blunt

@@ -207,8 +207,8 @@ TEST(Contact, OverlapAtTheStartIsRefusedWithPartsAndDepth) {
   } catch (const InputError& e) {
     const std::string what = e.what();
     EXPECT_EQ(e.where().line, 42);
-    EXPECT_NE(what.find("'upper' and 'lower' overlap"), std::string::npos) << what;
-    EXPECT_NE(what.find("up to 1 mm deep"), std::string::npos) << what;
+    EXPECT_NE(what.find("'lower' and 'upper' overlap"), std::string::npos) << what;
+    EXPECT_NE(what.find("up to 2 mm deep"), std::string::npos) << what;
     EXPECT_NE(what.find("initial_penetration"), std::string::npos) << what;
   }
   // "move" pushes the penetrating nodes out: afterwards no node of either lies inside the other.
@@ -216,8 +216,8 @@ TEST(Contact, OverlapAtTheStartIsRefusedWithPartsAndDepth) {
   const auto model = build_model(c);
   const ContactSurface& lower = model->contact_surfaces[0];
   const ContactSurface& upper = model->contact_surfaces[1];
-  EXPECT_TRUE(find_penetrations(upper, lower, model->x0).empty());
-  EXPECT_TRUE(find_penetrations(lower, upper, model->x0).empty());
+  EXPECT_TRUE(find_penetrations(upper, lower, model->x0, 1e-9).empty());
+  EXPECT_TRUE(find_penetrations(lower, upper, model->x0, 1e-9).empty());
   RecordingObserver rec;
   EXPECT_TRUE(run_model(*model, rec).completed);
 }
