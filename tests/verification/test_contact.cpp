@@ -2,6 +2,8 @@
 // energy through an elastic rebound, Coulomb friction deceleration mu g, frictionless sliding,
 // penetration under a fast rigid plate, and the start-overlap check.
 #include "model/contact/initial_penetration.hpp"
+#include "model/contact/penalty_contact.hpp"
+#include "model/solver/step_phases.hpp"
 #include "tests/support/model_cases.hpp"
 
 #include <algorithm>
@@ -220,6 +222,50 @@ TEST(Contact, OverlapAtTheStartIsRefusedWithPartsAndDepth) {
   EXPECT_TRUE(find_penetrations(lower, upper, model->x0, 1e-9).empty());
   RecordingObserver rec;
   EXPECT_TRUE(run_model(*model, rec).completed);
+}
+
+// Faces exposed by erosion join the contact surface: erode the upper half of a block and a rigid
+// plate lowered onto the middle plane is held by the faces that were inside.
+TEST(Contact, FacesExposedByErosionJoinTheSurface) {
+  Case c;
+  c.run.end_time = 1e-3;
+  c.materials.push_back(material("gel", "elastic", 1000, {{"E", 1e6}, {"nu", 0.3}}));
+  c.materials.push_back(material("steel", "rigid", 7800, {}));
+  c.parts.push_back(block_part("block", "gel", Vec3::Zero(), Vec3(0.04, 0.04, 0.02), {4, 4, 2}));
+  c.parts.push_back(
+      block_part("plate", "steel", Vec3(-0.01, -0.01, 0.021), Vec3(0.06, 0.06, 0.005), {2, 2, 1}));
+  c.contacts.push_back(contact("plate", "block"));
+  const auto model = build_model(c);
+  SolverState s = initial_state(*model);
+  const size_t faces_before = s.contact.surfaces[1].faces.size();
+
+  // Erode every element above the middle plane, as the element pass would after failure.
+  const TetBlock& block = model->blocks[0];
+  for (index_t e = 0; e < block.size(); ++e) {
+    real zc = 0;
+    for (const index_t n : block.nodes[e])
+      zc += 0.25 * model->x0[n].z();
+    if (zc > 0.01) s.blocks[0].alive[e] = 0;
+  }
+  refresh_contact_surfaces(*model, s);
+  const ContactSurface& surface = s.contact.surfaces[1];
+  int middle_faces = 0;
+  for (const auto& f : surface.faces) {
+    bool on_middle = true;
+    for (const index_t n : f)
+      on_middle = on_middle && std::abs(model->x0[n].z() - 0.01) < 1e-12;
+    middle_faces += on_middle ? 1 : 0;
+  }
+  EXPECT_EQ(middle_faces, 2 * 4 * 4); // the middle plane's 16 cells, two triangles each
+  EXPECT_NE(surface.faces.size(), faces_before);
+
+  // Lower the plate 0.1 mm into the middle plane: the exposed faces push it back up.
+  for (const index_t n : model->part_nodes[1])
+    s.x[n].z() -= 0.011 + 1e-4;
+  compute_contact_forces(*model, s, 1e-6);
+  EXPECT_GT(s.contact.pairs[0].active_nodes, 0);
+  EXPECT_GT(s.contact.pairs[0].force_on_a.z(), 0);
+  EXPECT_NEAR(s.contact.pairs[0].max_penetration, 1e-4, 1e-9);
 }
 
 } // namespace
