@@ -5,7 +5,7 @@
 #include "model/solver/parallel.hpp"
 
 #include <algorithm>
-#include <cstdio>
+#include <cmath>
 #include <limits>
 
 namespace blunt {
@@ -38,7 +38,7 @@ real contact_stiffness(const ContactPair& pair, const ContactSurface& slave, siz
 }
 
 void detect_side(const Model& m, const ContactPair& pair, const ContactSurface& slave,
-                 const ContactSurface& master, SolverState& s, ContactSide& side, real dt) {
+                 const ContactSurface& master, const SolverState& s, ContactSide& side, real dt) {
   const auto ns = static_cast<index_t>(slave.nodes.size());
   side.hits.assign(static_cast<size_t>(ns), ContactHit{});
   side.tangential_force.resize(static_cast<size_t>(ns), Vec3::Zero());
