@@ -69,6 +69,19 @@ void compute_penalty_data(ContactSurface& s, const std::vector<Vec3>& x,
   s.face_depth_limit.assign(nf, 0);
   s.face_size.assign(nf, 0);
   std::vector<real> node_area(s.nodes.size(), 0), node_volume(s.nodes.size(), 0);
+  // A rigid part does not deform, so a node inside it is always nearest to the face it came in
+  // through until it passes the part's middle: its faces accept penetrations up to half its
+  // thinnest extent. (Half a tetrahedron's altitude, as for deformable parts, would let a fast
+  // fist's knuckles release the soft-tissue nodes they have sunk into, and pass through.)
+  real rigid_depth_limit = 0;
+  if (s.rigid && !s.nodes.empty()) {
+    Vec3 lo = x[s.nodes[0]], hi = lo;
+    for (const index_t n : s.nodes) {
+      lo = lo.cwiseMin(x[n]);
+      hi = hi.cwiseMax(x[n]);
+    }
+    rigid_depth_limit = 0.5 * (hi - lo).minCoeff();
+  }
   const auto slot = [&](index_t n) {
     return static_cast<size_t>(std::lower_bound(s.nodes.begin(), s.nodes.end(), n) -
                                s.nodes.begin());
@@ -81,7 +94,7 @@ void compute_penalty_data(ContactSurface& s, const std::vector<Vec3>& x,
     const std::array<Vec3, 4> X{x[t[0]], x[t[1]], x[t[2]], x[t[3]]};
     const real volume = std::abs(tet4::signed_volume(X[0], X[1], X[2], X[3]));
     s.face_stiffness[f] = volume > 0 ? s.modulus * area * area / volume : 0;
-    s.face_depth_limit[f] = 0.5 * tet4::min_altitude(X, volume);
+    s.face_depth_limit[f] = s.rigid ? rigid_depth_limit : 0.5 * tet4::min_altitude(X, volume);
     s.face_size[f] =
         std::sqrt(std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()}));
     for (const index_t n : face)
