@@ -268,5 +268,46 @@ TEST(Contact, FacesExposedByErosionJoinTheSurface) {
   EXPECT_NEAR(s.contact.pairs[0].max_penetration, 1e-4, 1e-9);
 }
 
+// A 489 g rigid fist (seed 001) punches soft tissue (E = 0.5 MPa, nu = 0.43, c ~ 40 m/s) at
+// 8 m/s. Its knuckles sink into the tissue by more than half a fist tetrahedron's altitude; rigid
+// faces must keep holding those nodes, or the fist goes through the slab.
+TEST(Contact, FastFistIsStoppedBySoftTissue) {
+  Case c;
+  c.run.end_time = 0.03;
+  c.run.history_interval = 1e-4;
+  c.run.end_on_rebound = "fist";
+  c.materials.push_back(material("tissue", "elastic", 900, {{"E", 0.5e6}, {"nu", 0.43}}));
+  c.materials.push_back(material("bone", "rigid", 1100, {}));
+  c.parts.push_back(block_part("slab", "tissue", Vec3(-0.06, -0.06, 0), Vec3(0.12, 0.12, 0.04),
+                               {12, 12, 4}, Formulation::tet4_anp));
+  c.fixes.push_back(fix("table", box(Vec3(-1, -1, -1e-6), Vec3(1, 1, 1e-6)), {true, true, true}));
+  PartCase fist;
+  fist.name = "fist";
+  fist.material = "bone";
+  fist.where.file = "test";
+  ShapeSource shape;
+  FistShape f;
+  f.size = Vec3(0.09, 0.10, 0.08);
+  f.edge_radius = 0.02;
+  f.facing = Vec3(0, 0, -1);
+  shape.shape = f;
+  shape.element_size = 0.02;
+  fist.shape = shape;
+  fist.rigid.mass = 0.489393;
+  fist.rigid.velocity = Vec3(0, 0, -8);
+  fist.place = PlacementCase{"slab", 5e-4, {}};
+  c.parts.push_back(fist);
+  c.contacts.push_back(contact("fist", "slab", 0.3));
+  c.histories.push_back(target_history(HistoryCase::Kind::part, "fist"));
+  RecordingObserver rec;
+  const RunStatistics stats = run_model(*build_model(c), rec);
+  ASSERT_TRUE(stats.completed) << stats.stop_reason;
+  EXPECT_LT(stats.end_time, 0.02); // it rebounded
+  EXPECT_GE(rec.series("fist.vz").back(), 0);
+  const auto pen = rec.series("fist_slab.penetration");
+  EXPECT_LT(*std::max_element(pen.begin(), pen.end()), 0.01); // below one tissue element
+  EXPECT_LT(max_abs(rec.series("energy_error")), 0.02);
+}
+
 } // namespace
 } // namespace blunt
