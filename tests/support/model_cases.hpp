@@ -43,6 +43,57 @@ inline PartCase block_part(const std::string& name, const std::string& material,
   return p;
 }
 
+// A part of a built-in shape (cylinder, plate, fist, sphere) meshed at element_size.
+inline PartCase shape_part(const std::string& name, const std::string& material,
+                           decltype(ShapeSource::shape) shape, real element_size) {
+  PartCase p;
+  p.name = name;
+  p.material = material;
+  p.where.file = "test";
+  ShapeSource s;
+  s.shape = shape;
+  s.element_size = element_size;
+  p.shape = s;
+  return p;
+}
+
+// The seed 001 fist (a rounded 90 x 100 x 80 mm box) as a rigid part of 489.393 g.
+inline PartCase rigid_fist(const std::string& material, Vec3 facing, real element_size) {
+  FistShape f;
+  f.size = Vec3(0.09, 0.10, 0.08);
+  f.edge_radius = 0.02;
+  f.facing = facing;
+  PartCase p = shape_part("fist", material, f, element_size);
+  p.rigid.mass = 0.489393;
+  return p;
+}
+
+// A rigid part that cannot move: a table, a base, an anvil.
+inline PartCase held(PartCase p) {
+  p.rigid.free_translation = {false, false, false};
+  p.rigid.free_rotation = {false, false, false};
+  return p;
+}
+
+// Frictionless unless mu is given; named "<a>_<b>" as in case files.
+inline ContactCase contact(const std::string& a, const std::string& b, real mu = 0) {
+  ContactCase c;
+  c.name = a + "_" + b;
+  c.part_a = a;
+  c.part_b = b;
+  c.friction.static_coefficient = mu;
+  c.friction.dynamic_coefficient = mu;
+  c.where.file = "test";
+  return c;
+}
+
+inline NodeSelection part_nodes(const std::string& part) {
+  NodeSelection s;
+  s.kind = NodeSelection::Kind::part;
+  s.name = part;
+  return s;
+}
+
 inline NodeSelection box(Vec3 lo, Vec3 hi) {
   NodeSelection s;
   s.kind = NodeSelection::Kind::box;

@@ -5,6 +5,7 @@
 #include "model/mesh/gmsh_tets.hpp"
 #include "model/mesh/shape_mesher.hpp"
 #include "model/mesh/surface_transform.hpp"
+#include "tests/support/input_error.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -17,15 +18,7 @@ namespace {
 
 constexpr real pi = std::numbers::pi;
 
-template <class F> InputError input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return InputError({}, "", "");
-}
+using blunt::testing::input_error;
 
 real min_tet_volume(const TetMesh& m) {
   real lowest = std::numeric_limits<real>::infinity();

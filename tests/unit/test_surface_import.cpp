@@ -6,6 +6,7 @@
 #include "model/io/surface_reader.hpp"
 #include "model/mesh/surface_check.hpp"
 #include "model/mesh/volume_mesher.hpp"
+#include "tests/support/input_error.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -34,8 +35,8 @@ TriangleSurface unit_cube() {
 }
 
 std::string temp_path(const std::string& name) {
-  const auto* test = testing::UnitTest::GetInstance()->current_test_info();
-  return testing::TempDir() + "blunt_" + test->name() + "_" + name;
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  return ::testing::TempDir() + "blunt_" + test->name() + "_" + name;
 }
 
 std::string write_obj(const TriangleSurface& s, const std::string& name) {
@@ -89,15 +90,7 @@ real min_tet_volume(const TetMesh& m) {
   return lowest;
 }
 
-template <class F> InputError input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return InputError({}, "", "");
-}
+using blunt::testing::input_error;
 
 // An anatomy surface from the repository (cases/data/anatomy) or the shared data folder; empty
 // when neither has it.

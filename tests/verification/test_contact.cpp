@@ -15,31 +15,10 @@ namespace {
 
 using namespace blunt::testing;
 
-ContactCase contact(const std::string& a, const std::string& b, real mu = 0) {
-  ContactCase c;
-  c.name = a + "_" + b;
-  c.part_a = a;
-  c.part_b = b;
-  c.friction.static_coefficient = mu;
-  c.friction.dynamic_coefficient = mu;
-  c.where.file = "test";
-  return c;
-}
-
 // A fixed rigid slab whose top face is the plane z = 0.
 PartCase ground(const std::string& material) {
-  PartCase p =
-      block_part("ground", material, Vec3(-0.1, -0.1, -0.02), Vec3(0.2, 0.2, 0.02), {4, 4, 1});
-  p.rigid.free_translation = {false, false, false};
-  p.rigid.free_rotation = {false, false, false};
-  return p;
-}
-
-NodeSelection part_nodes(const std::string& part) {
-  NodeSelection s;
-  s.kind = NodeSelection::Kind::part;
-  s.name = part;
-  return s;
+  return held(
+      block_part("ground", material, Vec3(-0.1, -0.1, -0.02), Vec3(0.2, 0.2, 0.02), {4, 4, 1}));
 }
 
 real max_abs(const std::vector<real>& v) {
@@ -281,19 +260,7 @@ TEST(Contact, FastFistIsStoppedBySoftTissue) {
   c.parts.push_back(block_part("slab", "tissue", Vec3(-0.06, -0.06, 0), Vec3(0.12, 0.12, 0.04),
                                {12, 12, 4}, Formulation::tet4_anp));
   c.fixes.push_back(fix("table", box(Vec3(-1, -1, -1e-6), Vec3(1, 1, 1e-6)), {true, true, true}));
-  PartCase fist;
-  fist.name = "fist";
-  fist.material = "bone";
-  fist.where.file = "test";
-  ShapeSource shape;
-  FistShape f;
-  f.size = Vec3(0.09, 0.10, 0.08);
-  f.edge_radius = 0.02;
-  f.facing = Vec3(0, 0, -1);
-  shape.shape = f;
-  shape.element_size = 0.02;
-  fist.shape = shape;
-  fist.rigid.mass = 0.489393;
+  PartCase fist = rigid_fist("bone", Vec3(0, 0, -1), 0.02);
   fist.rigid.velocity = Vec3(0, 0, -8);
   fist.place = PlacementCase{"slab", 5e-4, {}};
   c.parts.push_back(fist);

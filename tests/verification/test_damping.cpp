@@ -17,10 +17,8 @@ TEST(MassDamping, CoastingBlockDecaysExponentiallyAndTheBalanceCloses) {
   c.run.mass_damping = 100; // 1/s
   c.materials.push_back(material("gel", "elastic", 1000, {{"E", 1e6}, {"nu", 0.3}}));
   c.parts.push_back(block_part("block", "gel", Vec3::Zero(), Vec3(0.02, 0.02, 0.02), {2, 2, 2}));
-  NodeSelection all;
-  all.kind = NodeSelection::Kind::part;
-  all.name = "block";
-  c.initial_velocities.push_back(velocity("push", all, Vec3(2, 0, 0), {true, true, true}));
+  c.initial_velocities.push_back(
+      velocity("push", part_nodes("block"), Vec3(2, 0, 0), {true, true, true}));
   c.histories.push_back(target_history(HistoryCase::Kind::part, "block"));
   RecordingObserver rec;
   ASSERT_TRUE(run_model(*build_model(c), rec).completed);

@@ -38,12 +38,9 @@ Case impact_case(int threads) {
                                Vec3(0.04, 0.05, 0.01), {4, 5, 1}));
   c.parts.back().rigid.velocity = Vec3(0.5, 0, -6);
   c.parts.back().rigid.angular_velocity = Vec3(5, 3, 0);
-  ContactCase k;
-  k.name = "hit";
-  k.part_a = "impactor";
-  k.part_b = "organ";
-  k.friction = {0.5, 0.4, 0};
-  c.contacts.push_back(k);
+  c.contacts.push_back(contact("impactor", "organ"));
+  c.contacts.back().name = "hit";
+  c.contacts.back().friction = {0.5, 0.4, 0};
   return c;
 }
 

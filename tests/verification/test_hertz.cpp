@@ -28,30 +28,14 @@ TEST(Hertz, PeakForceOfASphereOnARigidPlane) {
   c.run.history_interval = duration / 400;
   c.materials.push_back(material("rubber", "elastic", rho, {{"E", E}, {"nu", nu}}));
   c.materials.push_back(material("steel", "rigid", 7800, {}));
-  PartCase ball;
-  ball.name = "ball";
-  ball.material = "rubber";
-  ball.where.file = "test";
-  ShapeSource shape;
-  shape.shape = SphereShape{Vec3(0, 0, R + 1e-4), R};
-  shape.element_size = 0.005;
-  ball.shape = shape;
+  const PartCase ball = shape_part("ball", "rubber", SphereShape{Vec3(0, 0, R + 1e-4), R}, 0.005);
   c.parts.push_back(ball);
-  PartCase ground =
-      block_part("ground", "steel", Vec3(-0.06, -0.06, -0.01), Vec3(0.12, 0.12, 0.01), {2, 2, 1});
-  ground.rigid.free_translation = {false, false, false};
-  ground.rigid.free_rotation = {false, false, false};
-  c.parts.push_back(ground);
-  NodeSelection all;
-  all.kind = NodeSelection::Kind::part;
-  all.name = "ball";
-  c.initial_velocities.push_back(velocity("drop", all, Vec3(0, 0, -v), {true, true, true}));
-  ContactCase k;
-  k.name = "contact";
-  k.part_a = "ground";
-  k.part_b = "ball";
-  k.where.file = "test";
-  c.contacts.push_back(k);
+  c.parts.push_back(held(
+      block_part("ground", "steel", Vec3(-0.06, -0.06, -0.01), Vec3(0.12, 0.12, 0.01), {2, 2, 1})));
+  c.initial_velocities.push_back(
+      velocity("drop", part_nodes("ball"), Vec3(0, 0, -v), {true, true, true}));
+  c.contacts.push_back(contact("ground", "ball"));
+  c.contacts.back().name = "contact";
 
   RecordingObserver rec;
   ASSERT_TRUE(run_model(*build_model(c), rec).completed);

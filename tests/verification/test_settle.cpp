@@ -22,19 +22,13 @@ Case settle_case() {
   c.materials.push_back(material("steel", "rigid", 7800, {}));
   c.parts.push_back(
       block_part("block", "gel", Vec3(-H / 2, -H / 2, 5e-4), Vec3(H, H, H), {8, 8, 8}));
-  PartCase base =
-      block_part("base", "steel", Vec3(-0.05, -0.05, -0.01), Vec3(0.1, 0.1, 0.01), {2, 2, 1});
-  base.rigid.free_translation = {false, false, false};
-  base.rigid.free_rotation = {false, false, false};
-  c.parts.push_back(base);
+  c.parts.push_back(held(
+      block_part("base", "steel", Vec3(-0.05, -0.05, -0.01), Vec3(0.1, 0.1, 0.01), {2, 2, 1})));
   PartCase plate =
       block_part("plate", "steel", Vec3(-0.05, -0.05, 0), Vec3(0.1, 0.1, 0.01), {2, 2, 1});
   plate.place = PlacementCase{"block", 1e-3, {}};
   c.parts.push_back(plate);
-  ContactCase k;
-  k.name = "base_block";
-  k.part_a = "base";
-  k.part_b = "block";
+  ContactCase k = contact("base", "block");
   // A soft part resting on a penalty sinks in by its weight over the contact stiffness; at the
   // default 0.1 that is more than this block's sag, so the test takes the element's stiffness.
   k.penalty_scale = 1;
@@ -97,11 +91,7 @@ TEST(EndOnRebound, ImpactorRunEndsOnceThePlateMovesBack) {
   c.parts[2].rigid.velocity = Vec3(0, 0, -0.5);
   c.parts[2].rigid.free_translation = {false, false, true};
   c.parts[2].rigid.free_rotation = {false, false, false};
-  ContactCase k;
-  k.name = "plate_block";
-  k.part_a = "plate";
-  k.part_b = "block";
-  c.contacts.push_back(k);
+  c.contacts.push_back(contact("plate", "block"));
   c.histories.push_back(target_history(HistoryCase::Kind::part, "plate"));
   RecordingObserver rec;
   const RunStatistics stats = run_model(*build_model(c), rec);
