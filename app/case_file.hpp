@@ -10,7 +10,7 @@
 // Sample: cases/examples/steel_bar.toml; `blunt help materials` lists the law parameters.
 #pragma once
 
-#include "model/build/case.hpp"
+#include "model/data/case.hpp"
 
 #include <string>
 

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "app/toml_reader.hpp"
-#include "model/build/case.hpp"
+#include "model/data/case.hpp"
 
 #include <filesystem>
 

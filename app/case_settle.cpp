@@ -1,4 +1,4 @@
-// [settle]: organs come to rest under gravity before the run (model/build/case.hpp SettleCase).
+// [settle]: organs come to rest under gravity before the run (model/data/case.hpp SettleCase).
 //
 //   [settle]
 //   parts = ["liver"]

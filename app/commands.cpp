@@ -11,6 +11,7 @@
 #include "app/output_dir.hpp"
 #include "app/progress.hpp"
 #include "app/report.hpp"
+#include "model/build/build_model.hpp"
 #include "model/solver/run.hpp"
 
 #include <filesystem>

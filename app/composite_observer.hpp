@@ -1,7 +1,7 @@
 // Forwards every event of a run to several observers, in the order they were added.
 #pragma once
 
-#include "model/solver/observer.hpp"
+#include "model/data/observer.hpp"
 
 #include <vector>
 

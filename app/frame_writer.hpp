@@ -3,8 +3,8 @@
 // (unstable, killed) still leaves a collection ParaView can open.
 #pragma once
 
+#include "model/data/observer.hpp"
 #include "model/io/vtu_writer.hpp"
-#include "model/solver/observer.hpp"
 
 #include <optional>
 #include <string>

@@ -3,7 +3,7 @@
 // exactly what the solver computed.
 #pragma once
 
-#include "model/solver/observer.hpp"
+#include "model/data/observer.hpp"
 
 #include <fstream>
 #include <string>

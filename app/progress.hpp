@@ -3,7 +3,7 @@
 // Only for a terminal: the caller decides (isatty) whether to attach it at all.
 #pragma once
 
-#include "model/solver/observer.hpp"
+#include "model/data/observer.hpp"
 
 #include <ostream>
 #include <string>

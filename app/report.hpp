@@ -3,8 +3,8 @@
 // it came from (version, git hash, SHA-256 of the case file).
 #pragma once
 
-#include "model/build/case.hpp"
-#include "model/solver/run.hpp"
+#include "model/data/case.hpp"
+#include "model/data/summary.hpp"
 
 #include <nlohmann/json.hpp>
 #include <string>

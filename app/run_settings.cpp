@@ -10,7 +10,7 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// Defaults match RunCase in model/build/case.hpp.
+// Defaults match RunCase in model/data/case.hpp.
 const std::array<ParamSpec, 5> run_specs{{
     {"end_time", dim::time, 0, inf, false, true, std::nullopt,
      "simulated time at which the run ends"},

@@ -1,7 +1,7 @@
 // The contact pass alone: a soft block pressed by a rigid plate, every top node in contact, per
 // surface node of the block and step; with and without a broad-phase search in the step. Run:
 //   build/bench/blunt_bench --benchmark_filter=contact
-#include "model/build/model.hpp"
+#include "model/build/build_model.hpp"
 #include "model/contact/penalty_contact.hpp"
 #include "model/solver/step_phases.hpp"
 

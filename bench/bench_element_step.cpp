@@ -3,7 +3,7 @@
 //   build/bench/blunt_bench --benchmark_counters_tabular=true
 // Each benchmark runs with 1 and 2 OpenMP threads in the same process, so their ratio is
 // measured under the same conditions.
-#include "model/build/model.hpp"
+#include "model/build/build_model.hpp"
 #include "model/solver/step_phases.hpp"
 
 #include <benchmark/benchmark.h>

@@ -13,7 +13,7 @@
 #pragma once
 
 #include "model/core/principal_strain.hpp"
-#include "model/solver/frame.hpp"
+#include "model/data/frame.hpp"
 
 #include <vector>
 

@@ -1,3 +1,38 @@
-file(GLOB_RECURSE model_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(blunt_model STATIC ${model_sources})
-target_link_libraries(blunt_model PUBLIC blunt_options PRIVATE gmsh::gmsh assimp::assimp)
+# The model library, one target per folder, each linking only the layers below it:
+#   core -> materials, elements -> data -> io -> mesh -> contact -> solver -> build
+# data/ is the data model (Case, Model, SolverState, Frame, summaries): headers only, so injury,
+# render and calibration can use it with frames and run_model (solver) and nothing above.
+# cmake/check_layers.cmake fails the build when a file includes a header of a higher layer.
+
+# blunt_layer(NAME [PUBLIC deps...] [PRIVATE deps...]): a static library of model/NAME/*.cpp, or
+# an interface library when the folder holds headers only.
+function(blunt_layer name)
+  cmake_parse_arguments(arg "" "" "PUBLIC;PRIVATE" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(sources)
+    add_library(blunt_${name} STATIC ${sources})
+    target_link_libraries(blunt_${name} PUBLIC ${arg_PUBLIC} PRIVATE ${arg_PRIVATE})
+    add_dependencies(blunt_${name} blunt_layers)
+  else()
+    add_library(blunt_${name} INTERFACE)
+    target_link_libraries(blunt_${name} INTERFACE ${arg_PUBLIC})
+  endif()
+endfunction()
+
+add_custom_target(blunt_layers
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake
+  COMMENT "Checking that no folder includes a layer above it")
+
+blunt_layer(core PUBLIC blunt_options)
+blunt_layer(materials PUBLIC blunt_core)
+blunt_layer(elements PUBLIC blunt_core)
+blunt_layer(data PUBLIC blunt_materials blunt_elements)
+blunt_layer(io PUBLIC blunt_data PRIVATE gmsh::gmsh assimp::assimp)
+blunt_layer(mesh PUBLIC blunt_io PRIVATE gmsh::gmsh)
+blunt_layer(contact PUBLIC blunt_data)
+blunt_layer(solver PUBLIC blunt_contact)
+blunt_layer(build PUBLIC blunt_solver blunt_mesh)
+
+# Everything the app needs from the model.
+add_library(blunt_model INTERFACE)
+target_link_libraries(blunt_model INTERFACE blunt_build)

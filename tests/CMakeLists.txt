@@ -10,6 +10,13 @@ add_dependencies(blunt_tests blunt)
 # ctest runs several test processes on the same two cores.
 gtest_discover_tests(blunt_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 
+# Layering: the tree keeps to it (as the build checks), and the check catches an upward include.
+add_test(NAME layers_hold COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR}
+  -P ${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake)
+add_test(NAME layers_reject_an_upward_include COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR}
+  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/layers_scratch
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/upward_include_fails.cmake)
+
 # The committed .clang-format is the style: a file that drifts from it fails this test.
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)

@@ -2,7 +2,7 @@
 // overlap at the start (refused, or the penetrating nodes moved out).
 #pragma once
 
-#include "model/build/model.hpp"
+#include "model/data/model.hpp"
 
 #include <map>
 #include <string>

@@ -1,8 +1,9 @@
 // Case -> Model: meshes every part, precomputes shape gradients, volumes, lumped masses, mass
 // scaling, rigid-body properties, node selections and the node-corner gather lists. Every check
 // that can fail on user input happens here, before the first step.
+#include "model/build/build_model.hpp"
+
 #include "model/build/build_contacts.hpp"
-#include "model/build/model.hpp"
 #include "model/build/node_selection.hpp"
 #include "model/build/part_geometry.hpp"
 #include "model/elements/tet4.hpp"

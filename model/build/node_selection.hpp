@@ -1,7 +1,7 @@
 // Resolves a NodeSelection from the case (by part, box or named node set) to model node ids.
 #pragma once
 
-#include "model/build/model.hpp"
+#include "model/data/model.hpp"
 
 #include <map>
 #include <string>

@@ -3,7 +3,7 @@
 // the surface file.
 #pragma once
 
-#include "model/build/case.hpp"
+#include "model/data/case.hpp"
 #include "model/mesh/block_generator.hpp"
 
 namespace blunt {

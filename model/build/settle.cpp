@@ -1,6 +1,7 @@
 // The [settle] stage: a reduced case (settling parts, their supports and the contacts among
 // them; no loads, velocities or histories of the run) under the stage's gravity and damping.
-#include "model/build/model.hpp"
+#include "model/build/build_model.hpp"
+#include "model/solver/run.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,18 +6,11 @@
 // margin (LS-DYNA's bucket sort, redone on the same criterion).
 #pragma once
 
-#include "model/contact/contact_surface.hpp"
+#include "model/data/contact_state.hpp"
 
 #include <vector>
 
 namespace blunt {
-
-struct CandidateLists { // CSR over the slave nodes (their slot in the slave surface's nodes)
-  std::vector<index_t> offsets{0};
-  std::vector<index_t> faces; // ascending per slave node
-
-  index_t count() const { return static_cast<index_t>(faces.size()); }
-};
 
 CandidateLists find_candidates(const ContactSurface& slave, const ContactSurface& master,
                                const std::vector<Vec3>& x, real margin);

@@ -5,7 +5,7 @@
 // from static to dynamic with sliding speed: mu = FD + (FS - FD) exp(-DC |v_t|).
 #pragma once
 
-#include "model/build/case.hpp"
+#include "model/data/case.hpp"
 
 #include <cmath>
 

@@ -1,8 +1,10 @@
 #include "model/contact/penalty_contact.hpp"
 
+#include "model/contact/broad_phase.hpp"
 #include "model/contact/closest_point.hpp"
+#include "model/contact/contact_surface.hpp"
 #include "model/contact/coulomb_friction.hpp"
-#include "model/solver/parallel.hpp"
+#include "model/core/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>

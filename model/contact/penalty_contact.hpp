@@ -8,7 +8,7 @@
 // stiff or rigid parts without a tiny step.
 #pragma once
 
-#include "model/solver/state.hpp"
+#include "model/data/state.hpp"
 
 namespace blunt {
 

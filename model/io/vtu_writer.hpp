@@ -3,7 +3,7 @@
 // a run that is killed mid-write leaves the previous, complete file behind.
 #pragma once
 
-#include "model/solver/frame.hpp"
+#include "model/data/frame.hpp"
 
 #include <string>
 #include <utility>

@@ -5,41 +5,12 @@
 // code path orients all three.
 #pragma once
 
-#include "model/core/types.hpp"
+#include "model/data/shapes.hpp"
 #include "model/mesh/block_generator.hpp"
 
 #include <string>
 
 namespace blunt {
-
-struct CylinderShape {
-  Vec3 base_center = Vec3::Zero(); // centre of the base disc, m
-  Vec3 axis = Vec3::UnitZ();       // from the base towards the top; any length but zero
-  real radius = 0;                 // m
-  real height = 0;                 // m
-};
-
-struct BoxShape { // a rectangular plate or block, edges along x, y, z
-  Vec3 center = Vec3::Zero();
-  Vec3 size = Vec3::Zero(); // edge lengths along x, y, z, m
-};
-
-struct SphereShape { // a ball impactor, or the elastic sphere of a Hertz contact
-  Vec3 center = Vec3::Zero();
-  real radius = 0; // m
-};
-
-// A clenched fist as a box with every edge rounded: `size` is (width across the knuckles,
-// height, depth from the knuckle face back to the wrist). The knuckle (striking) face is the
-// flat face whose outward normal is `facing`; depth runs along `facing`, height along the world
-// z axis made normal to `facing` (the world y axis when `facing` is within 1 degree of
-// vertical), width along height x depth.
-struct FistShape {
-  Vec3 center = Vec3::Zero();
-  Vec3 size = Vec3::Zero(); // width, height, depth, m
-  real edge_radius = 0;     // fillet radius of all twelve edges, m; below half the smallest size
-  Vec3 facing = -Vec3::UnitX();
-};
 
 // Linear tetrahedra (dense node ids from 0, every tetrahedron positive) with edges of about
 // `element_size`, placed in the world. Curved faces are faceted: nodes lie on the exact surface,

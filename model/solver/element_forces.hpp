@@ -3,8 +3,8 @@
 // result does not depend on thread scheduling).
 #pragma once
 
-#include "model/solver/parallel.hpp"
-#include "model/solver/state.hpp"
+#include "model/core/parallel.hpp"
+#include "model/data/state.hpp"
 
 #include <limits>
 

@@ -5,7 +5,7 @@
 // was dissipated (plasticity, viscoelasticity, bulk viscosity) or removed by erosion.
 #pragma once
 
-#include "model/solver/state.hpp"
+#include "model/data/state.hpp"
 
 namespace blunt {
 

@@ -6,6 +6,7 @@
 #include "model/solver/energy_balance.hpp"
 #include "model/solver/outputs.hpp"
 #include "model/solver/rigid_bodies.hpp"
+#include "model/solver/run.hpp"
 #include "model/solver/step_phases.hpp"
 
 #include <chrono>

@@ -4,7 +4,7 @@
 // and angular velocity (world axes).
 #pragma once
 
-#include "model/solver/state.hpp"
+#include "model/data/state.hpp"
 
 namespace blunt {
 

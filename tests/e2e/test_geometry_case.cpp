@@ -3,7 +3,7 @@
 // and a rigid cylinder (with a deformable plate beside it) run through `blunt run`.
 #include "app/case_file.hpp"
 #include "app/cli.hpp"
-#include "model/build/model.hpp"
+#include "model/build/build_model.hpp"
 
 #include <chrono>
 #include <cstdio>

@@ -2,7 +2,8 @@
 // keeps everything a run reports.
 #pragma once
 
-#include "model/build/model.hpp"
+#include "model/build/build_model.hpp"
+#include "model/data/model.hpp"
 #include "model/solver/run.hpp"
 
 #include <map>

@@ -1,6 +1,6 @@
 // Results are bitwise identical for 1 and 2 OpenMP threads: forces are gathered per node from
 // per-corner slots in a fixed order, and every sum runs in a fixed order.
-#include "model/solver/parallel.hpp"
+#include "model/core/parallel.hpp"
 #include "tests/support/model_cases.hpp"
 
 #include <cstring>

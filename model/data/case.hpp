@@ -6,10 +6,10 @@
 
 #include "model/core/error.hpp"
 #include "model/core/types.hpp"
+#include "model/data/shapes.hpp"
 #include "model/materials/failure.hpp"
 #include "model/materials/param_spec.hpp"
 #include "model/materials/prony_term.hpp"
-#include "model/mesh/shape_mesher.hpp"
 
 #include <array>
 #include <optional>

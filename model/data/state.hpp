@@ -2,8 +2,8 @@
 // running energy accounts. Everything the solver changes lives here; Model stays const.
 #pragma once
 
-#include "model/build/model.hpp"
-#include "model/contact/contact_state.hpp"
+#include "model/data/contact_state.hpp"
+#include "model/data/model.hpp"
 
 #include <variant>
 #include <vector>

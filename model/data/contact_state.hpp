@@ -3,12 +3,21 @@
 // the energy the contact forces have taken.
 #pragma once
 
-#include "model/contact/broad_phase.hpp"
+#include "model/data/contact_surface.hpp"
 
 #include <array>
 #include <vector>
 
 namespace blunt {
+
+// Broad-phase result (model/contact/broad_phase.hpp): the faces of a master surface each slave
+// node could touch before the next search.
+struct CandidateLists { // CSR over the slave nodes (their slot in the slave surface's nodes)
+  std::vector<index_t> offsets{0};
+  std::vector<index_t> faces; // ascending per slave node
+
+  index_t count() const { return static_cast<index_t>(faces.size()); }
+};
 
 struct ContactHit {  // one slave node in contact with one master face, this step
   index_t face = -1; // -1: not in contact

@@ -3,12 +3,13 @@
 // solver/state.hpp.
 #pragma once
 
-#include "model/build/case.hpp"
-#include "model/contact/contact_pair.hpp"
-#include "model/contact/contact_surface.hpp"
+#include "model/data/case.hpp"
+#include "model/data/contact_pair.hpp"
+#include "model/data/contact_surface.hpp"
+#include "model/data/frame.hpp"
+#include "model/data/summary.hpp"
 #include "model/elements/tet4.hpp"
 #include "model/materials/law_registry.hpp"
-#include "model/solver/run.hpp"
 
 #include <array>
 #include <optional>

@@ -2,7 +2,7 @@
 // pair's friction and stiffness settings.
 #pragma once
 
-#include "model/build/case.hpp"
+#include "model/data/case.hpp"
 
 #include <string>
 

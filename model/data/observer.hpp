@@ -3,7 +3,7 @@
 // downstream reaches into the solver.
 #pragma once
 
-#include "model/solver/frame.hpp"
+#include "model/data/frame.hpp"
 
 #include <span>
 #include <string>

@@ -1,0 +1,59 @@
+// What a build and a run report about themselves: the model summary per part, the run
+// statistics, and the outcome of a settling stage.
+#pragma once
+
+#include "model/core/types.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace blunt {
+
+struct PartSummary {
+  std::string name;
+  std::string law;
+  std::string formulation; // "tet4", "tet4_anp" or "rigid"
+  long elements = 0;
+  real volume = 0;      // m^3
+  real mass = 0;        // kg, physical (before mass scaling)
+  real added_mass = 0;  // kg, added by mass scaling
+  std::string geometry; // "block", "mesh", "surface", or the shape: "cylinder", "plate", "fist"
+  Vec3 box_min = Vec3::Zero(), box_max = Vec3::Zero(); // bounding box at t = 0, m
+  // Surface parts only (0 otherwise): the volume the scaled, rotated surface encloses, and that
+  // of the tetrahedra as meshed, before the scaling to the exact mass, m^3.
+  real surface_volume = 0;
+  real meshed_volume = 0;
+};
+
+struct ModelSummary {
+  long nodes = 0;
+  long elements = 0;
+  real initial_dt = 0; // s, stable step at t = 0 after the safety factor
+  std::vector<PartSummary> parts;
+};
+
+struct RunStatistics {
+  bool completed = false; // false: stopped early, `stop_reason` says why
+  std::string stop_reason;
+  long steps = 0;
+  real end_time = 0; // simulated time reached, s
+  real min_dt = 0, max_dt = 0;
+  double wall_seconds = 0;
+  double output_seconds = 0;      // part of wall_seconds spent in observers (writing outputs)
+  double ns_per_element_step = 0; // solver wall time (without outputs) / (elements * steps)
+  real energy_error = 0;          // final relative energy-balance error
+  int threads = 1;
+};
+
+// The outcome of a [settle] stage: the settled positions of each settling part's nodes (in
+// ascending node order of that part), and how the stage ended.
+struct SettledGeometry {
+  std::map<std::string, std::vector<Vec3>, std::less<>> positions;
+  RunStatistics stats;
+  real final_kinetic_energy = 0; // J, at the end of the stage
+  real peak_kinetic_energy = 0;  // J, the largest during the stage
+  real gravity_work = 0;         // J, done by gravity on the settling parts
+};
+
+} // namespace blunt
