@@ -10,6 +10,11 @@ add_dependencies(blunt_tests blunt)
 # ctest runs several test processes on the same two cores.
 gtest_discover_tests(blunt_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 
+# Parameterised tests print their parameters by name (a PrintTo per parameter type), never as
+# the bytes of the object, which change from build to build and would rename the ctest tests.
+add_test(NAME test_names_are_printable COMMAND sh -c
+  "! $<TARGET_FILE:blunt_tests> --gtest_list_tests | grep -E 'byte object|[0-9A-F]{2}-[0-9A-F]{2} [0-9A-F]{2}-'")
+
 # Layering: the tree keeps to it (as the build checks), and the check catches an upward include.
 add_test(NAME layers_hold COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR}
   -P ${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake)

@@ -23,6 +23,12 @@ struct PatchCase {
   Formulation formulation;
 };
 
+// gtest prints a parameter in the test list (and ctest puts it in the test name): by its name,
+// not as the bytes of the struct, which change with every build.
+void PrintTo(const PatchCase& pc, std::ostream* os) {
+  *os << pc.name;
+}
+
 class PatchTest : public ::testing::TestWithParam<PatchCase> {};
 
 TEST_P(PatchTest, LinearFieldGivesExactStrainAndInteriorEquilibrium) {
