@@ -19,9 +19,16 @@ toml::table parse_toml(const std::string& text, const std::string& path) {
     return toml::parse(text, std::string_view(path));
   } catch (const toml::parse_error& e) {
     const toml::source_position pos = e.source().begin;
+    const std::string description(e.description());
+    // toml++ says this of a well-formed float it cannot store, such as 1e400.
+    const bool out_of_range = description.starts_with("Error while parsing floating-point") &&
+                              description.ends_with("could not be interpreted as a value");
     throw InputError({path, static_cast<int>(pos.line), ""},
                      "TOML syntax error at column " + std::to_string(pos.column) + ": " +
-                         std::string(e.description()),
+                         description +
+                         (out_of_range ? ": the number is out of range for a double (magnitudes "
+                                         "up to about 1.8e308)"
+                                       : ""),
                      "correct the syntax on that line (TOML reference: https://toml.io); note "
                      "that inline tables { ... } must stay on one line");
   }

@@ -18,6 +18,7 @@ RunCase read_run_section(TableReader& t) {
   run.history_interval = t.param(run_spec("history_interval"));
   run.dt_safety = t.param(run_spec("dt_safety"));
   run.mass_scaling_dt = t.param(run_spec("mass_scaling_dt"));
+  run.max_elements = static_cast<long>(t.param(run_spec("max_elements")));
   if (std::optional<TableReader> bv = t.table("bulk_viscosity")) {
     run.bulk_viscosity_quadratic = bv->param(find_spec(bulk_viscosity_specs(), "quadratic"));
     run.bulk_viscosity_linear = bv->param(find_spec(bulk_viscosity_specs(), "linear"));

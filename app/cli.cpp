@@ -85,6 +85,12 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   } catch (const std::exception& e) { // the commands catch what they expect; this is a bug
     err << "blunt: internal error: " << e.what() << '\n';
     return exit_code::failure;
+  } catch (const std::string& e) { // Gmsh 4.8 throws std::string; every caller should catch it
+    err << "blunt: internal error (from Gmsh): " << e << '\n';
+    return exit_code::failure;
+  } catch (...) { // last resort: no exception may end blunt as an abort (exit 134)
+    err << "blunt: internal error: an exception of unknown type\n";
+    return exit_code::failure;
   }
 }
 

@@ -16,8 +16,9 @@ class OutputDirectory {
 public:
   explicit OutputDirectory(std::filesystem::path final_dir);
 
-  // Throws InputError when <dir> or <dir>.partial exists and is not blunt's to replace. Touches
-  // nothing on disk: call it before validation is over.
+  // Throws InputError when <dir> or <dir>.partial exists and is not blunt's to replace, or
+  // when <dir> cannot be created (a file or a folder without write permission above it).
+  // Touches nothing on disk: call it before validation is over.
   void check_replaceable() const;
   // Creates a fresh "<dir>.partial" (removing a stale one) and returns it.
   std::filesystem::path begin();

@@ -11,7 +11,7 @@ namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 // Defaults match RunCase in model/data/case.hpp.
-const std::array<ParamSpec, 5> run_specs{{
+const std::array<ParamSpec, 6> run_specs{{
     {"end_time", dim::time, 0, inf, false, true, std::nullopt,
      "simulated time at which the run ends"},
     {"frame_interval", dim::time, 0, inf, true, true, 0.0,
@@ -22,6 +22,10 @@ const std::array<ParamSpec, 5> run_specs{{
      "factor on the stable time step of the smallest element"},
     {"mass_scaling_dt", dim::time, 0, inf, true, true, 0.0,
      "target time step for mass scaling (0: off); the added mass is reported"},
+    // 4 million: twice the 1.7 M tetrahedra of the paper-resolution torso, about 2.5 GB, which
+    // a 16 GB workstation holds; a larger model is more often a unit slip than a plan.
+    {"max_elements", dim::none, 1, 2147483647, true, true, 4e6,
+     "most tetrahedra the model may have, estimated before meshing (about 0.6 kB of memory each)"},
 }};
 
 const std::array<ParamSpec, 2> viscosity_specs{{

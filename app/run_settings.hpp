@@ -9,8 +9,8 @@
 
 namespace blunt {
 
-// end_time, frame_interval, history_interval, dt_safety, mass_scaling_dt (threads is an integer
-// and read apart).
+// end_time, frame_interval, history_interval, dt_safety, mass_scaling_dt, max_elements (threads is
+// an integer and read apart).
 std::span<const ParamSpec> run_param_specs();
 // The keys of run.bulk_viscosity: quadratic, linear.
 std::span<const ParamSpec> bulk_viscosity_specs();

@@ -230,6 +230,11 @@ std::optional<Quantity> parse_quantity(std::string_view text, std::string& error
   if (*first == '+') ++first;
   double value = 0;
   auto [ptr, ec] = std::from_chars(first, last, value, std::chars_format::general);
+  if (ec == std::errc::result_out_of_range) {
+    error = "the number in '" + std::string(text) +
+            "' is out of range for a double (magnitudes from about 2.2e-308 to 1.8e308)";
+    return std::nullopt;
+  }
   if (ec != std::errc() || ptr == first) {
     error = "'" + std::string(text) + "' does not start with a number";
     return std::nullopt;

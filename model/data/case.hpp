@@ -162,6 +162,7 @@ struct RunCase {
   real bulk_viscosity_linear = 0.06;   // LS-DYNA Q2
   real mass_scaling_dt = 0;            // s; 0: off
   int threads = 0;                     // 0: OpenMP default
+  long max_elements = 4'000'000;       // a model estimated larger is refused before meshing
   real mass_damping = 0; // 1/s: a force -mass_damping m v on every node (settling only)
   // The run ends early, as completed, once this rigid part moves against its initial velocity
   // (an impactor that has rebounded: its peak force is behind it). Empty: off.

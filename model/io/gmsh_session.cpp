@@ -28,6 +28,11 @@ GmshSession::GmshSession()
   try {
     gmsh::initialize(0, nullptr, /*readConfigFiles=*/false); // user gmshrc must not matter
     gmsh::option::setNumber("General.Terminal", 0);          // print nothing
+    // Never ask: without this, Gmsh prints a question ("Your choice of mesh element sizes will
+    // likely produce a very large mesh. Do you really want to continue?") and reads the answer
+    // from stdin (Msg::GetAnswer), which hangs an unattended run. With it, every question takes
+    // its default answer; blunt refuses such meshes itself before Gmsh sees them.
+    gmsh::option::setNumber("General.NoPopup", 1);
   } catch (...) {
     close();
     throw; // lock_ is released as the constructed member unwinds

@@ -13,7 +13,8 @@
 namespace blunt {
 
 // Holds the process-wide Gmsh lock and an initialized Gmsh (empty model, no config files read,
-// nothing printed) for its lifetime; the destructor finalizes Gmsh and then releases the lock.
+// nothing printed, no question ever read from stdin) for its lifetime; the destructor finalizes
+// Gmsh and then releases the lock.
 //
 // Gmsh keeps one process-wide model and option set, so two sessions at the same time would
 // corrupt each other: a second GmshSession waits until the first is destroyed. Gmsh 4.8's

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <gmsh.h>
+#include <string_view>
 #include <unordered_map>
 
 namespace blunt {
@@ -51,6 +52,26 @@ void set_tet_mesh_options(real element_size, TetAlgorithm algorithm) {
   gmsh::option::setNumber("Mesh.Algorithm3D",
                           algorithm == TetAlgorithm::Hxt ? kHxt3D : kDelaunay3D);
   gmsh::option::setNumber("General.NumThreads", 1); // HXT would otherwise use every core
+}
+
+void generate_tet_mesh() {
+  constexpr double kThrowOnError = 2, kLogOnly = 0; // General.AbortOnError values
+  gmsh::logger::start();
+  gmsh::option::setNumber("General.AbortOnError", kLogOnly);
+  std::vector<std::string> log;
+  try {
+    gmsh::model::mesh::generate(3);
+  } catch (...) { // an error outside the parallel region may still throw; keep the order below
+    gmsh::option::setNumber("General.AbortOnError", kThrowOnError);
+    gmsh::logger::stop();
+    throw;
+  }
+  gmsh::option::setNumber("General.AbortOnError", kThrowOnError);
+  gmsh::logger::get(log);
+  gmsh::logger::stop();
+  constexpr std::string_view kErrorPrefix = "Error: ";
+  for (const std::string& line : log)
+    if (line.starts_with(kErrorPrefix)) throw line.substr(kErrorPrefix.size());
 }
 
 TetMesh extract_tets(const std::string& source) {

@@ -20,6 +20,13 @@ enum class TetAlgorithm { Delaunay, Hxt };
 // thread.
 void set_tet_mesh_options(real element_size, TetAlgorithm algorithm);
 
+// gmsh::model::mesh::generate(3), with Gmsh's errors logged instead of thrown while it meshes;
+// the first error logged is then thrown as std::string, as Gmsh's own errors are. Gmsh 4.8
+// meshes the surfaces inside an OpenMP parallel region, where an error thrown (the API's
+// General.AbortOnError = 2) cannot be caught and aborts the process (exit 134): a 10 mm x 1e30 mm
+// plate did.
+void generate_tet_mesh();
+
 // The 4-node tetrahedra of the current model, nodes numbered densely from 0 in ascending Gmsh
 // tag order (nodes no tetrahedron uses are dropped), every tetrahedron turned positive (Gmsh's
 // own orientation convention is not relied upon). Throws InputError naming `source` when there

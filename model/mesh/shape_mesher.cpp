@@ -65,7 +65,7 @@ TetMesh mesh_solid(const std::function<void()>& build, real element_size,
       build();
       gmsh::model::occ::synchronize();
       set_tet_mesh_options(element_size, TetAlgorithm::Delaunay);
-      gmsh::model::mesh::generate(3);
+      generate_tet_mesh();
       mesh = extract_tets(source);
     } catch (const std::string& gmsh_error) {
       fail(source, "Gmsh cannot build or mesh the shape: " + gmsh_error_text(gmsh_error),

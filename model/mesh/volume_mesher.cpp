@@ -86,7 +86,7 @@ TetMesh run_gmsh(const TriangleSurface& surface, real element_size, TetAlgorithm
     gmsh::model::add("blunt_surface");
     add_surface(surface);
     build_volume(element_size, algorithm);
-    gmsh::model::mesh::generate(3);
+    generate_tet_mesh();
     return extract_tets(source);
   } catch (const std::string& gmsh_error) {
     fail(source, "Gmsh cannot mesh the surface: " + gmsh_error_text(gmsh_error));

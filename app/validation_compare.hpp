@@ -1,0 +1,24 @@
+// The comparison of a validation set's runs with its measurements: one row per case and
+// comparison, from each run's histories.csv and report.json.
+#pragma once
+
+#include "app/validation_runner.hpp"
+#include "app/validation_set.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace blunt {
+
+struct ComparisonRow {
+  std::string id, comparison, note;
+  double measured = 0;
+  std::optional<double> simulated, seed;
+};
+
+// Per run (in order), one row per comparison of the set. A failed run gets rows without a
+// simulated value, noting the exit status and the log.
+std::vector<ComparisonRow> compare_runs(const ValidationSet& set, const std::vector<CaseRun>& runs);
+
+} // namespace blunt

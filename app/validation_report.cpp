@@ -1,0 +1,142 @@
+#include "app/validation_report.hpp"
+
+#include "app/report.hpp"
+#include "blunt_version.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace blunt {
+namespace {
+
+std::optional<double> error_pct(const std::optional<double>& sim, double measured) {
+  if (!sim) return std::nullopt;
+  return 100 * (*sim - measured) / measured;
+}
+
+struct Stats {
+  int n = 0;
+  double mean_signed = 0, mean_abs = 0, rms = 0;
+};
+
+Stats stats_of(const std::vector<double>& errors) {
+  Stats s;
+  s.n = static_cast<int>(errors.size());
+  for (const double e : errors) {
+    s.mean_signed += e / s.n;
+    s.mean_abs += std::abs(e) / s.n;
+    s.rms += e * e / s.n;
+  }
+  s.rms = std::sqrt(s.rms);
+  return s;
+}
+
+std::string fixed(std::optional<double> v, int digits) {
+  if (!v) return "-";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(digits) << *v;
+  return o.str();
+}
+
+// The rows of every comparison in the CSV and the markdown table; returns the statistics per
+// comparison (ours and the seed's) as report.json's "summary".
+nlohmann::ordered_json write_rows(const ValidationSet& set, const std::vector<ComparisonRow>& rows,
+                                  std::ostream& csv, std::ostream& md) {
+  nlohmann::ordered_json summary = nlohmann::ordered_json::array();
+  for (const Comparison& c : set.comparisons) {
+    std::vector<double> ours, seeds;
+    for (const ComparisonRow& row : rows) {
+      if (row.comparison != c.name) continue;
+      const std::optional<double> e = error_pct(row.simulated, row.measured);
+      const std::optional<double> se = row.seed ? error_pct(row.seed, row.measured) : std::nullopt;
+      if (e) ours.push_back(*e);
+      if (se) seeds.push_back(*se);
+      csv << row.id << ',' << c.name << ',' << row.measured << ',' << fixed(row.simulated, 3) << ','
+          << fixed(e, 2) << ',' << fixed(row.seed, 3) << ',' << fixed(se, 2) << ",\"" << row.note
+          << "\"\n";
+      md << "| " << row.id << " | " << c.name << " | " << fixed(row.measured, 0) << " | "
+         << fixed(row.simulated, 0) << " | " << fixed(e, 1) << " | " << fixed(row.seed, 0) << " | "
+         << fixed(se, 1) << " | " << row.note << " |\n";
+    }
+    const Stats s = stats_of(ours), ss = stats_of(seeds);
+    summary.push_back({{"comparison", c.name},
+                       {"cases", s.n},
+                       {"mean_signed_error_pct", s.mean_signed},
+                       {"mean_absolute_error_pct", s.mean_abs},
+                       {"rms_error_pct", s.rms},
+                       {"seed_cases", ss.n},
+                       {"seed_mean_signed_error_pct", ss.mean_signed},
+                       {"seed_mean_absolute_error_pct", ss.mean_abs},
+                       {"seed_rms_error_pct", ss.rms}});
+  }
+  return summary;
+}
+
+void write_summary_table(const nlohmann::ordered_json& summary, std::ostream& md) {
+  md << "\n## Summary\n\n| comparison | cases | mean signed % | mean absolute % | RMS % | seed "
+        "cases | seed mean signed % | seed mean absolute % | seed RMS % |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& s : summary) {
+    const bool seed = s["seed_cases"].get<int>() > 0;
+    const auto seed_stat = [&](const char* key) {
+      return seed ? fixed(s[key].get<double>(), 1) : std::string("-");
+    };
+    md << "| " << s["comparison"].get<std::string>() << " | " << s["cases"] << " | "
+       << fixed(s["mean_signed_error_pct"].get<double>(), 1) << " | "
+       << fixed(s["mean_absolute_error_pct"].get<double>(), 1) << " | "
+       << fixed(s["rms_error_pct"].get<double>(), 1) << " | " << s["seed_cases"] << " | "
+       << seed_stat("seed_mean_signed_error_pct") << " | "
+       << seed_stat("seed_mean_absolute_error_pct") << " | " << seed_stat("seed_rms_error_pct")
+       << " |\n";
+  }
+}
+
+nlohmann::ordered_json set_report(const ValidationSet& set, const std::vector<CaseRun>& runs,
+                                  const nlohmann::ordered_json& summary, const SetTiming& timing) {
+  nlohmann::ordered_json report{{"set", set.file},
+                                {"title", set.title},
+                                {"template", set.template_path},
+                                {"cases", runs.size()},
+                                {"wall_seconds", timing.wall_seconds},
+                                {"jobs", timing.jobs},
+                                {"summary", summary},
+                                {"provenance", {{"version", version_string}, {"git", git_hash}}}};
+  nlohmann::ordered_json per_case = nlohmann::ordered_json::array();
+  for (const CaseRun& r : runs)
+    per_case.push_back(
+        {{"id", r.id}, {"exit_status", r.exit_status}, {"wall_seconds", r.wall_seconds}});
+  report["runs"] = per_case;
+  return report;
+}
+
+} // namespace
+
+std::string write_validation_results(const std::filesystem::path& dir, const ValidationSet& set,
+                                     const std::vector<CaseRun>& runs,
+                                     const std::vector<ComparisonRow>& rows,
+                                     const SetTiming& timing) {
+  std::ostringstream md, csv;
+  csv << "case,comparison,measured,simulated,error_pct,seed_simulated,seed_error_pct,note\n";
+  md << "# " << set.title << "\n\n";
+  if (!set.source.empty()) md << "Measurements: " << set.source << "\n\n";
+  md << "| case | comparison | measured | blunt | error % | seed LS-DYNA | seed error % | note "
+        "|\n"
+        "|---|---|---:|---:|---:|---:|---:|---|\n";
+  const nlohmann::ordered_json summary = write_rows(set, rows, csv, md);
+  write_summary_table(summary, md);
+  if (!set.seed_reported.empty()) {
+    md << "\nThe seed study's own figures, as published:\n\n";
+    for (const std::string& line : set.seed_reported)
+      md << "- " << line << "\n";
+  }
+  md << "\nWall time for the set: " << fixed(timing.wall_seconds, 1) << " s (" << timing.jobs
+     << " processes, 1 thread each).\n";
+  std::ofstream(dir / "validation.csv") << csv.str();
+  std::ofstream(dir / "summary.md") << md.str();
+  write_json_file((dir / "report.json").string(), set_report(set, runs, summary, timing));
+  return md.str();
+}
+
+} // namespace blunt

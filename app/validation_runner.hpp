@@ -1,0 +1,29 @@
+// Runs the cases of a validation set as separate `blunt run` processes, a number at a time,
+// each writing its own output folder and log.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+namespace blunt {
+
+struct CaseRun {
+  std::string id;
+  size_t row = 0; // in the set's data table
+  std::filesystem::path input, output, log;
+  pid_t pid = -1;
+  int exit_status = -1;
+  double wall_seconds = 0;
+  std::chrono::steady_clock::time_point started;
+};
+
+// Runs `exe run <input> -o <output> --threads 1 --quiet` for every run, `jobs` at a time, with
+// stdout and stderr in its log; records each exit status and wall time and prints a line per
+// finished case to `out`.
+void run_all(const std::string& exe, std::vector<CaseRun>& runs, int jobs, std::ostream& out);
+
+} // namespace blunt
