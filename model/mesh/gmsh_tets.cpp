@@ -61,7 +61,7 @@ void generate_tet_mesh() {
   std::vector<std::string> log;
   try {
     gmsh::model::mesh::generate(3);
-  } catch (...) { // an error outside the parallel region may still throw; keep the order below
+  } catch (...) { // not expected with errors logged, but leave Gmsh as the session expects
     gmsh::option::setNumber("General.AbortOnError", kThrowOnError);
     gmsh::logger::stop();
     throw;

@@ -2,9 +2,11 @@
 
 #include "model/mesh/shape_mesher.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <vector>
 
 namespace blunt {
 namespace {
@@ -60,15 +62,32 @@ void check_length_in_range(const std::string& source, const std::string& key,
                    "measured in millimetres to metres");
 }
 
+// Gmsh 4.8's initial Delaunay triangulation of the boundary points slows down badly on an
+// elongated solid: a 10 mm x 100 m x 10 mm plate at 5 mm (an estimated 400k tetrahedra) was
+// still there after 3 minutes. An impactor or a tissue part is far from this.
+constexpr real kLargestAspectRatio = 1000;
+
+void check_aspect_ratio(const std::string& source, const std::string& key,
+                        const std::vector<real>& dimensions) {
+  const auto [shortest, longest] = std::minmax_element(dimensions.begin(), dimensions.end());
+  if (*longest <= kLargestAspectRatio * *shortest) return;
+  throw InputError({source, 0, key},
+                   "the shape is " + metres(*longest) + " long and " + metres(*shortest) +
+                       " across, more elongated than the 1000:1 blunt meshes through Gmsh",
+                   "check the units of the dimensions; model a long bar as a block = { ... }");
+}
+
 void check_shape_dimensions(const ShapeSource& shape, const std::string& source) {
   check_length_in_range(source, "element_size", "the element size", shape.element_size);
   if (const auto* c = std::get_if<CylinderShape>(&shape.shape)) {
     check_length_in_range(source, "radius", "the radius", c->radius);
     check_length_in_range(source, "height", "the height", c->height);
+    check_aspect_ratio(source, "height", {2 * c->radius, c->height});
   } else if (const auto* b = std::get_if<BoxShape>(&shape.shape)) {
+    const char* names[3] = {"the size along x", "the size along y", "the size along z"};
     for (int i = 0; i < 3; ++i)
-      check_length_in_range(source, "size", std::string("the size along ") + "xyz"[i],
-                            b -> size[i]);
+      check_length_in_range(source, "size", names[i], b->size[i]);
+    check_aspect_ratio(source, "size", {b->size.x(), b->size.y(), b->size.z()});
   } else if (const auto* s = std::get_if<SphereShape>(&shape.shape)) {
     check_length_in_range(source, "radius", "the radius", s->radius);
   } else {
@@ -77,6 +96,7 @@ void check_shape_dimensions(const ShapeSource& shape, const std::string& source)
     for (int i = 0; i < 3; ++i)
       check_length_in_range(source, "size", names[i], f.size[i]);
     check_length_in_range(source, "edge_radius", "the edge radius", f.edge_radius);
+    check_aspect_ratio(source, "size", {f.size.x(), f.size.y(), f.size.z()});
   }
 }
 

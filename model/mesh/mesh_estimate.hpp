@@ -29,7 +29,7 @@ inline constexpr real kLargestLength = 100;   // m
 
 // Throws InputError naming `source` (the shape's kind) and the shape's key (e.g. "radius") when
 // a dimension or the element size of the shape is not a finite length in [kSmallestLength,
-// kLargestLength].
+// kLargestLength], or the shape is more than 1000 times longer than it is wide.
 void check_shape_dimensions(const ShapeSource& shape, const std::string& source);
 
 // Throws InputError naming `source` (e.g. the surface file) and `key` when `what` (e.g. "the
