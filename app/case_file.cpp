@@ -29,8 +29,11 @@ toml::table parse_toml(const std::string& text, const std::string& path) {
                          (out_of_range ? ": the number is out of range for a double (magnitudes "
                                          "up to about 1.8e308)"
                                        : ""),
-                     "correct the syntax on that line (TOML reference: https://toml.io); note "
-                     "that inline tables { ... } must stay on one line");
+                     out_of_range ? "write a number a double can hold, e.g. 210e9 or a string "
+                                    "with a unit such as \"210 GPa\""
+                                  : "correct the syntax on that line (TOML reference: "
+                                    "https://toml.io); note that inline tables { ... } must "
+                                    "stay on one line");
   }
 }
 

@@ -122,7 +122,7 @@ void check_element_budget(const Case& c, const std::vector<PartElementEstimate>&
     if (estimates[p].elements > estimates[largest].elements) largest = p;
   }
   const double limit = static_cast<double>(c.run.max_elements);
-  if (!(total > limit)) return; // also refuses a NaN total
+  if (total <= limit) return; // a NaN total is refused too
   const PartCase& pc = c.parts[largest];
   const PartElementEstimate& e = estimates[largest];
   // Tetrahedra grow as 1/h^3: this factor on the element size brings the model to the limit.

@@ -109,6 +109,14 @@ TEST_F(AbsurdInputTest, SphereOfAbsurdRadiusNeverPrompts) {
       "part[1].shape.radius", "the radius is 1e+27 m, outside what blunt meshes");
 }
 
+TEST_F(AbsurdInputTest, SurfaceOfAbsurdScaleIsRefusedBeforeGmsh) {
+  fs::copy_file(fs::path(BLUNT_SOURCE_DIR) / "tests/data/cube_closed.obj", dir_ / "cube.obj");
+  expect_refused(
+      case_with(R"(surface = { file = "cube.obj", scale = "1e30 mm", element_size = "5 mm" })"),
+      "part[1].surface.scale",
+      "the surface's bounding-box diagonal is 1.732e+27 m, outside what blunt meshes");
+}
+
 // Used to run for 30 s into std::bad_alloc.
 TEST_F(AbsurdInputTest, BlockOfABillionTetrahedraIsRefusedAtOnce) {
   const auto start = std::chrono::steady_clock::now();
