@@ -1,5 +1,6 @@
 // Node selections and what acts on them: [[fix]], [[initial_velocity]], [[prescribed_velocity]],
-// and the [[history]] channels that refer to parts and boundaries.
+// and the [[history]] channels that refer to parts and boundaries; read through their
+// declarations (app/case_keys_loads.cpp).
 #include "app/case_sections.hpp"
 #include "app/suggest.hpp"
 
@@ -85,19 +86,17 @@ NodeSelection read_node_selection(TableReader& t, const Case& so_far) {
     s.where = t.where("node_set");
   } else {
     std::optional<TableReader> box = t.table("box");
+    box->bind(box_keys());
     s.kind = NodeSelection::Kind::box;
     s.where = t.where("box");
-    const std::optional<Vec3> lo = box->vector("min", dim::length);
-    const std::optional<Vec3> hi = box->vector("max", dim::length);
-    const std::string box_how = "give box = { min = [x, y, z], max = [x, y, z] } (lengths)";
-    if (!lo) box->fail_missing("min", "missing required key 'min'", box_how);
-    if (!hi) box->fail_missing("max", "missing required key 'max'", box_how);
+    const Vec3 lo = box->vec("min");
+    const Vec3 hi = box->vec("max");
     for (int i = 0; i < 3; ++i)
-      if ((*lo)[i] > (*hi)[i])
+      if (lo[i] > hi[i])
         box->fail("max", "max is below min along " + std::string(1, "xyz"[i]),
                   "swap the two corners, or fix the coordinate");
-    s.box_min = *lo;
-    s.box_max = *hi;
+    s.box_min = lo;
+    s.box_max = hi;
     box->check_unknown_keys();
   }
   return s;
@@ -119,6 +118,7 @@ std::array<bool, 3> read_dofs(TableReader& t) {
 }
 
 FixCase read_fix(TableReader& t, const Case& so_far) {
+  t.bind(fix_keys());
   FixCase f;
   f.name = t.string("name").value_or("");
   f.nodes = read_node_selection(t, so_far);
@@ -128,26 +128,20 @@ FixCase read_fix(TableReader& t, const Case& so_far) {
 }
 
 VelocityCase read_velocity(TableReader& t, const Case& so_far, bool prescribed) {
+  t.bind(prescribed ? prescribed_velocity_keys() : initial_velocity_keys());
   VelocityCase v;
   v.name = t.string("name").value_or("");
   v.nodes = read_node_selection(t, so_far);
-  const std::optional<Vec3> velocity = t.vector("velocity", dim::velocity);
-  if (!velocity)
-    t.fail_missing("velocity", "missing required key 'velocity'",
-                   "add velocity = [\"1 m/s\", 0, 0] (components x, y, z)");
-  v.velocity = *velocity;
+  v.velocity = t.vec("velocity");
   v.dofs = read_dofs(t);
-  if (prescribed) {
-    // Optional linear ramp from rest, so that a platen does not start with a shock.
-    v.rise_time = t.quantity("rise_time", dim::time).value_or(0.0);
-    if (v.rise_time < 0)
-      t.fail("rise_time", "rise_time must not be negative", "give a time >= 0, e.g. \"0.5 ms\"");
-  }
+  // Optional linear ramp from rest, so that a platen does not start with a shock.
+  if (prescribed) v.rise_time = t.number("rise_time");
   t.check_unknown_keys();
   return v;
 }
 
 HistoryCase read_history(TableReader& t, const Case& so_far) {
+  t.bind(history_keys());
   HistoryCase h;
   h.where = t.where();
   h.name = t.required_string("name", "tip");
@@ -170,7 +164,7 @@ HistoryCase read_history(TableReader& t, const Case& so_far) {
   if (given == 0) t.fail_missing("node", "history '" + h.name + "' records nothing", how);
   if (given > 1)
     t.fail("", "history '" + h.name + "' names more than one of node, part, boundary", how);
-  if (std::optional<Vec3> point = t.vector("node", dim::length)) {
+  if (std::optional<Vec3> point = t.optional_vec("node")) {
     h.kind = HistoryCase::Kind::node;
     h.point = *point;
   } else if (std::optional<std::string> part = t.string("part")) {

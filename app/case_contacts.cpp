@@ -1,4 +1,5 @@
-// [[contact]]: penalty contact between the surfaces of two parts, with optional Coulomb friction.
+// [[contact]]: penalty contact between the surfaces of two parts, with optional Coulomb friction,
+// read through its declarations (app/case_keys_contact.cpp).
 //
 //   [[contact]]
 //   name = "plate_liver"
@@ -15,30 +16,18 @@
 namespace blunt {
 namespace {
 
-constexpr Dimension slowness{-1, 0, 1}; // s/m, the unit of the friction decay constant
-
-real coefficient(TableReader& f, std::string_view key, real fallback) {
-  const real mu = f.quantity(key, dim::none).value_or(fallback);
-  if (!(mu >= 0) || mu > 10)
-    f.fail(key, "friction coefficient must lie in [0, 10]",
-           "give a number such as 0.5 (dry tissue on steel is about 0.3 to 0.6)");
-  return mu;
-}
-
 FrictionCase read_friction(TableReader& f) {
+  f.bind(friction_keys());
   FrictionCase fc;
   if (!f.contains("static") && !f.contains("dynamic"))
     f.fail_missing("static", "friction without a coefficient",
                    "give friction = { static = 0.5, dynamic = 0.4 } (dynamic defaults to static), "
                    "or leave friction out for frictionless sliding");
-  fc.static_coefficient = coefficient(f, "static", 0);
-  fc.dynamic_coefficient = coefficient(f, "dynamic", fc.static_coefficient);
-  if (!f.contains("static")) fc.static_coefficient = fc.dynamic_coefficient;
-  fc.decay = f.quantity("decay", slowness).value_or(0.0);
-  if (!(fc.decay >= 0))
-    f.fail("decay", "decay must not be negative",
-           "give the exponential decay constant of the friction coefficient with sliding speed, "
-           "e.g. decay = \"10 s/m\" (LS-DYNA DC), or 0");
+  const std::optional<double> static_mu = f.optional_number("static");
+  const std::optional<double> dynamic_mu = f.optional_number("dynamic");
+  fc.static_coefficient = static_mu.value_or(dynamic_mu.value_or(0));
+  fc.dynamic_coefficient = dynamic_mu.value_or(fc.static_coefficient);
+  fc.decay = f.number("decay");
   f.check_unknown_keys();
   return fc;
 }
@@ -46,6 +35,7 @@ FrictionCase read_friction(TableReader& f) {
 } // namespace
 
 ContactCase read_contact(TableReader& t, const Case& so_far) {
+  t.bind(contact_keys());
   ContactCase c;
   c.where = t.where();
   const std::optional<std::vector<std::string>> parts = t.string_list("parts");
@@ -67,26 +57,12 @@ ContactCase read_contact(TableReader& t, const Case& so_far) {
            "use letters, digits, '_', '-' and '.' only");
   if (std::optional<TableReader> friction = t.table("friction"))
     c.friction = read_friction(*friction);
-
-  c.penalty_scale = t.quantity("penalty_scale", dim::none).value_or(c.penalty_scale);
-  if (!(c.penalty_scale > 0) || c.penalty_scale > 10)
-    t.fail("penalty_scale", "penalty_scale must lie in (0, 10]",
-           "the default 0.1 (as LS-DYNA's SLSFAC) suits most pairs; raise it if penetration is "
-           "visible, lower it if the contact rings");
-  c.soft = t.boolean("soft").value_or(false);
-  c.soft_scale = t.quantity("soft_scale", dim::none).value_or(c.soft_scale);
-  if (!(c.soft_scale > 0) || c.soft_scale > 1)
-    t.fail("soft_scale", "soft_scale must lie in (0, 1]",
-           "the default 0.1 (as LS-DYNA's SOFSCL) is stable; values near 1 are not");
-  const std::string initial = t.string("initial_penetration").value_or("refuse");
-  if (initial == "refuse")
-    c.initial_penetration = ContactCase::InitialPenetration::refuse;
-  else if (initial == "move")
-    c.initial_penetration = ContactCase::InitialPenetration::move;
-  else
-    t.fail("initial_penetration", "unknown value '" + initial + "'",
-           "use \"refuse\" (stop with the parts and depth) or \"move\" (push the penetrating "
-           "nodes of deformable parts back onto the other surface before the run)");
+  c.penalty_scale = t.number("penalty_scale");
+  c.soft = t.flag("soft");
+  c.soft_scale = t.number("soft_scale");
+  c.initial_penetration = t.choice("initial_penetration", "initial_penetration value") == "move"
+                              ? ContactCase::InitialPenetration::move
+                              : ContactCase::InitialPenetration::refuse;
   t.check_unknown_keys();
   return c;
 }

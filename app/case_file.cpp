@@ -67,6 +67,7 @@ Case parse_case_text(std::string text, const std::string& path) {
   c.file = path;
   c.text = std::move(text);
   TableReader root(doc, path, "");
+  root.bind(root_keys());
   c.title = root.string("title").value_or("");
 
   std::optional<TableReader> run = root.table("run");

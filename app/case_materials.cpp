@@ -11,15 +11,6 @@
 namespace blunt {
 namespace {
 
-const ParamSpec density_spec{"density",
-                             dim::density,
-                             0,
-                             std::numeric_limits<double>::infinity(),
-                             false,
-                             true,
-                             std::nullopt,
-                             "mass density in the reference state"};
-
 std::vector<std::string> law_names() {
   std::vector<std::string> names;
   for (const LawDescription& law : law_catalogue())
@@ -43,15 +34,14 @@ const LawDescription& resolve_law(TableReader& t, const std::string& name) {
 // used when either of its keys is given, and then both are required: a forgotten beta_i would
 // otherwise default to 0 and silently turn a relaxing term into a permanent stiffness.
 std::vector<PronyTerm> read_prony(TableReader& v) {
+  v.bind(prony_param_specs());
   std::vector<PronyTerm> terms;
   const std::span<const ParamSpec> specs = prony_param_specs();
   for (int i = 1;; ++i) {
     const std::string gi = "G" + std::to_string(i), bi = "beta" + std::to_string(i);
-    const auto g_spec =
-        std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == gi; });
-    const auto b_spec =
-        std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == bi; });
-    if (g_spec == specs.end() || b_spec == specs.end()) break;
+    const ParamSpec* g_spec = find_param(specs, gi);
+    const ParamSpec* b_spec = find_param(specs, bi);
+    if (!g_spec || !b_spec) break;
     const bool has_g = v.has(gi), has_b = v.has(bi);
     if (!has_g && !has_b) continue;
     if (!has_g)
@@ -72,6 +62,7 @@ std::vector<PronyTerm> read_prony(TableReader& v) {
 
 // failure = { plastic_strain = 0.02 } or { max_principal_strain = 0.3 }: exactly one.
 FailureCriterion read_failure(TableReader& f) {
+  f.bind(failure_param_specs());
   FailureCriterion criterion;
   std::string chosen;
   for (const ParamSpec& spec : failure_param_specs()) {
@@ -108,14 +99,16 @@ void check_law_builds(TableReader& t, const MaterialCase& m) {
 } // namespace
 
 MaterialCase read_material(TableReader& t) {
+  t.bind(material_keys()); // and below, the law's own parameters
   MaterialCase m;
   m.where = t.where();
   m.name = t.required_string("name", "liver");
   m.law = t.required_string("law", "elastic");
   const LawDescription& law = resolve_law(t, m.law);
+  t.bind(law.params);
   const bool rigid = m.law == "rigid";
 
-  m.density = t.param(density_spec);
+  m.density = t.number("density");
   for (const ParamSpec& spec : law.params) {
     if (spec.name == "density") continue; // read above: every law has one
     m.params.emplace(std::string(spec.name), t.param(spec));

@@ -1,8 +1,10 @@
 // Readers for the sections of a case file, one per kind of table. Each reads its table through
-// a TableReader, checks cross-references against what was read before it (parts after
-// materials, fixes after parts, histories after boundaries), and rejects unknown keys.
+// a TableReader bound to its section's declarations (app/case_keys.hpp), checks cross-references
+// against what was read before it (parts after materials, fixes after parts, histories after
+// boundaries), and rejects unknown keys.
 #pragma once
 
+#include "app/case_keys.hpp"
 #include "app/toml_reader.hpp"
 #include "model/data/case.hpp"
 

@@ -1,4 +1,5 @@
-// [settle]: organs come to rest under gravity before the run (model/data/case.hpp SettleCase).
+// [settle]: organs come to rest under gravity before the run (model/data/case.hpp SettleCase),
+// read through its declarations (app/case_keys_contact.cpp).
 //
 //   [settle]
 //   parts = ["liver"]
@@ -14,6 +15,7 @@
 namespace blunt {
 
 SettleCase read_settle(TableReader& t, const Case& so_far) {
+  t.bind(settle_keys());
   SettleCase s;
   s.where = t.where();
   const std::optional<std::vector<std::string>> parts = t.string_list("parts");
@@ -27,21 +29,10 @@ SettleCase read_settle(TableReader& t, const Case& so_far) {
       t.fail("supports", "part '" + p + "' is in both parts and supports", "name it once");
     s.supports.push_back(checked_part(t, "supports", p, so_far));
   }
-  const std::optional<double> time = t.quantity("time", dim::time);
-  if (!time || !(*time > 0))
-    t.fail_missing("time", "[settle] needs a positive time",
-                   "add time = \"0.2 s\" (a few periods of the organ's sagging motion)");
-  s.time = *time;
-  s.damping = t.quantity("damping", dim::rate).value_or(10 / s.time);
-  if (!(s.damping >= 0))
-    t.fail("damping", "damping must not be negative",
-           "give a mass damping rate, e.g. damping = \"50 1/s\" (about twice the lowest "
-           "natural frequency in rad/s damps it critically)");
-  s.gravity = t.vector("gravity", dim::acceleration).value_or(s.gravity);
-  s.mass_scaling_dt = t.quantity("mass_scaling_dt", dim::time).value_or(0.0);
-  if (!(s.mass_scaling_dt >= 0))
-    t.fail("mass_scaling_dt", "mass_scaling_dt must not be negative",
-           "give a target time step such as \"20 us\", or leave it out");
+  s.time = t.number("time");
+  s.damping = t.optional_number("damping").value_or(10 / s.time); // the declared "10 / time"
+  s.gravity = t.vec("gravity");
+  s.mass_scaling_dt = t.number("mass_scaling_dt");
   for (const PartCase& p : so_far.parts)
     if (p.place && std::find(s.parts.begin(), s.parts.end(), p.name) != s.parts.end())
       t.fail("parts", "part '" + p.name + "' settles but also has place = { above = ... }",

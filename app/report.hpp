@@ -1,5 +1,5 @@
-// report.json: what was asked (input echo with units and descriptions from the same ParamSpecs
-// that validated it), what was built (model summary), what happened (run statistics) and where
+// report.json: what was asked (input echo, app/input_echo.hpp, from the same declarations that
+// validated it), what was built (model summary), what happened (run statistics) and where
 // it came from (version, git hash, SHA-256 of the case file).
 #pragma once
 
@@ -18,7 +18,6 @@ struct OutputFiles {
   long history_rows = 0;
 };
 
-nlohmann::ordered_json input_echo(const Case& c);
 nlohmann::ordered_json model_summary_json(const ModelSummary& s);
 nlohmann::ordered_json run_statistics_json(const RunStatistics& s);
 nlohmann::ordered_json provenance_json(const Case& c);

@@ -1,49 +1,48 @@
+// [run] and [run.bulk_viscosity]: one row per key (name, unit, range, default, description).
+// Defaults that RunCase also starts from come from model/data/case.hpp case_defaults.
 #include "app/run_settings.hpp"
 
-#include <array>
-#include <limits>
-#include <stdexcept>
-#include <string>
+#include "app/case_key_builders.hpp"
+#include "model/data/case.hpp"
 
 namespace blunt {
 namespace {
 
-constexpr double inf = std::numeric_limits<double>::infinity();
+using namespace key_builders;
+namespace d = case_defaults;
 
-// Defaults match RunCase in model/data/case.hpp.
-const std::array<ParamSpec, 5> run_specs{{
-    {"end_time", dim::time, 0, inf, false, true, std::nullopt,
-     "simulated time at which the run ends"},
-    {"frame_interval", dim::time, 0, inf, true, true, 0.0,
-     "time between frames (0: first and last frame only)"},
-    {"history_interval", dim::time, 0, inf, true, true, 0.0,
-     "time between history rows (0: every step)"},
-    {"dt_safety", dim::none, 0, 1, false, true, 0.9,
-     "factor on the stable time step of the smallest element"},
-    {"mass_scaling_dt", dim::time, 0, inf, true, true, 0.0,
-     "target time step for mass scaling (0: off); the added mass is reported"},
-}};
+constexpr ParamSpec run_specs[] = {
+    number("end_time", dim::time, positive, no_default, "simulated time at which the run ends"),
+    number("frame_interval", dim::time, non_negative, d::frame_interval,
+           "time between frames (0: first and last frame only)"),
+    number("history_interval", dim::time, non_negative, d::history_interval,
+           "time between history rows (0: every step)"),
+    number("dt_safety", dim::none, open_closed(0, 1), d::dt_safety,
+           "factor on the stable time step of the smallest element"),
+    number("mass_scaling_dt", dim::time, non_negative, d::mass_scaling_dt,
+           "target time step for mass scaling (0: off); the added mass is reported"),
+    table("bulk_viscosity", "run.bulk_viscosity", "the LS-DYNA defaults",
+          "bulk viscosity coefficients = { quadratic, linear }"),
+    reference("end_on_rebound", "part", "off",
+              "a rigid part: the run ends, as completed, once it moves against its initial "
+              "velocity (an impactor that has rebounded)"),
+    integer("threads", closed(0, 4096), d::threads, "OpenMP threads (0: the OpenMP default)"),
+};
 
-const std::array<ParamSpec, 2> viscosity_specs{{
-    {"quadratic", dim::none, 0, inf, true, true, 1.5,
-     "quadratic bulk viscosity coefficient (LS-DYNA Q1)"},
-    {"linear", dim::none, 0, inf, true, true, 0.06,
-     "linear bulk viscosity coefficient (LS-DYNA Q2)"},
-}};
+constexpr ParamSpec viscosity_specs[] = {
+    number("quadratic", dim::none, non_negative, d::bulk_viscosity_quadratic,
+           "quadratic bulk viscosity coefficient (LS-DYNA Q1)"),
+    number("linear", dim::none, non_negative, d::bulk_viscosity_linear,
+           "linear bulk viscosity coefficient (LS-DYNA Q2)"),
+};
 
 } // namespace
 
-std::span<const ParamSpec> run_param_specs() {
+std::span<const ParamSpec> run_keys() {
   return run_specs;
 }
-std::span<const ParamSpec> bulk_viscosity_specs() {
+std::span<const ParamSpec> bulk_viscosity_keys() {
   return viscosity_specs;
-}
-
-const ParamSpec& find_spec(std::span<const ParamSpec> specs, std::string_view name) {
-  for (const ParamSpec& s : specs)
-    if (s.name == name) return s;
-  throw std::logic_error("no parameter declaration named '" + std::string(name) + "'");
 }
 
 } // namespace blunt

@@ -3,6 +3,11 @@
 // that nothing asked for, and lists the declared ones. So the list of allowed keys is the code
 // that reads them, and cannot drift from it.
 //
+// A table bound to its section's declarations (bind(), app/case_keys.hpp) allows exactly the
+// declared keys, and reads each through its declaration: kind, dimension, range and default are
+// checked here, in one place (number(), vec(), whole(), flag(), choice(), ...); asking for an
+// undeclared key is a bug (std::logic_error).
+//
 // Numbers are SI; strings carry units ("11.5 GPa"). A value of the wrong dimension, type or
 // range throws InputError with the file, the 1-based line, the dotted key and a fix.
 #pragma once
@@ -14,6 +19,7 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <toml++/toml.h>
@@ -53,6 +59,25 @@ public:
   std::optional<bool> boolean(std::string_view key);
   std::optional<std::array<bool, 3>> bool_triple(std::string_view key);
   std::optional<std::vector<std::string>> string_list(std::string_view key);
+  // Declares every key of `keys` (in their order) and reads the accessors below through them;
+  // a second call adds more keys (a material's law parameters after its common keys).
+  void bind(std::span<const ParamSpec> keys);
+  const ParamSpec& spec(std::string_view key) const; // the bound declaration of `key`
+
+  // Read through the bound declaration: the default when absent (an error when required), then
+  // the declared range (each component of a vector).
+  double number(std::string_view key);
+  std::optional<double> optional_number(std::string_view key); // nullopt when absent
+  long long whole(std::string_view key);
+  Vec3 vec(std::string_view key);
+  std::optional<Vec3> optional_vec(std::string_view key);
+  std::array<int, 3> whole3(std::string_view key);
+  bool flag(std::string_view key);
+  std::array<bool, 3> flags(std::string_view key);
+  // One of the declared choices (the default when absent); `noun` names it in messages
+  // ("formulation", "shape kind").
+  std::string choice(std::string_view key, std::string_view noun);
+
   std::optional<TableReader> table(std::string_view key); // [key] or key = { ... }
   std::vector<TableReader> tables(std::string_view key);  // [[key]]; empty when absent
 
@@ -67,10 +92,16 @@ private:
   double number(const toml::node& n, std::string_view key, Dimension d,
                 std::string_view component) const;
 
+  const ParamSpec* find_bound(std::string_view key) const;
+  [[noreturn]] void fail_range(const ParamSpec& spec, const std::string& violation,
+                               std::string_view component) const;
+  [[noreturn]] void fail_required(const ParamSpec& spec) const;
+
   const toml::table* table_;
   std::string file_;
   std::string path_;
   std::vector<std::string> declared_;
+  std::vector<std::span<const ParamSpec>> bound_; // empty: not bound
 };
 
 // Line of a node (1-based), 0 when toml++ did not record it.

@@ -19,6 +19,22 @@
 
 namespace blunt {
 
+// Defaults of the case-file keys that these structs also start from. The key declarations
+// (app/case_keys_*.cpp) take their defaults from here, so each default exists once.
+namespace case_defaults {
+inline constexpr real frame_interval = 0;   // s; first and last frame only
+inline constexpr real history_interval = 0; // s; every step
+inline constexpr real dt_safety = 0.9;
+inline constexpr real bulk_viscosity_quadratic = 1.5;               // LS-DYNA Q1
+inline constexpr real bulk_viscosity_linear = 0.06;                 // LS-DYNA Q2
+inline constexpr real mass_scaling_dt = 0;                          // s; off
+inline constexpr int threads = 0;                                   // OpenMP default
+inline constexpr real penalty_scale = 0.1;                          // LS-DYNA SLSFAC
+inline constexpr real soft_scale = 0.1;                             // LS-DYNA SOFSCL
+inline constexpr std::array<double, 3> settle_gravity{0, 0, -9.81}; // m/s^2
+inline constexpr std::array<bool, 3> free_axes{true, true, true};   // rigid body freedoms
+} // namespace case_defaults
+
 struct MaterialCase {
   std::string name;
   std::string law;    // registry name: "elastic", "mooney_rivlin", "plastic_kinematic", "rigid"
@@ -77,8 +93,8 @@ struct RigidCase {
   std::optional<Vec3> inertia; // principal moments about the centre along x, y, z, kg m^2
   Vec3 velocity = Vec3::Zero();
   Vec3 angular_velocity = Vec3::Zero();
-  std::array<bool, 3> free_translation{true, true, true};
-  std::array<bool, 3> free_rotation{true, true, true};
+  std::array<bool, 3> free_translation = case_defaults::free_axes;
+  std::array<bool, 3> free_rotation = case_defaults::free_axes;
 };
 
 // Puts a part on top of another, after both are meshed (and settled): the part moves along z
@@ -146,22 +162,22 @@ struct ContactCase {
   std::string name; // column prefix of the pair's force in histories.csv
   std::string part_a, part_b;
   FrictionCase friction;
-  real penalty_scale = 0.1; // LS-DYNA SLSFAC: fraction of the face's element stiffness
-  bool soft = false;        // LS-DYNA SOFT=1: at least the stiffness of nodal mass over dt^2
-  real soft_scale = 0.1;    // LS-DYNA SOFSCL
+  real penalty_scale = case_defaults::penalty_scale; // fraction of the face's element stiffness
+  bool soft = false; // LS-DYNA SOFT=1: at least the stiffness of nodal mass over dt^2
+  real soft_scale = case_defaults::soft_scale;
   enum class InitialPenetration { refuse, move } initial_penetration = InitialPenetration::refuse;
   InputLocation where;
 };
 
 struct RunCase {
-  real end_time = 0;         // s
-  real frame_interval = 0;   // s; 0: first and last frame only
-  real history_interval = 0; // s; 0: every step
-  real dt_safety = 0.9;
-  real bulk_viscosity_quadratic = 1.5; // LS-DYNA Q1
-  real bulk_viscosity_linear = 0.06;   // LS-DYNA Q2
-  real mass_scaling_dt = 0;            // s; 0: off
-  int threads = 0;                     // 0: OpenMP default
+  real end_time = 0;                                       // s
+  real frame_interval = case_defaults::frame_interval;     // s; 0: first and last frame only
+  real history_interval = case_defaults::history_interval; // s; 0: every step
+  real dt_safety = case_defaults::dt_safety;
+  real bulk_viscosity_quadratic = case_defaults::bulk_viscosity_quadratic;
+  real bulk_viscosity_linear = case_defaults::bulk_viscosity_linear;
+  real mass_scaling_dt = case_defaults::mass_scaling_dt; // s; 0: off
+  int threads = case_defaults::threads;                  // 0: OpenMP default
   real mass_damping = 0; // 1/s: a force -mass_damping m v on every node (settling only)
   // The run ends early, as completed, once this rigid part moves against its initial velocity
   // (an impactor that has rebounded: its peak force is behind it). Empty: off.
@@ -177,7 +193,8 @@ struct SettleCase {
   std::vector<std::string> parts, supports;
   real time = 0;    // s
   real damping = 0; // mass damping, 1/s
-  Vec3 gravity{0, 0, -9.81};
+  Vec3 gravity{case_defaults::settle_gravity[0], case_defaults::settle_gravity[1],
+               case_defaults::settle_gravity[2]};
   real mass_scaling_dt = 0; // s; 0: none (gravity acts on the physical mass only)
   InputLocation where;
 };

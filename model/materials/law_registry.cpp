@@ -73,22 +73,83 @@ constexpr ParamSpec plastic_kinematic_params[] = {
     param("P", dim::none, positive, 1.0, "Cowper-Symonds exponent"),
 };
 
+template <class Base>
+AnyLaw with_prony(const typename Base::Params& p, std::span<const PronyTerm> prony) {
+  std::array<PronyTerm, Viscoelastic<Base>::max_terms> kept{};
+  std::size_t n = 0;
+  for (const PronyTerm& t : prony) {
+    if (t.G == 0) continue; // contributes nothing
+    if (n == kept.size())
+      throw std::invalid_argument("at most 6 Prony terms (G1..G6, beta1..beta6) are supported.");
+    kept[n++] = t;
+  }
+  if (n == 0) return Base(p);
+  return Viscoelastic<Base>(p, std::span<const PronyTerm>(kept.data(), n));
+}
+
+AnyLaw build_elastic(const LawArguments& a) {
+  return with_prony<ElasticLaw>({.density = a.density, .E = a["E"], .nu = a["nu"]}, a.prony);
+}
+
+AnyLaw build_mooney_rivlin(const LawArguments& a) {
+  return with_prony<MooneyRivlinLaw>({.density = a.density,
+                                      .nu = a["nu"],
+                                      .C10 = a["C10"],
+                                      .C01 = a["C01"],
+                                      .C20 = a["C20"],
+                                      .C02 = a["C02"],
+                                      .C11 = a["C11"]},
+                                     a.prony);
+}
+
+AnyLaw build_ogden(const LawArguments& a) {
+  return with_prony<OgdenLaw>({.density = a.density,
+                               .nu = a["nu"],
+                               .mu1 = a["mu1"],
+                               .mu2 = a["mu2"],
+                               .mu3 = a["mu3"],
+                               .alpha1 = a["alpha1"],
+                               .alpha2 = a["alpha2"],
+                               .alpha3 = a["alpha3"]},
+                              a.prony);
+}
+
+AnyLaw build_plastic_kinematic(const LawArguments& a) {
+  return PlasticKinematicLaw({.density = a.density,
+                              .E = a["E"],
+                              .nu = a["nu"],
+                              .sigma_y = a["sigma_y"],
+                              .E_t = a["E_t"],
+                              .beta = a["beta"],
+                              .C = a["C"],
+                              .P = a["P"]});
+}
+
+AnyLaw build_rigid(const LawArguments&) {
+  throw std::invalid_argument("law 'rigid' has no deformable law: rigid parts are handled by "
+                              "the solver as rigid bodies.");
+}
+
 constexpr std::span<const ParamSpec> no_params{};
 
 constexpr LawDescription catalogue[] = {
     {"elastic", "isotropic elasticity: compressible decoupled neo-Hookean solid",
-     "LS-DYNA *MAT_001 ELASTIC (same at small strain); Holzapfel 2000 ch. 6", elastic_params, true},
+     "LS-DYNA *MAT_001 ELASTIC (same at small strain); Holzapfel 2000 ch. 6", elastic_params, true,
+     build_elastic},
     {"mooney_rivlin",
      "second-order polynomial (Mooney-Rivlin) hyperelasticity, nearly incompressible",
-     "LS-DYNA *MAT_077_H HYPERELASTIC_RUBBER with given Cij", mooney_rivlin_params, true},
+     "LS-DYNA *MAT_077_H HYPERELASTIC_RUBBER with given Cij", mooney_rivlin_params, true,
+     build_mooney_rivlin},
     {"ogden", "Ogden hyperelasticity in principal stretches, up to 3 terms, nearly incompressible",
-     "LS-DYNA *MAT_077_O OGDEN_RUBBER with given MU_p, ALPHA_p; Ogden 1972", ogden_params, true},
+     "LS-DYNA *MAT_077_O OGDEN_RUBBER with given MU_p, ALPHA_p; Ogden 1972", ogden_params, true,
+     build_ogden},
     {"plastic_kinematic",
      "elastic-plastic, linear mixed hardening, Cowper-Symonds rate scaling, finite strain "
      "(corotational Hencky)",
-     "LS-DYNA *MAT_003 PLASTIC_KINEMATIC", plastic_kinematic_params, false},
+     "LS-DYNA *MAT_003 PLASTIC_KINEMATIC", plastic_kinematic_params, false,
+     build_plastic_kinematic},
     {"rigid", "rigid body: only the density (or a given mass) matters", "LS-DYNA *MAT_020 RIGID",
-     no_params, false},
+     no_params, false, build_rigid},
 };
 
 constexpr ParamSpec prony_params[] = {
@@ -120,37 +181,56 @@ std::string name_list(std::span<const ParamSpec> specs) {
   return s.empty() ? std::string("none") : s;
 }
 
-// Value of `spec` for law `law`: the given one (range-checked) or the default.
-real param_value(const ParamValues& values, std::string_view law, const ParamSpec& spec) {
-  const auto it = values.find(spec.name);
-  if (it == values.end()) {
-    if (spec.default_value) return *spec.default_value;
-    throw std::invalid_argument("law '" + std::string(law) + "' needs parameter '" +
-                                std::string(spec.name) + "' (" + std::string(spec.description) +
-                                ").");
-  }
-  const std::string why = range_violation(spec, it->second);
-  if (!why.empty()) throw std::invalid_argument("law '" + std::string(law) + "': " + why);
-  return it->second;
+std::string law_list() {
+  std::string known;
+  for (const LawDescription& l : catalogue)
+    known += (known.empty() ? "" : ", ") + std::string(l.name);
+  return known;
 }
 
-template <class Base>
-AnyLaw with_prony(const typename Base::Params& p, std::span<const PronyTerm> prony) {
-  std::array<PronyTerm, Viscoelastic<Base>::max_terms> kept{};
-  std::size_t n = 0;
-  for (const PronyTerm& t : prony) {
-    if (!(t.G >= 0) || !(t.beta >= 0))
-      throw std::invalid_argument("Prony terms need G_i >= 0 and beta_i >= 0.");
-    if (t.G == 0) continue; // contributes nothing
-    if (n == kept.size())
-      throw std::invalid_argument("at most 6 Prony terms (G1..G6, beta1..beta6) are supported.");
-    kept[n++] = t;
+// Every parameter of `law`: the given value (range-checked against its declaration) or the
+// default; an error for a missing required one or a key the law does not declare.
+ParamValues complete_values(const LawDescription& law, const ParamValues& given) {
+  const std::string prefix = "law '" + std::string(law.name) + "'";
+  for (const auto& [key, v] : given)
+    if (!find_param(law.params, key))
+      throw std::invalid_argument(prefix + " has no parameter '" + key +
+                                  "'; its parameters are: " + name_list(law.params) + ".");
+  ParamValues all;
+  for (const ParamSpec& spec : law.params) {
+    const auto it = given.find(spec.name);
+    if (it == given.end()) {
+      if (!spec.default_value)
+        throw std::invalid_argument(prefix + " needs parameter '" + std::string(spec.name) + "' (" +
+                                    std::string(spec.description) + ").");
+      all.emplace(std::string(spec.name), *spec.default_value);
+      continue;
+    }
+    const std::string why = range_violation(spec, it->second);
+    if (!why.empty()) throw std::invalid_argument(prefix + ": " + why);
+    all.emplace(std::string(spec.name), it->second);
   }
-  if (n == 0) return Base(p);
-  return Viscoelastic<Base>(p, std::span<const PronyTerm>(kept.data(), n));
+  return all;
+}
+
+void check_prony(std::span<const PronyTerm> prony) {
+  const ParamSpec& G = prony_params[0];    // G1: every G_i has the same range
+  const ParamSpec& beta = prony_params[6]; // beta1: so has every beta_i
+  for (std::size_t i = 0; i < prony.size(); ++i) {
+    const std::string why = range_violation(G, prony[i].G) + range_violation(beta, prony[i].beta);
+    if (!why.empty())
+      throw std::invalid_argument("Prony term " + std::to_string(i + 1) + ": " + why);
+  }
 }
 
 } // namespace
+
+real LawArguments::operator[](std::string_view key) const {
+  const auto it = values.find(key);
+  if (it == values.end())
+    throw std::logic_error("law factory asks for undeclared parameter '" + std::string(key) + "'");
+  return it->second;
+}
 
 std::span<const LawDescription> law_catalogue() {
   return catalogue;
@@ -173,69 +253,20 @@ std::span<const ParamSpec> failure_param_specs() {
 AnyLaw make_law(std::string_view name, real density, const ParamValues& values,
                 std::span<const PronyTerm> prony) {
   const LawDescription* d = find_law(name);
-  if (!d) {
-    std::string known;
-    for (const LawDescription& l : catalogue)
-      known += (known.empty() ? "" : ", ") + std::string(l.name);
+  if (!d)
     throw std::invalid_argument("unknown material law '" + std::string(name) +
-                                "'; known laws: " + known + ".");
-  }
-  if (name == "rigid")
-    throw std::invalid_argument("law 'rigid' has no deformable law: rigid parts are handled by "
-                                "the solver as rigid bodies.");
-  for (const auto& [key, v] : values) {
-    const bool known = std::any_of(d->params.begin(), d->params.end(),
-                                   [&](const ParamSpec& s) { return s.name == key; });
-    if (!known)
-      throw std::invalid_argument("law '" + std::string(name) + "' has no parameter '" + key +
-                                  "'; its parameters are: " + name_list(d->params) + ".");
-  }
-  if (!(density > 0))
-    throw std::invalid_argument("law '" + std::string(name) + "': density must be positive.");
+                                "'; known laws: " + law_list() + ".");
+  if (!d->build) throw std::logic_error("law '" + std::string(name) + "' has no factory");
+  const std::string prefix = "law '" + std::string(name) + "'";
   if (!prony.empty() && !d->accepts_prony)
-    throw std::invalid_argument("law '" + std::string(name) +
-                                "' takes no Prony (viscoelastic) terms; use them with 'elastic', "
+    throw std::invalid_argument(prefix +
+                                " takes no Prony (viscoelastic) terms; use them with 'elastic', "
                                 "'mooney_rivlin' or 'ogden'.");
-
-  const auto get = [&](std::string_view key) {
-    const auto spec = std::find_if(d->params.begin(), d->params.end(),
-                                   [&](const ParamSpec& s) { return s.name == key; });
-    return param_value(values, name, *spec); // every key asked for below is in the table
-  };
-  if (name == "elastic") {
-    const ElasticLaw::Params p{.density = density, .E = get("E"), .nu = get("nu")};
-    return with_prony<ElasticLaw>(p, prony);
-  }
-  if (name == "mooney_rivlin") {
-    const MooneyRivlinLaw::Params p{.density = density,
-                                    .nu = get("nu"),
-                                    .C10 = get("C10"),
-                                    .C01 = get("C01"),
-                                    .C20 = get("C20"),
-                                    .C02 = get("C02"),
-                                    .C11 = get("C11")};
-    return with_prony<MooneyRivlinLaw>(p, prony);
-  }
-  if (name == "ogden") {
-    const OgdenLaw::Params p{.density = density,
-                             .nu = get("nu"),
-                             .mu1 = get("mu1"),
-                             .mu2 = get("mu2"),
-                             .mu3 = get("mu3"),
-                             .alpha1 = get("alpha1"),
-                             .alpha2 = get("alpha2"),
-                             .alpha3 = get("alpha3")};
-    return with_prony<OgdenLaw>(p, prony);
-  }
-  const PlasticKinematicLaw::Params p{.density = density,
-                                      .E = get("E"),
-                                      .nu = get("nu"),
-                                      .sigma_y = get("sigma_y"),
-                                      .E_t = get("E_t"),
-                                      .beta = get("beta"),
-                                      .C = get("C"),
-                                      .P = get("P")};
-  return PlasticKinematicLaw(p);
+  const std::string density_problem = range_violation(density_param_spec, density);
+  if (!density_problem.empty()) throw std::invalid_argument(prefix + ": " + density_problem);
+  const ParamValues all = complete_values(*d, values);
+  check_prony(prony);
+  return d->build(LawArguments{density, all, prony});
 }
 
 } // namespace blunt

@@ -16,11 +16,28 @@
 #include "model/materials/prony_term.hpp"
 #include "model/materials/viscoelastic.hpp"
 
+#include <limits>
 #include <span>
 #include <string_view>
 #include <variant>
 
 namespace blunt {
+
+using AnyLaw =
+    std::variant<ElasticLaw, MooneyRivlinLaw, OgdenLaw, Viscoelastic<ElasticLaw>,
+                 Viscoelastic<MooneyRivlinLaw>, Viscoelastic<OgdenLaw>, PlasticKinematicLaw>;
+
+// What a law's factory receives from make_law: the density and every parameter of the law,
+// each inside its declared range, defaults filled in.
+struct LawArguments {
+  real density;
+  const ParamValues& values;
+  std::span<const PronyTerm> prony; // empty unless the law accepts Prony terms
+
+  // The value of a declared parameter; std::logic_error for a key the law does not declare
+  // (a bug in the catalogue row, not an input error).
+  real operator[](std::string_view key) const;
+};
 
 struct LawDescription {
   std::string_view name;    // case-file name
@@ -28,6 +45,9 @@ struct LawDescription {
   std::string_view source;  // paper / LS-DYNA equivalent
   std::span<const ParamSpec> params;
   bool accepts_prony = false; // may carry Prony terms (hyperelastic laws)
+  // Builds the law from its arguments; each row names its own, so a catalogued law cannot be
+  // built as another one. Throws std::invalid_argument for cross-parameter violations.
+  AnyLaw (*build)(const LawArguments&) = nullptr;
 };
 
 // Every law, in the order `blunt help materials` lists them.
@@ -43,14 +63,21 @@ std::span<const ParamSpec> prony_param_specs();
 // a material gives at most one of them, or none; there is no default threshold.
 std::span<const ParamSpec> failure_param_specs();
 
-using AnyLaw =
-    std::variant<ElasticLaw, MooneyRivlinLaw, OgdenLaw, Viscoelastic<ElasticLaw>,
-                 Viscoelastic<MooneyRivlinLaw>, Viscoelastic<OgdenLaw>, PlasticKinematicLaw>;
+// "density" (kg/m^3, > 0): the key every material takes, whatever its law.
+inline constexpr ParamSpec density_param_spec{"density",
+                                              dim::density,
+                                              0,
+                                              std::numeric_limits<double>::infinity(),
+                                              false,
+                                              true,
+                                              std::nullopt,
+                                              "mass density in the reference state"};
 
 // Builds the law `name` from SI values keyed by ParamSpec::name (missing optional keys take their
 // defaults). `prony` non-empty wraps a hyperelastic law in Viscoelastic<>. Throws
 // std::invalid_argument with one clear sentence for an unknown law or key, a missing or
-// out-of-range value, a cross-parameter violation (E_t >= E, C10 + C01 <= 0, an Ogden G0 <= 0 or
+// out-of-range value (checked against the declarations, here and nowhere else in the factory), a
+// cross-parameter violation (E_t >= E, C10 + C01 <= 0, an Ogden G0 <= 0 or
 // alpha_p = 0 on a term with mu_p != 0), Prony terms on a law that takes none, or "rigid" (a
 // rigid body, handled by the solver, has no law value); the caller adds the file and line.
 AnyLaw make_law(std::string_view name, real density, const ParamValues& values,

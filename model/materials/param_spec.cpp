@@ -40,6 +40,7 @@ std::string range_violation(const ParamSpec& spec, double value) {
   std::string why;
   if (has_min(spec) && (spec.min_inclusive ? value < spec.min : value <= spec.min))
     why = spec.min_inclusive ? "at least " + number_text(spec.min)
+          : spec.min == 0    ? std::string("positive (greater than 0)")
                              : "greater than " + number_text(spec.min);
   else if (has_max(spec) && (spec.max_inclusive ? value > spec.max : value >= spec.max))
     why = spec.max_inclusive ? "at most " + number_text(spec.max)
@@ -49,6 +50,12 @@ std::string range_violation(const ParamSpec& spec, double value) {
   if (why.empty()) return {};
   return name + " = " + number_text(value) + " is out of range: it must be " + why +
          " (allowed range " + range_text(spec) + ").";
+}
+
+const ParamSpec* find_param(std::span<const ParamSpec> specs, std::string_view name) {
+  for (const ParamSpec& s : specs)
+    if (s.name == name) return &s;
+  return nullptr;
 }
 
 } // namespace blunt

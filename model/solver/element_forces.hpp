@@ -12,8 +12,8 @@ namespace blunt {
 
 struct ElementPassSettings {
   real dt = 0;                // step that moved the nodes to their current positions
-  real bulk_quadratic = 1.5;  // LS-DYNA Q1
-  real bulk_linear = 0.06;    // LS-DYNA Q2
+  real bulk_quadratic;        // LS-DYNA Q1, from RunCase (its default is the [run] declaration's)
+  real bulk_linear;           // LS-DYNA Q2, likewise
   bool store_outputs = false; // write stress and plastic strain for a frame
 };
 

@@ -368,7 +368,7 @@ TEST_F(BadInputTest, GoodRunWritesACompleteResult) {
   EXPECT_EQ(report["run"]["completed"], true);
   EXPECT_EQ(report["outputs"]["history_rows"], rows);
   EXPECT_EQ(report["provenance"]["case_sha256"], sha256_hex(good_case));
-  const nlohmann::json& E = report["input"]["materials"][0]["parameters"]["E"];
+  const nlohmann::json& E = report["input"]["material"][0]["E"];
   EXPECT_DOUBLE_EQ(E["value"].get<double>(), 210e9);
   EXPECT_EQ(E["unit"], "Pa");
   EXPECT_EQ(E["description"], "Young's modulus");

@@ -228,7 +228,7 @@ part = "impactor"
   EXPECT_EQ(parts[0]["geometry"], "cylinder");
   EXPECT_EQ(parts[1]["geometry"], "plate");
   EXPECT_EQ(parts[2]["geometry"], "fist");
-  EXPECT_EQ(report["input"]["parts"][2]["shape"]["kind"], "fist");
+  EXPECT_EQ(report["input"]["part"][2]["shape"]["kind"]["value"], "fist");
   const double cylinder = std::numbers::pi * 0.06 * 0.06 * 0.04;
   EXPECT_NEAR(parts[0]["volume"]["value"].get<double>(), cylinder, 0.02 * cylinder);
   EXPECT_NEAR(parts[1]["volume"]["value"].get<double>(), 0.15 * 0.15 * 0.02, 1e-12);
