@@ -46,8 +46,11 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
                        "blunt binary that runs the cases (default: this one)");
 
   std::string topic;
-  CLI::App* help = app.add_subcommand("help", "reference: `blunt help materials`");
-  help->add_option("topic", topic, "materials")->check(CLI::IsMember({"materials"}));
+  CLI::App* help =
+      app.add_subcommand("help", "reference: `blunt help` lists the sections of a case file, "
+                                 "`blunt help <section>` its keys");
+  help->add_option("topic", topic, "a section (run, material, part, contact, ...) or materials")
+      ->check(CLI::IsMember(help_topics()));
 
   std::vector<const char*> argv;
   for (const std::string& a : args)
@@ -65,14 +68,11 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
   }
   if (check->parsed()) return check_command(check_path, out, err);
   if (validate->parsed()) return validate_command(validate_options, out, err);
-  if (topic == "materials") {
-    print_materials_help(out);
+  if (!topic.empty()) {
+    print_section_help(out, topic);
     return exit_code::ok;
   }
-  out << "help topics:\n  blunt help materials   material laws and their parameters\n"
-         "\nsubcommands:\n  blunt run CASE.toml [-o DIR] [--threads N] [--quiet]\n"
-         "  blunt check CASE.toml\n"
-         "  blunt validate SET.toml [-o DIR] [-j JOBS]\n";
+  print_help_index(out);
   return exit_code::ok;
 }
 
