@@ -2,12 +2,15 @@
 // material of the two seed studies (shared/data/validation/materials_seed_tables.md, in SI).
 #include "model/materials/law_registry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <gtest/gtest.h>
+#include <optional>
 #include <set>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 namespace blunt {
@@ -308,6 +311,89 @@ TEST(MaterialsRegistry, FactoryRejectsWithClearMessages) {
   const std::vector<PronyTerm> zeros(6, PronyTerm{0, 0});
   EXPECT_TRUE(std::holds_alternative<ElasticLaw>(
       make_law("elastic", 900, {{"E", 1e6}, {"nu", 0.3}}, zeros)));
+}
+
+} // namespace
+} // namespace blunt
+
+namespace blunt {
+namespace {
+
+// The smallest valid parameter set of each law, and the type its catalogue row must build, with
+// and without Prony terms. Written out here, not taken from the catalogue, so a row whose
+// factory builds another law (or none) fails.
+struct ExpectedLaw {
+  std::string_view name;
+  ParamValues params;
+  std::size_t plain_index;                // AnyLaw alternative without Prony terms
+  std::optional<std::size_t> prony_index; // with Prony terms; nullopt: the law takes none
+};
+
+const std::vector<ExpectedLaw>& expected_laws() {
+  static const std::vector<ExpectedLaw> laws{
+      {"elastic", {{"E", 1e6}, {"nu", 0.3}}, 0, 3},
+      {"mooney_rivlin", {{"nu", 0.49}, {"C10", 1e3}, {"C01", 1e3}}, 1, 4},
+      {"ogden", {{"nu", 0.49}, {"mu1", 1e3}}, 2, 5},
+      {"plastic_kinematic", {{"E", 1e9}, {"nu", 0.3}, {"sigma_y", 1e6}}, 6, std::nullopt},
+  };
+  return laws;
+}
+
+TEST(MaterialsRegistry, EveryCataloguedLawBuildsItsOwnType) {
+  static_assert(std::is_same_v<std::variant_alternative_t<0, AnyLaw>, ElasticLaw>);
+  static_assert(
+      std::is_same_v<std::variant_alternative_t<4, AnyLaw>, Viscoelastic<MooneyRivlinLaw>>);
+  static_assert(std::is_same_v<std::variant_alternative_t<6, AnyLaw>, PlasticKinematicLaw>);
+  const std::vector<PronyTerm> prony{{1000, 10}};
+  for (const LawDescription& row : law_catalogue()) {
+    SCOPED_TRACE(std::string(row.name));
+    EXPECT_NE(row.build, nullptr);
+    if (row.name == "rigid") {
+      EXPECT_THROW(make_law(row.name, 1000, {}, {}), std::invalid_argument);
+      continue;
+    }
+    const auto expected = std::find_if(expected_laws().begin(), expected_laws().end(),
+                                       [&](const ExpectedLaw& e) { return e.name == row.name; });
+    ASSERT_NE(expected, expected_laws().end()) << "a catalogued law without a test row";
+    EXPECT_EQ(make_law(row.name, 1000, expected->params, {}).index(), expected->plain_index);
+    EXPECT_EQ(row.accepts_prony, expected->prony_index.has_value());
+    if (expected->prony_index) {
+      EXPECT_EQ(make_law(row.name, 1000, expected->params, prony).index(), *expected->prony_index);
+    }
+  }
+  EXPECT_EQ(law_catalogue().size(), expected_laws().size() + 1); // and rigid
+}
+
+TEST(MaterialsRegistry, UnknownLawThrowsAndNamesTheKnownOnes) {
+  for (std::string_view name : {"", "Elastic", "neo_hookean", "plastic"}) {
+    SCOPED_TRACE(std::string(name));
+    try {
+      make_law(name, 1000, {{"E", 1e6}, {"nu", 0.3}}, {});
+      ADD_FAILURE() << "built a law";
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("unknown material law '" + std::string(name) + "'"), std::string::npos)
+          << what;
+      EXPECT_NE(what.find("elastic, mooney_rivlin, ogden, plastic_kinematic, rigid"),
+                std::string::npos)
+          << what;
+    }
+  }
+}
+
+TEST(MaterialsRegistry, OutOfRangeValuesAreRefusedByTheFactoryFromTheDeclarations) {
+  // The declared ranges, not a copy in the factory: density > 0, nu in (-1, 0.5), Prony G >= 0.
+  EXPECT_THROW(make_law("elastic", -1, {{"E", 1e6}, {"nu", 0.3}}, {}), std::invalid_argument);
+  EXPECT_THROW(make_law("elastic", 1000, {{"E", 1e6}, {"nu", -1}}, {}), std::invalid_argument);
+  EXPECT_THROW(make_law("plastic_kinematic", 1000,
+                        {{"E", 1e9}, {"nu", 0.3}, {"sigma_y", 1e6}, {"beta", 1.5}}, {}),
+               std::invalid_argument);
+  const std::vector<PronyTerm> negative{{-1, 10}};
+  EXPECT_THROW(make_law("elastic", 1000, {{"E", 1e6}, {"nu", 0.3}}, negative),
+               std::invalid_argument);
+  const std::vector<PronyTerm> negative_beta{{100, -1}};
+  EXPECT_THROW(make_law("elastic", 1000, {{"E", 1e6}, {"nu", 0.3}}, negative_beta),
+               std::invalid_argument);
 }
 
 } // namespace
