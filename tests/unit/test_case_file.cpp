@@ -1,5 +1,6 @@
-// Case-file parsing: a good case gives the right SI values and defaults; every kind of bad input
-// throws InputError naming the file, the 1-based line, the dotted key and a fix.
+// Case-file parsing: a good case gives the right SI values and defaults. Bad input, one table
+// row per kind, is in test_case_file_errors.cpp.
+#include "../support/case_texts.hpp"
 #include "app/case_file.hpp"
 #include "app/sha256.hpp"
 #include "model/core/error.hpp"
@@ -15,6 +16,7 @@ namespace blunt {
 namespace {
 
 namespace fs = std::filesystem;
+using namespace blunt::testing;
 
 class CaseFileTest : public ::testing::Test {
 protected:
@@ -35,57 +37,8 @@ protected:
 
   Case read(const std::string& text) { return read_case_file(write("case.toml", text)); }
 
-  // Parses `text` expecting an InputError, and checks it names the case file, a line, the key
-  // and a fix.
-  InputError error_of(const std::string& text) {
-    const std::string path = write("case.toml", text);
-    try {
-      read_case_file(path);
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.where().file, path);
-      EXPECT_GT(e.where().line, 0) << e.what();
-      EXPECT_NE(std::string(e.what()).find("\n  fix: "), std::string::npos) << e.what();
-      return e;
-    }
-    ADD_FAILURE() << "no InputError for:\n" << text;
-    return InputError({}, "none", "");
-  }
-
   fs::path dir_;
 };
-
-// 1-based number of the first line of `text` containing `needle`.
-int line_with(const std::string& text, const std::string& needle) {
-  const std::size_t at = text.find(needle);
-  EXPECT_NE(at, std::string::npos) << needle;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
-}
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
-
-const std::string run_block = R"([run]
-end_time = "1 ms"
-)";
-
-const std::string steel = R"(
-[[material]]
-name = "steel"
-law = "elastic"
-density = "7850 kg/m^3"
-E = "210 GPa"
-nu = 0.3
-)";
-
-const std::string bar = R"(
-[[part]]
-name = "bar"
-material = "steel"
-block = { origin = [0, 0, 0], size = ["100 mm", "10 mm", "10 mm"], divisions = [20, 2, 2] }
-)";
-
-const std::string minimal = run_block + steel + bar;
 
 TEST_F(CaseFileTest, GoodCaseGivesSiValues) {
   write("organ.msh", "placeholder: the parser only checks that the file exists\n");
@@ -282,230 +235,6 @@ part = "rib"
   EXPECT_TRUE(c.histories.empty());
 }
 
-TEST_F(CaseFileTest, UnknownKeyIsNamedWithTheAllowedOnes) {
-  const std::string text = minimal + "density_scale = 2\n"; // lands in the last [[part]]
-  const InputError e = error_of(text);
-  EXPECT_EQ(e.where().key, "part[1].density_scale");
-  EXPECT_EQ(e.where().line, line_with(text, "density_scale"));
-  EXPECT_TRUE(contains(e.what(), "unknown key 'density_scale'")) << e.what();
-  EXPECT_TRUE(contains(e.what(), "allowed keys here: name, material, formulation, block, mesh"))
-      << e.what();
-}
-
-TEST_F(CaseFileTest, MisspeltKeyGetsASuggestionEvenWhenTheRealOneIsMissing) {
-  const std::string text = run_block + R"(
-[[material]]
-name = "steel"
-law = "elastic"
-density = 7850
-Ee = "210 GPa"
-nu = 0.3
-)" + bar;
-  const InputError e = error_of(text);
-  EXPECT_EQ(e.where().key, "material[1].Ee");
-  EXPECT_EQ(e.where().line, line_with(text, "Ee ="));
-  EXPECT_TRUE(contains(e.what(), "did you mean 'E'?")) << e.what();
-}
-
-TEST_F(CaseFileTest, UnknownSectionIsNamed) {
-  const std::string text = minimal + "\n[airbag]\npressure = 1\n";
-  const InputError e = error_of(text);
-  EXPECT_EQ(e.where().key, "airbag");
-  EXPECT_EQ(e.where().line, line_with(text, "[airbag]"));
-  EXPECT_TRUE(contains(e.what(), "allowed keys here: title, run, material, part")) << e.what();
-}
-
-TEST_F(CaseFileTest, MissingKeyNamesTheTableLine) {
-  const std::string text = run_block + R"(
-[[material]]
-name = "steel"
-law = "elastic"
-density = 7850
-nu = 0.3
-)" + bar;
-  const InputError e = error_of(text);
-  EXPECT_EQ(e.where().key, "material[1].E");
-  EXPECT_EQ(e.where().line, line_with(text, "[[material]]"));
-  EXPECT_TRUE(contains(e.what(), "missing required key 'E' (Young's modulus)")) << e.what();
-}
-
-TEST_F(CaseFileTest, MissingRunSection) {
-  const InputError e = error_of(steel + bar);
-  EXPECT_EQ(e.where().key, "run");
-  EXPECT_TRUE(contains(e.what(), "end_time")) << e.what();
-}
-
-TEST_F(CaseFileTest, WrongDimensionSaysWhatWasExpected) {
-  std::string text = minimal;
-  text.replace(text.find("\"210 GPa\""), 9, "\"6 m/s\"");
-  const InputError e = error_of(text);
-  EXPECT_EQ(e.where().key, "material[1].E");
-  EXPECT_EQ(e.where().line, line_with(text, "E = \"6 m/s\""));
-  EXPECT_TRUE(contains(e.what(), "expected a pressure (Pa), got a velocity (m/s)")) << e.what();
-}
-
-TEST_F(CaseFileTest, WrongDimensionInAVectorNamesTheComponent) {
-  std::string text = minimal;
-  text.replace(text.find("\"10 mm\", \"10 mm\"]"), 7, "\"10 ms\"");
-  const InputError e = error_of(text);
-  EXPECT_EQ(e.where().key, "part[1].block.size");
-  EXPECT_TRUE(contains(e.what(), "component y: expected a length (m), got a time (s)")) << e.what();
-}
-
-TEST_F(CaseFileTest, UnknownUnitIsRejected) {
-  std::string text = minimal;
-  text.replace(text.find("\"210 GPa\""), 9, "\"210 Gpa\"");
-  const InputError e = error_of(text);
-  EXPECT_EQ(e.where().key, "material[1].E");
-  EXPECT_TRUE(contains(e.what(), "unknown unit 'Gpa'")) << e.what();
-}
-
-TEST_F(CaseFileTest, OutOfRangeUsesTheSpecRange) {
-  std::string text = minimal;
-  text.replace(text.find("nu = 0.3"), 8, "nu = 0.5");
-  const InputError e = error_of(text);
-  EXPECT_EQ(e.where().key, "material[1].nu");
-  EXPECT_EQ(e.where().line, line_with(text, "nu = 0.5"));
-  EXPECT_TRUE(contains(e.what(), "(-1, 0.5)")) << e.what();
-}
-
-TEST_F(CaseFileTest, NonPositiveDensityIsRejected) {
-  std::string text = minimal;
-  text.replace(text.find("\"7850 kg/m^3\""), 13, "0");
-  const InputError e = error_of(text);
-  EXPECT_EQ(e.where().key, "material[1].density");
-  EXPECT_TRUE(contains(e.what(), "greater than 0")) << e.what();
-}
-
-TEST_F(CaseFileTest, NonPositiveEndTimeIsRejected) {
-  const InputError e = error_of("[run]\nend_time = \"-1 ms\"\n" + steel + bar);
-  EXPECT_EQ(e.where().key, "run.end_time");
-  EXPECT_EQ(e.where().line, 2);
-}
-
-TEST_F(CaseFileTest, UnknownLawGetsASuggestion) {
-  std::string text = minimal;
-  text.replace(text.find("\"elastic\""), 9, "\"elastc\"");
-  const InputError e = error_of(text);
-  EXPECT_EQ(e.where().key, "material[1].law");
-  EXPECT_TRUE(contains(e.what(), "did you mean 'elastic'?")) << e.what();
-  EXPECT_TRUE(contains(e.what(), "mooney_rivlin")) << e.what();
-}
-
-TEST_F(CaseFileTest, CrossParameterRuleOfTheLawIsReported) {
-  const InputError e = error_of(run_block + R"(
-[[material]]
-name = "rib"
-law = "plastic_kinematic"
-density = 2000
-E = "11.5 GPa"
-nu = 0.3
-sigma_y = "88 MPa"
-E_t = "20 GPa"
-)" + R"(
-[[part]]
-name = "rib"
-material = "rib"
-block = { size = [1, 1, 1], divisions = [1, 1, 1] }
-)");
-  EXPECT_EQ(e.where().key, "material[1]");
-}
-
-TEST_F(CaseFileTest, ViscoelasticNeedsBothKeysOfATerm) {
-  std::string text = minimal;
-  text.insert(text.find("\n[[part]]"), "viscoelastic = { G1 = \"1 kPa\" }\n");
-  const InputError e = error_of(text);
-  EXPECT_EQ(e.where().key, "material[1].viscoelastic.beta1");
-}
-
-TEST_F(CaseFileTest, ViscoelasticOnlyForHyperelasticLaws) {
-  const InputError e = error_of(run_block + R"(
-[[material]]
-name = "rib"
-law = "plastic_kinematic"
-density = 2000
-E = "11.5 GPa"
-nu = 0.3
-sigma_y = "88 MPa"
-viscoelastic = { G1 = "1 kPa", beta1 = "1 1/s" }
-)" + bar);
-  EXPECT_EQ(e.where().key, "material[1].viscoelastic");
-}
-
-TEST_F(CaseFileTest, FailureTakesOneCriterion) {
-  std::string text = minimal;
-  text.insert(text.find("\n[[part]]"),
-              "failure = { plastic_strain = 0.02, max_principal_strain = 0.3 }\n");
-  const InputError e = error_of(text);
-  EXPECT_TRUE(contains(e.where().key, "material[1].failure.")) << e.where().key;
-}
-
-TEST_F(CaseFileTest, UnknownMaterialOfAPart) {
-  std::string text = minimal;
-  text.replace(text.find("material = \"steel\""), 18, "material = \"steal\"");
-  const InputError e = error_of(text);
-  EXPECT_EQ(e.where().key, "part[1].material");
-  EXPECT_EQ(e.where().line, line_with(text, "material = \"steal\""));
-  EXPECT_TRUE(contains(e.what(), "did you mean 'steel'?")) << e.what();
-}
-
-TEST_F(CaseFileTest, UnknownPartOfAFix) {
-  const std::string text = minimal + "\n[[fix]]\npart = \"rod\"\n";
-  const InputError e = error_of(text);
-  EXPECT_EQ(e.where().key, "fix[1].part");
-  EXPECT_EQ(e.where().line, line_with(text, "part = \"rod\""));
-}
-
-TEST_F(CaseFileTest, FixNeedsExactlyOneSelection) {
-  const InputError none = error_of(minimal + "\n[[fix]]\ndofs = [\"x\"]\n");
-  EXPECT_EQ(none.where().key, "fix[1].part");
-  const InputError two = error_of(minimal + "\n[[fix]]\npart = \"bar\"\nnode_set = \"left\"\n");
-  EXPECT_EQ(two.where().key, "fix[1]");
-}
-
-TEST_F(CaseFileTest, BadDofsAndInvertedBox) {
-  const InputError dofs = error_of(minimal + "\n[[fix]]\npart = \"bar\"\ndofs = [\"x\", \"w\"]\n");
-  EXPECT_EQ(dofs.where().key, "fix[1].dofs");
-  const InputError box =
-      error_of(minimal + "\n[[fix]]\nbox = { min = [1, 0, 0], max = [0, 1, 1] }\n");
-  EXPECT_EQ(box.where().key, "fix[1].box.max");
-}
-
-TEST_F(CaseFileTest, HistoryBoundaryMustExist) {
-  const std::string text = minimal + "\n[[fix]]\nname = \"left\"\npart = \"bar\"\n" +
-                           "\n[[history]]\nname = \"r\"\nboundary = \"right\"\n";
-  const InputError e = error_of(text);
-  EXPECT_EQ(e.where().key, "history[1].boundary");
-  EXPECT_TRUE(contains(e.what(), "'left'")) << e.what();
-}
-
-TEST_F(CaseFileTest, DuplicateNamesAreRejected) {
-  const std::string text = minimal + steel;
-  const InputError e = error_of(text);
-  EXPECT_EQ(e.where().key, "material[2].name");
-  EXPECT_TRUE(contains(e.what(), "duplicate material name 'steel'")) << e.what();
-}
-
-TEST_F(CaseFileTest, GeometrySourcesAreExclusiveAndFilesMustExist) {
-  std::string both = minimal;
-  both.insert(both.find("block = {"), "mesh = { file = \"bar.msh\" }\n");
-  EXPECT_EQ(error_of(both).where().key, "part[1].mesh");
-  const std::string missing = run_block + steel +
-                              "\n[[part]]\nname = \"bar\"\nmaterial = \"steel\"\n" +
-                              "mesh = { file = \"nowhere.msh\" }\n";
-  const InputError e = error_of(missing);
-  EXPECT_EQ(e.where().key, "part[1].mesh.file");
-  EXPECT_TRUE(contains(e.what(), "nowhere.msh")) << e.what();
-  std::string block_and_surface = minimal;
-  block_and_surface.insert(block_and_surface.find("block = {"),
-                           "surface = { file = \"bar.stl\", element_size = 0.01 }\n");
-  EXPECT_EQ(error_of(block_and_surface).where().key, "part[1].surface");
-  const std::string none = run_block + steel + "\n[[part]]\nname = \"bar\"\nmaterial = \"steel\"\n";
-  const InputError e2 = error_of(none);
-  EXPECT_EQ(e2.where().key, "part[1].block");
-  EXPECT_TRUE(contains(e2.fix(), "shape = {")) << e2.what();
-}
-
 TEST_F(CaseFileTest, SurfaceAndShapeKeysAreReadInSi) {
   write("liver.stl", "placeholder: the parser only checks that the file exists\n");
   const std::string part = "\n[[part]]\nname = \"p%\"\nmaterial = \"steel\"\n";
@@ -555,30 +284,6 @@ TEST_F(CaseFileTest, SurfaceAndShapeKeysAreReadInSi) {
   EXPECT_STREQ(shape_kind_name(*c.parts[4].shape), "fist");
 }
 
-TEST_F(CaseFileTest, RigidTableOnlyForRigidMaterials) {
-  std::string text = minimal + "rigid = { mass = \"1 kg\" }\n";
-  EXPECT_EQ(error_of(text).where().key, "part[1].rigid");
-}
-
-TEST_F(CaseFileTest, WrongTypesAreNamed) {
-  std::string divisions = minimal;
-  divisions.replace(divisions.find("[20, 2, 2]"), 10, "[20, 2.5, 2]");
-  const InputError e = error_of(divisions);
-  EXPECT_EQ(e.where().key, "part[1].block.divisions");
-  EXPECT_TRUE(contains(e.what(), "expected an integer, got a number")) << e.what();
-  const InputError threads = error_of("[run]\nend_time = 1e-3\nthreads = \"4\"\n" + steel + bar);
-  EXPECT_EQ(threads.where().key, "run.threads");
-  const InputError vec = error_of(minimal + "\n[gravity]\nacceleration = [0, -9.81]\n");
-  EXPECT_EQ(vec.where().key, "gravity.acceleration");
-}
-
-TEST_F(CaseFileTest, TomlSyntaxErrorGivesTheLine) {
-  const std::string text = run_block + "dt_safety = = 0.9\n" + steel + bar;
-  const InputError e = error_of(text);
-  EXPECT_EQ(e.where().line, 3);
-  EXPECT_TRUE(contains(e.what(), "TOML syntax error")) << e.what();
-}
-
 TEST_F(CaseFileTest, MissingFileIsAnInputError) {
   EXPECT_THROW(read_case_file((dir_ / "absent.toml").string()), InputError);
 }
@@ -619,13 +324,7 @@ rise_time = "0.5 ms"
 )");
   ASSERT_EQ(c.prescribed_velocities.size(), 1u);
   EXPECT_DOUBLE_EQ(c.prescribed_velocities[0].rise_time, 0.5e-3);
-  const InputError e = error_of(minimal + R"(
-[[initial_velocity]]
-part = "bar"
-velocity = [0, 0, "-2 m/s"]
-rise_time = "0.5 ms"
-)");
-  EXPECT_EQ(e.where().key, "initial_velocity[1].rise_time") << e.what();
+  // on an [[initial_velocity]] it is an unknown key: test_case_file_errors.cpp
 }
 
 } // namespace
