@@ -84,11 +84,19 @@ FailureCriterion read_failure(TableReader& f) {
   return criterion;
 }
 
-// Relations between parameters (E_t < E, C10 + C01 > 0, ...) are checked by the law's factory;
-// running it here gives the error the material's file and line.
+// The ranges of the law's parameters (each law checks its own declarations) and the relations
+// between them (E_t < E, C10 + C01 > 0, ...) are checked by building the law; building it here
+// gives the error the file and line: the parameter's, or the material's for a relation.
 void check_law_builds(TableReader& t, const MaterialCase& m) {
   try {
     (void)make_law(m.law, m.density, m.params, m.prony);
+  } catch (const ParamRangeError& e) { // one parameter out of its declared range: its line
+    const ParamSpec& spec = t.spec(e.key);
+    t.fail(e.key, e.what(),
+           "give " + std::string(spec.name) + " (" + std::string(spec.description) +
+               ") a value in " + range_text(spec) +
+               (spec.dimension == dim::none ? std::string() : " " + si_unit_name(spec.dimension)) +
+               "; `blunt help materials` lists each law's parameters and ranges");
   } catch (const std::invalid_argument& e) {
     t.fail("", e.what(),
            "change the parameters of material '" + m.name +
@@ -111,7 +119,7 @@ MaterialCase read_material(TableReader& t) {
   m.density = t.number("density");
   for (const ParamSpec& spec : law.params) {
     if (spec.name == "density") continue; // read above: every law has one
-    m.params.emplace(std::string(spec.name), t.param(spec));
+    m.params.emplace(std::string(spec.name), t.param_unranged(spec)); // ranges: the law
   }
   if (law.accepts_prony) {
     if (std::optional<TableReader> v = t.table("viscoelastic")) m.prony = read_prony(*v);

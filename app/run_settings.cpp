@@ -2,8 +2,8 @@
 // Defaults that RunCase also starts from come from model/data/case.hpp case_defaults.
 #include "app/run_settings.hpp"
 
-#include "app/case_key_builders.hpp"
 #include "model/data/case.hpp"
+#include "model/materials/param_builders.hpp"
 
 namespace blunt {
 namespace {

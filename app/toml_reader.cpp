@@ -191,15 +191,19 @@ void TableReader::fail_range(const ParamSpec& spec, const std::string& violation
            (spec.dimension == dim::none ? std::string() : " " + si_unit_name(spec.dimension)));
 }
 
-double TableReader::param(const ParamSpec& spec) {
+double TableReader::param_unranged(const ParamSpec& spec) {
   const std::optional<double> given = quantity(spec.name, spec.dimension);
-  if (!given) {
-    if (spec.default_value) return *spec.default_value;
-    fail_required(spec);
-  }
-  const std::string violation = range_violation(spec, *given);
+  if (given) return *given;
+  if (!spec.default_value) fail_required(spec);
+  return *spec.default_value;
+}
+
+double TableReader::param(const ParamSpec& spec) {
+  const double value = param_unranged(spec);
+  if (!contains(spec.name)) return value; // the default
+  const std::string violation = range_violation(spec, value);
   if (!violation.empty()) fail_range(spec, violation, {});
-  return *given;
+  return value;
 }
 
 void TableReader::bind(std::span<const ParamSpec> keys) {

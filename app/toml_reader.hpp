@@ -53,6 +53,9 @@ public:
   // Reads a value declared by `spec`: the default when absent (error if required), then the
   // spec's range.
   double param(const ParamSpec& spec);
+  // The same without the range check, for a value whose range its consumer checks (a material
+  // law's parameters: the law's constructor, whose ParamRangeError names the key).
+  double param_unranged(const ParamSpec& spec);
   std::optional<long long> integer(std::string_view key);
   std::optional<Vec3> vector(std::string_view key, Dimension d);
   std::optional<std::array<int, 3>> int_triple(std::string_view key);

@@ -24,12 +24,24 @@
 #pragma once
 
 #include "model/materials/law.hpp"
+#include "model/materials/param_builders.hpp"
 #include "model/materials/tensor_ops.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
 namespace blunt {
+
+// The case-file parameters of "elastic" (its row of the law catalogue, law_registry.hpp): name,
+// unit, range, default, description. The constructor checks the ranges against them, and only
+// it does.
+namespace law_parameters {
+using namespace key_builders;
+inline constexpr ParamSpec elastic[] = {
+    number("E", dim::pressure, positive, no_default, "Young's modulus"),
+    number("nu", dim::none, poisson, no_default, "Poisson's ratio"),
+};
+} // namespace law_parameters
 
 class ElasticLaw {
 public:
@@ -41,10 +53,8 @@ public:
   struct State {};
 
   explicit ElasticLaw(const Params& p) : params_(p) {
-    if (!(p.density > 0)) throw std::invalid_argument("elastic: density must be positive.");
-    if (!(p.E > 0)) throw std::invalid_argument("elastic: Young's modulus E must be positive.");
-    if (!(p.nu > -1 && p.nu < 0.5))
-      throw std::invalid_argument("elastic: Poisson's ratio nu must lie in (-1, 0.5).");
+    check_density("elastic", p.density);
+    check_ranges("elastic", law_parameters::elastic, {{"E", p.E}, {"nu", p.nu}});
     mu_ = p.E / (2 * (1 + p.nu));
     K_ = p.E / (3 * (1 - 2 * p.nu));
     inv_density_ = 1 / p.density;

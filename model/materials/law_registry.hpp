@@ -63,23 +63,14 @@ std::span<const ParamSpec> prony_param_specs();
 // a material gives at most one of them, or none; there is no default threshold.
 std::span<const ParamSpec> failure_param_specs();
 
-// "density" (kg/m^3, > 0): the key every material takes, whatever its law.
-inline constexpr ParamSpec density_param_spec{"density",
-                                              dim::density,
-                                              0,
-                                              std::numeric_limits<double>::infinity(),
-                                              false,
-                                              true,
-                                              std::nullopt,
-                                              "mass density in the reference state"};
-
 // Builds the law `name` from SI values keyed by ParamSpec::name (missing optional keys take their
 // defaults). `prony` non-empty wraps a hyperelastic law in Viscoelastic<>. Throws
 // std::invalid_argument with one clear sentence for an unknown law or key, a missing or
-// out-of-range value (checked against the declarations, here and nowhere else in the factory), a
-// cross-parameter violation (E_t >= E, C10 + C01 <= 0, an Ogden G0 <= 0 or
-// alpha_p = 0 on a term with mu_p != 0), Prony terms on a law that takes none, or "rigid" (a
-// rigid body, handled by the solver, has no law value); the caller adds the file and line.
+// out-of-range value (ParamRangeError naming the key: each law's constructor checks its
+// declarations, the one range check of law parameters), a cross-parameter violation (E_t >= E, C10
+// + C01 <= 0, an Ogden G0 <= 0 or alpha_p = 0 on a term with mu_p != 0), Prony terms on a law that
+// takes none, or "rigid" (a rigid body, handled by the solver, has no law value); the caller adds
+// the file and line.
 AnyLaw make_law(std::string_view name, real density, const ParamValues& values,
                 std::span<const PronyTerm> prony);
 

@@ -26,12 +26,29 @@
 #pragma once
 
 #include "model/materials/law.hpp"
+#include "model/materials/param_builders.hpp"
 #include "model/materials/tensor_ops.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
 namespace blunt {
+
+// The case-file parameters of "mooney_rivlin" (its row of the law catalogue, law_registry.hpp):
+// name, unit, range, default, description. The constructor checks the ranges against them, and only
+// it does.
+namespace law_parameters {
+using namespace key_builders;
+inline constexpr ParamSpec mooney_rivlin[] = {
+    number("nu", dim::none, poisson_rubber, no_default,
+           "Poisson's ratio; sets K = 2 G0 (1 + nu) / (3 (1 - 2 nu)), G0 = 2 (C10 + C01)"),
+    number("C10", dim::pressure, any, no_default, "coefficient of (Ibar1 - 3); C10 + C01 > 0"),
+    number("C01", dim::pressure, any, no_default, "coefficient of (Ibar2 - 3)"),
+    number("C20", dim::pressure, any, 0.0, "coefficient of (Ibar1 - 3)^2"),
+    number("C02", dim::pressure, any, 0.0, "coefficient of (Ibar2 - 3)^2"),
+    number("C11", dim::pressure, any, 0.0, "coefficient of (Ibar1 - 3)(Ibar2 - 3)"),
+};
+} // namespace law_parameters
 
 class MooneyRivlinLaw {
 public:
@@ -43,9 +60,14 @@ public:
   struct State {};
 
   explicit MooneyRivlinLaw(const Params& p) : params_(p) {
-    if (!(p.density > 0)) throw std::invalid_argument("mooney_rivlin: density must be positive.");
-    if (!(p.nu >= 0 && p.nu < 0.5))
-      throw std::invalid_argument("mooney_rivlin: Poisson's ratio nu must lie in [0, 0.5).");
+    check_density("mooney_rivlin", p.density);
+    check_ranges("mooney_rivlin", law_parameters::mooney_rivlin,
+                 {{"nu", p.nu},
+                  {"C10", p.C10},
+                  {"C01", p.C01},
+                  {"C20", p.C20},
+                  {"C02", p.C02},
+                  {"C11", p.C11}});
     G0_ = 2 * (p.C10 + p.C01);
     if (!(G0_ > 0))
       throw std::invalid_argument("mooney_rivlin: C10 + C01 must be positive (it is half the "

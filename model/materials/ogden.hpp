@@ -53,6 +53,7 @@
 #pragma once
 
 #include "model/materials/law.hpp"
+#include "model/materials/param_builders.hpp"
 #include "model/materials/tensor_ops.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -63,6 +64,24 @@
 #include <stdexcept>
 
 namespace blunt {
+
+// The case-file parameters of "ogden" (its row of the law catalogue, law_registry.hpp): name,
+// unit, range, default, description. The constructor checks the ranges against them, and only
+// it does.
+namespace law_parameters {
+using namespace key_builders;
+inline constexpr ParamSpec ogden[] = {
+    number("nu", dim::none, poisson_rubber, no_default,
+           "Poisson's ratio; sets K = 2 G0 (1 + nu) / (3 (1 - 2 nu)), G0 = sum_p mu_p alpha_p / 2"),
+    number("mu1", dim::pressure, any, no_default,
+           "Ogden term 1 modulus; G0 = (mu1 alpha1 + mu2 alpha2 + mu3 alpha3) / 2 > 0"),
+    number("alpha1", dim::none, any, 2.0, "Ogden term 1 exponent (non-zero)"),
+    number("mu2", dim::pressure, any, 0.0, "Ogden term 2 modulus; 0: no second term"),
+    number("alpha2", dim::none, any, 2.0, "Ogden term 2 exponent (non-zero if mu2 is)"),
+    number("mu3", dim::pressure, any, 0.0, "Ogden term 3 modulus; 0: no third term"),
+    number("alpha3", dim::none, any, 2.0, "Ogden term 3 exponent (non-zero if mu3 is)"),
+};
+} // namespace law_parameters
 
 class OgdenLaw {
 public:
@@ -77,16 +96,20 @@ public:
   struct State {};
 
   explicit OgdenLaw(const Params& p) : params_(p) {
-    if (!(p.density > 0)) throw std::invalid_argument("ogden: density must be positive.");
-    if (!(p.nu >= 0 && p.nu < 0.5))
-      throw std::invalid_argument("ogden: Poisson's ratio nu must lie in [0, 0.5).");
+    check_density("ogden", p.density);
+    check_ranges("ogden", law_parameters::ogden,
+                 {{"nu", p.nu},
+                  {"mu1", p.mu1},
+                  {"mu2", p.mu2},
+                  {"mu3", p.mu3},
+                  {"alpha1", p.alpha1},
+                  {"alpha2", p.alpha2},
+                  {"alpha3", p.alpha3}});
     const std::array<real, max_terms> mu{p.mu1, p.mu2, p.mu3}, alpha{p.alpha1, p.alpha2, p.alpha3};
     real G0 = 0;
     for (int i = 0; i < max_terms; ++i) {
       if (mu[i] == 0) continue; // contributes nothing
-      if (!std::isfinite(mu[i]))
-        throw std::invalid_argument("ogden: the moduli mu1..mu3 must be finite.");
-      if (!(std::isfinite(alpha[i]) && alpha[i] != 0))
+      if (alpha[i] == 0)        // finite: checked with the ranges above
         throw std::invalid_argument("ogden: each exponent alpha_p of a term with mu_p != 0 must be "
                                     "finite and non-zero.");
       mu_[count_] = mu[i];

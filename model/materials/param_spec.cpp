@@ -52,6 +52,24 @@ std::string range_violation(const ParamSpec& spec, double value) {
          " (allowed range " + range_text(spec) + ").";
 }
 
+void check_ranges(std::string_view law, std::span<const ParamSpec> specs,
+                  std::initializer_list<NamedValue> values) {
+  for (const NamedValue& v : values) {
+    const ParamSpec* spec = find_param(specs, v.name);
+    if (!spec)
+      throw std::logic_error("law '" + std::string(law) + "' checks undeclared parameter '" +
+                             std::string(v.name) + "'");
+    const std::string why = range_violation(*spec, v.value);
+    if (!why.empty())
+      throw ParamRangeError(std::string(v.name), "law '" + std::string(law) + "': " + why);
+  }
+}
+
+void check_density(std::string_view law, double density) {
+  const std::string why = range_violation(density_param_spec, density);
+  if (!why.empty()) throw ParamRangeError("density", "law '" + std::string(law) + "': " + why);
+}
+
 const ParamSpec* find_param(std::span<const ParamSpec> specs, std::string_view name) {
   for (const ParamSpec& s : specs)
     if (s.name == name) return &s;

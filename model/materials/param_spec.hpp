@@ -7,10 +7,12 @@
 #include "model/core/units.hpp"
 
 #include <array>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -73,5 +75,37 @@ std::string range_text(const ParamSpec& spec);
 
 // The spec called `name` in `specs`, nullptr when there is none.
 const ParamSpec* find_param(std::span<const ParamSpec> specs, std::string_view name);
+
+// "density" (kg/m^3, > 0): the key every material takes, whatever its law.
+inline constexpr ParamSpec density_param_spec{"density",
+                                              dim::density,
+                                              0,
+                                              std::numeric_limits<double>::infinity(),
+                                              false,
+                                              true,
+                                              std::nullopt,
+                                              "mass density in the reference state"};
+
+// A value outside its declared range; `key` names the parameter so that the case-file reader can
+// point at its line.
+class ParamRangeError : public std::invalid_argument {
+public:
+  ParamRangeError(std::string key, const std::string& what)
+      : std::invalid_argument(what), key(std::move(key)) {}
+  std::string key;
+};
+
+// The one range check of a law's parameters, called by each law's constructor with its own
+// declarations: throws ParamRangeError ("law 'elastic': nu = 0.5 is out of range: ...") for the
+// first value outside the range of the spec of its name, std::logic_error for a name without
+// a spec (a bug in the law).
+struct NamedValue {
+  std::string_view name;
+  double value;
+};
+void check_ranges(std::string_view law, std::span<const ParamSpec> specs,
+                  std::initializer_list<NamedValue> values);
+// The same for the density.
+void check_density(std::string_view law, double density);
 
 } // namespace blunt

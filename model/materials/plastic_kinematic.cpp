@@ -18,22 +18,19 @@ std::string pa(real v) {
 } // namespace
 
 PlasticKinematicLaw::PlasticKinematicLaw(const Params& p) : params_(p) {
-  if (!(p.density > 0)) throw std::invalid_argument("plastic_kinematic: density must be positive.");
-  if (!(p.E > 0)) throw std::invalid_argument("plastic_kinematic: E must be positive.");
-  if (!(p.nu > -1 && p.nu < 0.5))
-    throw std::invalid_argument("plastic_kinematic: nu must lie in (-1, 0.5).");
-  if (!(p.sigma_y > 0)) throw std::invalid_argument("plastic_kinematic: sigma_y must be positive.");
-  if (!(p.E_t >= 0 && p.E_t < p.E))
+  check_density("plastic_kinematic", p.density);
+  check_ranges("plastic_kinematic", law_parameters::plastic_kinematic,
+               {{"E", p.E},
+                {"nu", p.nu},
+                {"sigma_y", p.sigma_y},
+                {"E_t", p.E_t},
+                {"beta", p.beta},
+                {"C", p.C},
+                {"P", p.P}});
+  if (!(p.E_t < p.E)) // the relation between two parameters, which no single range can say
     throw std::invalid_argument("plastic_kinematic: the tangent modulus E_t (" + pa(p.E_t) +
                                 ") must be at least 0 and smaller than E (" + pa(p.E) +
                                 "); the hardening branch cannot be stiffer than the elastic one.");
-  if (!(p.beta >= 0 && p.beta <= 1))
-    throw std::invalid_argument("plastic_kinematic: beta must lie in [0, 1] (0 kinematic, 1 "
-                                "isotropic hardening).");
-  if (!(p.C >= 0))
-    throw std::invalid_argument("plastic_kinematic: Cowper-Symonds C must be >= 0 (0: no rate "
-                                "effect).");
-  if (!(p.P > 0)) throw std::invalid_argument("plastic_kinematic: Cowper-Symonds P must be > 0.");
   G_ = p.E / (2 * (1 + p.nu));
   K_ = p.E / (3 * (1 - 2 * p.nu));
   E_p_ = p.E * p.E_t / (p.E - p.E_t);

@@ -30,11 +30,30 @@
 
 #include "model/materials/hencky_kinematics.hpp"
 #include "model/materials/law.hpp"
+#include "model/materials/param_builders.hpp"
 #include "model/materials/tensor_ops.hpp"
 
 #include <cmath>
 
 namespace blunt {
+
+// The case-file parameters of "plastic_kinematic" (its row of the law catalogue, law_registry.hpp):
+// name, unit, range, default, description. The constructor checks the ranges against them, and only
+// it does.
+namespace law_parameters {
+using namespace key_builders;
+inline constexpr ParamSpec plastic_kinematic[] = {
+    number("E", dim::pressure, positive, no_default, "Young's modulus"),
+    number("nu", dim::none, poisson, no_default, "Poisson's ratio"),
+    number("sigma_y", dim::pressure, positive, no_default, "initial yield stress"),
+    number("E_t", dim::pressure, non_negative, 0.0,
+           "tangent modulus after yield (uniaxial); must be smaller than E"),
+    number("beta", dim::none, unit_interval, 0.0, "hardening parameter: 0 kinematic, 1 isotropic"),
+    number("C", dim::rate, non_negative, 0.0,
+           "Cowper-Symonds strain-rate constant; 0: no rate effect"),
+    number("P", dim::none, positive, 1.0, "Cowper-Symonds exponent"),
+};
+} // namespace law_parameters
 
 class PlasticKinematicLaw {
 public:

@@ -1,5 +1,6 @@
-// Short constexpr constructors for the key declarations of app/case_keys_*.cpp, so that each key
-// reads as one line: number("penalty_scale", dim::none, in(0, 10).open_min(), 0.1, "...").
+// Short constexpr constructors for key declarations (the material laws' parameters, the case-file
+// sections of app/case_keys_*.cpp), so that each key reads as one line:
+//   number("penalty_scale", dim::none, open_closed(0, 10), 0.1, "...").
 #pragma once
 
 #include "model/materials/param_spec.hpp"
@@ -20,6 +21,9 @@ struct Bounds {
 inline constexpr Bounds any{};
 inline constexpr Bounds positive{0, inf, false, true};
 inline constexpr Bounds non_negative{0, inf, true, true};
+inline constexpr Bounds unit_interval{0, 1, true, true};
+inline constexpr Bounds poisson{-1, 0.5, false, false};      // (-1, 0.5)
+inline constexpr Bounds poisson_rubber{0, 0.5, true, false}; // [0, 0.5): nearly incompressible
 constexpr Bounds closed(double lo, double hi) {
   return {lo, hi, true, true};
 }
