@@ -4,3 +4,15 @@
 #pragma once
 
 #include "app/case_keys.hpp"
+
+namespace blunt {
+
+// The same lists under their earlier names (readers written before app/case_keys.hpp).
+inline std::span<const ParamSpec> run_param_specs() {
+  return run_keys();
+}
+inline std::span<const ParamSpec> bulk_viscosity_specs() {
+  return bulk_viscosity_keys();
+}
+
+} // namespace blunt

@@ -169,8 +169,9 @@ void TableReader::fail_required(const ParamSpec& spec) const {
   if (spec.kind == KeyKind::integers3) example = "[2, 2, 2]";
   if (spec.kind == KeyKind::choice && !spec.choices.empty())
     example = "\"" + std::string(spec.choices.front()) + "\"";
+  const bool bounded = std::isfinite(spec.min) || std::isfinite(spec.max);
   const std::string range =
-      has_range(spec)
+      has_range(spec) && bounded
           ? " (range " + range_text(spec) +
                 (spec.dimension == dim::none ? std::string() : " " + si_unit_name(spec.dimension)) +
                 ")"
