@@ -21,6 +21,7 @@ template <class Base>
 AnyLaw with_prony(const typename Base::Params& p, std::span<const PronyTerm> prony) {
   std::array<PronyTerm, Viscoelastic<Base>::max_terms> kept{};
   std::size_t n = 0;
+  check_prony_ranges(prony); // before the terms with G = 0 are left out
   for (const PronyTerm& t : prony) {
     if (t.G == 0) continue; // contributes nothing
     if (n == kept.size())
@@ -96,21 +97,6 @@ constexpr LawDescription catalogue[] = {
      no_params, false, build_rigid},
 };
 
-constexpr ParamSpec prony_params[] = {
-    number("G1", dim::pressure, non_negative, 0.0, "Prony term 1: shear modulus"),
-    number("G2", dim::pressure, non_negative, 0.0, "Prony term 2: shear modulus"),
-    number("G3", dim::pressure, non_negative, 0.0, "Prony term 3: shear modulus"),
-    number("G4", dim::pressure, non_negative, 0.0, "Prony term 4: shear modulus"),
-    number("G5", dim::pressure, non_negative, 0.0, "Prony term 5: shear modulus"),
-    number("G6", dim::pressure, non_negative, 0.0, "Prony term 6: shear modulus"),
-    number("beta1", dim::rate, non_negative, 0.0, "Prony term 1: decay constant"),
-    number("beta2", dim::rate, non_negative, 0.0, "Prony term 2: decay constant"),
-    number("beta3", dim::rate, non_negative, 0.0, "Prony term 3: decay constant"),
-    number("beta4", dim::rate, non_negative, 0.0, "Prony term 4: decay constant"),
-    number("beta5", dim::rate, non_negative, 0.0, "Prony term 5: decay constant"),
-    number("beta6", dim::rate, non_negative, 0.0, "Prony term 6: decay constant"),
-};
-
 constexpr ParamSpec failure_params[] = {
     number("plastic_strain", dim::none, positive, no_default,
            "erode the element when the effective plastic strain reaches this value"),
@@ -175,7 +161,7 @@ const LawDescription* find_law(std::string_view name) {
 }
 
 std::span<const ParamSpec> prony_param_specs() {
-  return prony_params;
+  return law_parameters::prony;
 }
 
 std::span<const ParamSpec> failure_param_specs() {

@@ -23,6 +23,7 @@
 #pragma once
 
 #include "model/materials/law.hpp"
+#include "model/materials/param_builders.hpp"
 #include "model/materials/prony_term.hpp"
 #include "model/materials/tensor_ops.hpp"
 
@@ -30,8 +31,41 @@
 #include <cmath>
 #include <span>
 #include <stdexcept>
+#include <string>
 
 namespace blunt {
+
+// The case-file keys of a Prony series (viscoelastic = { G1 = ..., beta1 = ..., ... }): name,
+// unit, range, default, description; the ranges are checked against them, and only so.
+namespace law_parameters {
+using namespace key_builders;
+inline constexpr ParamSpec prony[] = {
+    number("G1", dim::pressure, non_negative, 0.0, "Prony term 1: shear modulus"),
+    number("G2", dim::pressure, non_negative, 0.0, "Prony term 2: shear modulus"),
+    number("G3", dim::pressure, non_negative, 0.0, "Prony term 3: shear modulus"),
+    number("G4", dim::pressure, non_negative, 0.0, "Prony term 4: shear modulus"),
+    number("G5", dim::pressure, non_negative, 0.0, "Prony term 5: shear modulus"),
+    number("G6", dim::pressure, non_negative, 0.0, "Prony term 6: shear modulus"),
+    number("beta1", dim::rate, non_negative, 0.0, "Prony term 1: decay constant"),
+    number("beta2", dim::rate, non_negative, 0.0, "Prony term 2: decay constant"),
+    number("beta3", dim::rate, non_negative, 0.0, "Prony term 3: decay constant"),
+    number("beta4", dim::rate, non_negative, 0.0, "Prony term 4: decay constant"),
+    number("beta5", dim::rate, non_negative, 0.0, "Prony term 5: decay constant"),
+    number("beta6", dim::rate, non_negative, 0.0, "Prony term 6: decay constant"),
+};
+} // namespace law_parameters
+
+// Throws ParamRangeError ("G2", "beta1", ...) for a term outside the declared ranges.
+inline void check_prony_ranges(std::span<const PronyTerm> terms) {
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    const std::string n = std::to_string(i + 1), G = "G" + n, beta = "beta" + n;
+    if (i < 6)
+      check_ranges("viscoelastic", law_parameters::prony, {{G, terms[i].G}, {beta, terms[i].beta}});
+    else // past the declared terms: the same ranges as the last
+      check_ranges("viscoelastic", law_parameters::prony,
+                   {{"G6", terms[i].G}, {"beta6", terms[i].beta}});
+  }
+}
 
 template <class Base> class Viscoelastic {
 public:
@@ -51,11 +85,9 @@ public:
   explicit Viscoelastic(const Params& p) : base_(p.base), params_(p) {
     if (p.count < 0 || p.count > max_terms)
       throw std::invalid_argument("viscoelastic: at most 6 Prony terms are supported.");
+    check_prony_ranges(std::span<const PronyTerm>(p.terms.data(), p.count));
     real G_sum = 0;
     for (int i = 0; i < p.count; ++i) {
-      if (!(p.terms[i].G >= 0) || !(p.terms[i].beta >= 0))
-        throw std::invalid_argument(
-            "viscoelastic: Prony moduli G_i and decay constants beta_i must be non-negative.");
       G_sum += p.terms[i].G;
     }
     G_sum_ = G_sum;

@@ -391,6 +391,9 @@ TEST(MaterialsRegistry, OutOfRangeValuesAreRefusedByTheFactoryFromTheDeclaration
   const std::vector<PronyTerm> negative{{-1, 10}};
   EXPECT_THROW(make_law("elastic", 1000, {{"E", 1e6}, {"nu", 0.3}}, negative),
                std::invalid_argument);
+  const std::vector<PronyTerm> unused_but_negative{{0, -1}}; // G = 0 is left out, but checked
+  EXPECT_THROW(make_law("elastic", 1000, {{"E", 1e6}, {"nu", 0.3}}, unused_but_negative),
+               std::invalid_argument);
   const std::vector<PronyTerm> negative_beta{{100, -1}};
   EXPECT_THROW(make_law("elastic", 1000, {{"E", 1e6}, {"nu", 0.3}}, negative_beta),
                std::invalid_argument);
