@@ -11,15 +11,6 @@
 namespace blunt {
 namespace {
 
-const ParamSpec density_spec{"density",
-                             dim::density,
-                             0,
-                             std::numeric_limits<double>::infinity(),
-                             false,
-                             true,
-                             std::nullopt,
-                             "mass density in the reference state"};
-
 std::vector<std::string> law_names() {
   std::vector<std::string> names;
   for (const LawDescription& law : law_catalogue())
@@ -43,15 +34,14 @@ const LawDescription& resolve_law(TableReader& t, const std::string& name) {
 // used when either of its keys is given, and then both are required: a forgotten beta_i would
 // otherwise default to 0 and silently turn a relaxing term into a permanent stiffness.
 std::vector<PronyTerm> read_prony(TableReader& v) {
+  v.bind(prony_param_specs());
   std::vector<PronyTerm> terms;
   const std::span<const ParamSpec> specs = prony_param_specs();
   for (int i = 1;; ++i) {
     const std::string gi = "G" + std::to_string(i), bi = "beta" + std::to_string(i);
-    const auto g_spec =
-        std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == gi; });
-    const auto b_spec =
-        std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == bi; });
-    if (g_spec == specs.end() || b_spec == specs.end()) break;
+    const ParamSpec* g_spec = find_param(specs, gi);
+    const ParamSpec* b_spec = find_param(specs, bi);
+    if (!g_spec || !b_spec) break;
     const bool has_g = v.has(gi), has_b = v.has(bi);
     if (!has_g && !has_b) continue;
     if (!has_g)
@@ -72,6 +62,7 @@ std::vector<PronyTerm> read_prony(TableReader& v) {
 
 // failure = { plastic_strain = 0.02 } or { max_principal_strain = 0.3 }: exactly one.
 FailureCriterion read_failure(TableReader& f) {
+  f.bind(failure_param_specs());
   FailureCriterion criterion;
   std::string chosen;
   for (const ParamSpec& spec : failure_param_specs()) {
@@ -93,11 +84,19 @@ FailureCriterion read_failure(TableReader& f) {
   return criterion;
 }
 
-// Relations between parameters (E_t < E, C10 + C01 > 0, ...) are checked by the law's factory;
-// running it here gives the error the material's file and line.
+// The ranges of the law's parameters (each law checks its own declarations) and the relations
+// between them (E_t < E, C10 + C01 > 0, ...) are checked by building the law; building it here
+// gives the error the file and line: the parameter's, or the material's for a relation.
 void check_law_builds(TableReader& t, const MaterialCase& m) {
   try {
     (void)make_law(m.law, m.density, m.params, m.prony);
+  } catch (const ParamRangeError& e) { // one parameter out of its declared range: its line
+    const ParamSpec& spec = t.spec(e.key);
+    t.fail(e.key, e.what(),
+           "give " + std::string(spec.name) + " (" + std::string(spec.description) +
+               ") a value in " + range_text(spec) +
+               (spec.dimension == dim::none ? std::string() : " " + si_unit_name(spec.dimension)) +
+               "; `blunt help materials` lists each law's parameters and ranges");
   } catch (const std::invalid_argument& e) {
     t.fail("", e.what(),
            "change the parameters of material '" + m.name +
@@ -108,17 +107,19 @@ void check_law_builds(TableReader& t, const MaterialCase& m) {
 } // namespace
 
 MaterialCase read_material(TableReader& t) {
+  t.bind(material_keys()); // and below, the law's own parameters
   MaterialCase m;
   m.where = t.where();
   m.name = t.required_string("name", "liver");
   m.law = t.required_string("law", "elastic");
   const LawDescription& law = resolve_law(t, m.law);
+  t.bind(law.params);
   const bool rigid = m.law == "rigid";
 
-  m.density = t.param(density_spec);
+  m.density = t.number("density");
   for (const ParamSpec& spec : law.params) {
     if (spec.name == "density") continue; // read above: every law has one
-    m.params.emplace(std::string(spec.name), t.param(spec));
+    m.params.emplace(std::string(spec.name), t.param_unranged(spec)); // ranges: the law
   }
   if (law.accepts_prony) {
     if (std::optional<TableReader> v = t.table("viscoelastic")) m.prony = read_prony(*v);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace blunt {
 namespace {
@@ -88,6 +89,8 @@ void TableReader::fail_missing(std::string_view key, const std::string& what,
 }
 
 void TableReader::declare(std::string_view key) {
+  if (!bound_.empty() && !find_bound(key))
+    throw std::logic_error("key '" + key_path(key) + "' is read but not declared");
   if (std::find(declared_.begin(), declared_.end(), key) == declared_.end())
     declared_.emplace_back(key);
 }
@@ -158,26 +161,6 @@ std::optional<double> TableReader::quantity(std::string_view key, Dimension d) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
   return number(*n, key, d, {});
-}
-
-double TableReader::param(const ParamSpec& spec) {
-  const std::optional<double> given = quantity(spec.name, spec.dimension);
-  if (!given) {
-    if (spec.default_value) return *spec.default_value;
-    fail_missing(spec.name,
-                 "missing required key '" + std::string(spec.name) + "' (" +
-                     std::string(spec.description) + ")",
-                 "add " + std::string(spec.name) + " = " + example_value(spec.dimension) +
-                     " (range " + range_text(spec) + " " + si_unit_name(spec.dimension) +
-                     ") to this table");
-  }
-  const std::string violation = range_violation(spec, *given);
-  if (!violation.empty())
-    fail(spec.name, violation,
-         "give " + std::string(spec.name) + " (" + std::string(spec.description) + ") a value in " +
-             range_text(spec) +
-             (spec.dimension == dim::none ? std::string() : " " + si_unit_name(spec.dimension)));
-  return *given;
 }
 
 std::optional<long long> TableReader::integer(std::string_view key) {

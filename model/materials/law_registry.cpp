@@ -15,132 +15,14 @@ namespace blunt {
 
 namespace {
 
-constexpr double inf = std::numeric_limits<double>::infinity();
-
-struct Range {
-  double min, max;
-  bool min_inclusive, max_inclusive;
-};
-constexpr Range any{-inf, inf, true, true};
-constexpr Range positive{0, inf, false, true};
-constexpr Range non_negative{0, inf, true, true};
-constexpr Range unit_interval{0, 1, true, true};
-constexpr Range poisson{-1, 0.5, false, false};      // (-1, 0.5)
-constexpr Range poisson_rubber{0, 0.5, true, false}; // [0, 0.5)
-constexpr std::optional<double> required = std::nullopt;
-
-constexpr ParamSpec param(std::string_view name, Dimension d, Range r,
-                          std::optional<double> default_value, std::string_view description) {
-  return {name, d, r.min, r.max, r.min_inclusive, r.max_inclusive, default_value, description};
-}
-
-constexpr ParamSpec elastic_params[] = {
-    param("E", dim::pressure, positive, required, "Young's modulus"),
-    param("nu", dim::none, poisson, required, "Poisson's ratio"),
-};
-
-constexpr ParamSpec mooney_rivlin_params[] = {
-    param("nu", dim::none, poisson_rubber, required,
-          "Poisson's ratio; sets K = 2 G0 (1 + nu) / (3 (1 - 2 nu)), G0 = 2 (C10 + C01)"),
-    param("C10", dim::pressure, any, required, "coefficient of (Ibar1 - 3); C10 + C01 > 0"),
-    param("C01", dim::pressure, any, required, "coefficient of (Ibar2 - 3)"),
-    param("C20", dim::pressure, any, 0.0, "coefficient of (Ibar1 - 3)^2"),
-    param("C02", dim::pressure, any, 0.0, "coefficient of (Ibar2 - 3)^2"),
-    param("C11", dim::pressure, any, 0.0, "coefficient of (Ibar1 - 3)(Ibar2 - 3)"),
-};
-
-constexpr ParamSpec ogden_params[] = {
-    param("nu", dim::none, poisson_rubber, required,
-          "Poisson's ratio; sets K = 2 G0 (1 + nu) / (3 (1 - 2 nu)), G0 = sum_p mu_p alpha_p / 2"),
-    param("mu1", dim::pressure, any, required,
-          "Ogden term 1 modulus; G0 = (mu1 alpha1 + mu2 alpha2 + mu3 alpha3) / 2 > 0"),
-    param("alpha1", dim::none, any, 2.0, "Ogden term 1 exponent (non-zero)"),
-    param("mu2", dim::pressure, any, 0.0, "Ogden term 2 modulus; 0: no second term"),
-    param("alpha2", dim::none, any, 2.0, "Ogden term 2 exponent (non-zero if mu2 is)"),
-    param("mu3", dim::pressure, any, 0.0, "Ogden term 3 modulus; 0: no third term"),
-    param("alpha3", dim::none, any, 2.0, "Ogden term 3 exponent (non-zero if mu3 is)"),
-};
-
-constexpr ParamSpec plastic_kinematic_params[] = {
-    param("E", dim::pressure, positive, required, "Young's modulus"),
-    param("nu", dim::none, poisson, required, "Poisson's ratio"),
-    param("sigma_y", dim::pressure, positive, required, "initial yield stress"),
-    param("E_t", dim::pressure, non_negative, 0.0,
-          "tangent modulus after yield (uniaxial); must be smaller than E"),
-    param("beta", dim::none, unit_interval, 0.0, "hardening parameter: 0 kinematic, 1 isotropic"),
-    param("C", dim::rate, non_negative, 0.0,
-          "Cowper-Symonds strain-rate constant; 0: no rate effect"),
-    param("P", dim::none, positive, 1.0, "Cowper-Symonds exponent"),
-};
-
-constexpr std::span<const ParamSpec> no_params{};
-
-constexpr LawDescription catalogue[] = {
-    {"elastic", "isotropic elasticity: compressible decoupled neo-Hookean solid",
-     "LS-DYNA *MAT_001 ELASTIC (same at small strain); Holzapfel 2000 ch. 6", elastic_params, true},
-    {"mooney_rivlin",
-     "second-order polynomial (Mooney-Rivlin) hyperelasticity, nearly incompressible",
-     "LS-DYNA *MAT_077_H HYPERELASTIC_RUBBER with given Cij", mooney_rivlin_params, true},
-    {"ogden", "Ogden hyperelasticity in principal stretches, up to 3 terms, nearly incompressible",
-     "LS-DYNA *MAT_077_O OGDEN_RUBBER with given MU_p, ALPHA_p; Ogden 1972", ogden_params, true},
-    {"plastic_kinematic",
-     "elastic-plastic, linear mixed hardening, Cowper-Symonds rate scaling, finite strain "
-     "(corotational Hencky)",
-     "LS-DYNA *MAT_003 PLASTIC_KINEMATIC", plastic_kinematic_params, false},
-    {"rigid", "rigid body: only the density (or a given mass) matters", "LS-DYNA *MAT_020 RIGID",
-     no_params, false},
-};
-
-constexpr ParamSpec prony_params[] = {
-    param("G1", dim::pressure, non_negative, 0.0, "Prony term 1: shear modulus"),
-    param("G2", dim::pressure, non_negative, 0.0, "Prony term 2: shear modulus"),
-    param("G3", dim::pressure, non_negative, 0.0, "Prony term 3: shear modulus"),
-    param("G4", dim::pressure, non_negative, 0.0, "Prony term 4: shear modulus"),
-    param("G5", dim::pressure, non_negative, 0.0, "Prony term 5: shear modulus"),
-    param("G6", dim::pressure, non_negative, 0.0, "Prony term 6: shear modulus"),
-    param("beta1", dim::rate, non_negative, 0.0, "Prony term 1: decay constant"),
-    param("beta2", dim::rate, non_negative, 0.0, "Prony term 2: decay constant"),
-    param("beta3", dim::rate, non_negative, 0.0, "Prony term 3: decay constant"),
-    param("beta4", dim::rate, non_negative, 0.0, "Prony term 4: decay constant"),
-    param("beta5", dim::rate, non_negative, 0.0, "Prony term 5: decay constant"),
-    param("beta6", dim::rate, non_negative, 0.0, "Prony term 6: decay constant"),
-};
-
-constexpr ParamSpec failure_params[] = {
-    param("plastic_strain", dim::none, positive, required,
-          "erode the element when the effective plastic strain reaches this value"),
-    param("max_principal_strain", dim::none, positive, required,
-          "erode the element when the largest principal log strain reaches this value"),
-};
-
-std::string name_list(std::span<const ParamSpec> specs) {
-  std::string s;
-  for (const ParamSpec& p : specs)
-    s += (s.empty() ? "" : ", ") + std::string(p.name);
-  return s.empty() ? std::string("none") : s;
-}
-
-// Value of `spec` for law `law`: the given one (range-checked) or the default.
-real param_value(const ParamValues& values, std::string_view law, const ParamSpec& spec) {
-  const auto it = values.find(spec.name);
-  if (it == values.end()) {
-    if (spec.default_value) return *spec.default_value;
-    throw std::invalid_argument("law '" + std::string(law) + "' needs parameter '" +
-                                std::string(spec.name) + "' (" + std::string(spec.description) +
-                                ").");
-  }
-  const std::string why = range_violation(spec, it->second);
-  if (!why.empty()) throw std::invalid_argument("law '" + std::string(law) + "': " + why);
-  return it->second;
-}
+using namespace key_builders;
 
 template <class Base>
 AnyLaw with_prony(const typename Base::Params& p, std::span<const PronyTerm> prony) {
   std::array<PronyTerm, Viscoelastic<Base>::max_terms> kept{};
   std::size_t n = 0;
+  check_prony_ranges(prony); // before the terms with G = 0 are left out
   for (const PronyTerm& t : prony) {
-    if (!(t.G >= 0) || !(t.beta >= 0))
-      throw std::invalid_argument("Prony terms need G_i >= 0 and beta_i >= 0.");
     if (t.G == 0) continue; // contributes nothing
     if (n == kept.size())
       throw std::invalid_argument("at most 6 Prony terms (G1..G6, beta1..beta6) are supported.");
@@ -150,7 +32,123 @@ AnyLaw with_prony(const typename Base::Params& p, std::span<const PronyTerm> pro
   return Viscoelastic<Base>(p, std::span<const PronyTerm>(kept.data(), n));
 }
 
+AnyLaw build_elastic(const LawArguments& a) {
+  return with_prony<ElasticLaw>({.density = a.density, .E = a["E"], .nu = a["nu"]}, a.prony);
+}
+
+AnyLaw build_mooney_rivlin(const LawArguments& a) {
+  return with_prony<MooneyRivlinLaw>({.density = a.density,
+                                      .nu = a["nu"],
+                                      .C10 = a["C10"],
+                                      .C01 = a["C01"],
+                                      .C20 = a["C20"],
+                                      .C02 = a["C02"],
+                                      .C11 = a["C11"]},
+                                     a.prony);
+}
+
+AnyLaw build_ogden(const LawArguments& a) {
+  return with_prony<OgdenLaw>({.density = a.density,
+                               .nu = a["nu"],
+                               .mu1 = a["mu1"],
+                               .mu2 = a["mu2"],
+                               .mu3 = a["mu3"],
+                               .alpha1 = a["alpha1"],
+                               .alpha2 = a["alpha2"],
+                               .alpha3 = a["alpha3"]},
+                              a.prony);
+}
+
+AnyLaw build_plastic_kinematic(const LawArguments& a) {
+  return PlasticKinematicLaw({.density = a.density,
+                              .E = a["E"],
+                              .nu = a["nu"],
+                              .sigma_y = a["sigma_y"],
+                              .E_t = a["E_t"],
+                              .beta = a["beta"],
+                              .C = a["C"],
+                              .P = a["P"]});
+}
+
+AnyLaw build_rigid(const LawArguments&) {
+  throw std::invalid_argument("law 'rigid' has no deformable law: rigid parts are handled by "
+                              "the solver as rigid bodies.");
+}
+
+constexpr std::span<const ParamSpec> no_params{};
+
+constexpr LawDescription catalogue[] = {
+    {"elastic", "isotropic elasticity: compressible decoupled neo-Hookean solid",
+     "LS-DYNA *MAT_001 ELASTIC (same at small strain); Holzapfel 2000 ch. 6",
+     law_parameters::elastic, true, build_elastic},
+    {"mooney_rivlin",
+     "second-order polynomial (Mooney-Rivlin) hyperelasticity, nearly incompressible",
+     "LS-DYNA *MAT_077_H HYPERELASTIC_RUBBER with given Cij", law_parameters::mooney_rivlin, true,
+     build_mooney_rivlin},
+    {"ogden", "Ogden hyperelasticity in principal stretches, up to 3 terms, nearly incompressible",
+     "LS-DYNA *MAT_077_O OGDEN_RUBBER with given MU_p, ALPHA_p; Ogden 1972", law_parameters::ogden,
+     true, build_ogden},
+    {"plastic_kinematic",
+     "elastic-plastic, linear mixed hardening, Cowper-Symonds rate scaling, finite strain "
+     "(corotational Hencky)",
+     "LS-DYNA *MAT_003 PLASTIC_KINEMATIC", law_parameters::plastic_kinematic, false,
+     build_plastic_kinematic},
+    {"rigid", "rigid body: only the density (or a given mass) matters", "LS-DYNA *MAT_020 RIGID",
+     no_params, false, build_rigid},
+};
+
+constexpr ParamSpec failure_params[] = {
+    number("plastic_strain", dim::none, positive, no_default,
+           "erode the element when the effective plastic strain reaches this value"),
+    number("max_principal_strain", dim::none, positive, no_default,
+           "erode the element when the largest principal log strain reaches this value"),
+};
+
+std::string name_list(std::span<const ParamSpec> specs) {
+  std::string s;
+  for (const ParamSpec& p : specs)
+    s += (s.empty() ? "" : ", ") + std::string(p.name);
+  return s.empty() ? std::string("none") : s;
+}
+
+std::string law_list() {
+  std::string known;
+  for (const LawDescription& l : catalogue)
+    known += (known.empty() ? "" : ", ") + std::string(l.name);
+  return known;
+}
+
+// Every parameter of `law`: the given value or the default; an error for a missing required one
+// or a key the law does not declare. The ranges are the law's own check (its constructor).
+ParamValues complete_values(const LawDescription& law, const ParamValues& given) {
+  const std::string prefix = "law '" + std::string(law.name) + "'";
+  for (const auto& [key, v] : given)
+    if (!find_param(law.params, key))
+      throw std::invalid_argument(prefix + " has no parameter '" + key +
+                                  "'; its parameters are: " + name_list(law.params) + ".");
+  ParamValues all;
+  for (const ParamSpec& spec : law.params) {
+    const auto it = given.find(spec.name);
+    if (it != given.end()) {
+      all.emplace(std::string(spec.name), it->second);
+    } else if (spec.default_value) {
+      all.emplace(std::string(spec.name), *spec.default_value);
+    } else {
+      throw std::invalid_argument(prefix + " needs parameter '" + std::string(spec.name) + "' (" +
+                                  std::string(spec.description) + ").");
+    }
+  }
+  return all;
+}
+
 } // namespace
+
+real LawArguments::operator[](std::string_view key) const {
+  const auto it = values.find(key);
+  if (it == values.end())
+    throw std::logic_error("law factory asks for undeclared parameter '" + std::string(key) + "'");
+  return it->second;
+}
 
 std::span<const LawDescription> law_catalogue() {
   return catalogue;
@@ -163,7 +161,7 @@ const LawDescription* find_law(std::string_view name) {
 }
 
 std::span<const ParamSpec> prony_param_specs() {
-  return prony_params;
+  return law_parameters::prony;
 }
 
 std::span<const ParamSpec> failure_param_specs() {
@@ -173,69 +171,17 @@ std::span<const ParamSpec> failure_param_specs() {
 AnyLaw make_law(std::string_view name, real density, const ParamValues& values,
                 std::span<const PronyTerm> prony) {
   const LawDescription* d = find_law(name);
-  if (!d) {
-    std::string known;
-    for (const LawDescription& l : catalogue)
-      known += (known.empty() ? "" : ", ") + std::string(l.name);
+  if (!d)
     throw std::invalid_argument("unknown material law '" + std::string(name) +
-                                "'; known laws: " + known + ".");
-  }
-  if (name == "rigid")
-    throw std::invalid_argument("law 'rigid' has no deformable law: rigid parts are handled by "
-                                "the solver as rigid bodies.");
-  for (const auto& [key, v] : values) {
-    const bool known = std::any_of(d->params.begin(), d->params.end(),
-                                   [&](const ParamSpec& s) { return s.name == key; });
-    if (!known)
-      throw std::invalid_argument("law '" + std::string(name) + "' has no parameter '" + key +
-                                  "'; its parameters are: " + name_list(d->params) + ".");
-  }
-  if (!(density > 0))
-    throw std::invalid_argument("law '" + std::string(name) + "': density must be positive.");
+                                "'; known laws: " + law_list() + ".");
+  if (!d->build) throw std::logic_error("law '" + std::string(name) + "' has no factory");
+  const std::string prefix = "law '" + std::string(name) + "'";
   if (!prony.empty() && !d->accepts_prony)
-    throw std::invalid_argument("law '" + std::string(name) +
-                                "' takes no Prony (viscoelastic) terms; use them with 'elastic', "
+    throw std::invalid_argument(prefix +
+                                " takes no Prony (viscoelastic) terms; use them with 'elastic', "
                                 "'mooney_rivlin' or 'ogden'.");
-
-  const auto get = [&](std::string_view key) {
-    const auto spec = std::find_if(d->params.begin(), d->params.end(),
-                                   [&](const ParamSpec& s) { return s.name == key; });
-    return param_value(values, name, *spec); // every key asked for below is in the table
-  };
-  if (name == "elastic") {
-    const ElasticLaw::Params p{.density = density, .E = get("E"), .nu = get("nu")};
-    return with_prony<ElasticLaw>(p, prony);
-  }
-  if (name == "mooney_rivlin") {
-    const MooneyRivlinLaw::Params p{.density = density,
-                                    .nu = get("nu"),
-                                    .C10 = get("C10"),
-                                    .C01 = get("C01"),
-                                    .C20 = get("C20"),
-                                    .C02 = get("C02"),
-                                    .C11 = get("C11")};
-    return with_prony<MooneyRivlinLaw>(p, prony);
-  }
-  if (name == "ogden") {
-    const OgdenLaw::Params p{.density = density,
-                             .nu = get("nu"),
-                             .mu1 = get("mu1"),
-                             .mu2 = get("mu2"),
-                             .mu3 = get("mu3"),
-                             .alpha1 = get("alpha1"),
-                             .alpha2 = get("alpha2"),
-                             .alpha3 = get("alpha3")};
-    return with_prony<OgdenLaw>(p, prony);
-  }
-  const PlasticKinematicLaw::Params p{.density = density,
-                                      .E = get("E"),
-                                      .nu = get("nu"),
-                                      .sigma_y = get("sigma_y"),
-                                      .E_t = get("E_t"),
-                                      .beta = get("beta"),
-                                      .C = get("C"),
-                                      .P = get("P")};
-  return PlasticKinematicLaw(p);
+  const ParamValues all = complete_values(*d, values);
+  return d->build(LawArguments{density, all, prony}); // the law checks the ranges
 }
 
 } // namespace blunt
