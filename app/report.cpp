@@ -289,7 +289,13 @@ json run_statistics_json(const RunStatistics& s) {
           {"output_seconds", s.output_seconds},
           {"ns_per_element_step", s.ns_per_element_step},
           {"energy_error", s.energy_error},
-          {"threads", s.threads}};
+          {"threads", s.threads},
+          {"phase_seconds",
+           {{"elements", s.phases.elements},
+            {"contact_search", s.phases.contact_search},
+            {"contact_forces", s.phases.contact_forces},
+            {"gather_update", s.phases.gather_update},
+            {"outputs", s.phases.outputs}}}};
 }
 
 json provenance_json(const Case& c) {

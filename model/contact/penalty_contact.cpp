@@ -39,57 +39,86 @@ real contact_stiffness(const ContactPair& pair, const ContactSurface& slave, siz
   return std::min(k, 0.25 * mass_over_dt2);
 }
 
-void detect_side(const Model& m, const ContactPair& pair, const ContactSurface& slave,
-                 const ContactSurface& master, const SolverState& s, ContactSide& side, real dt) {
-  const auto ns = static_cast<index_t>(slave.nodes.size());
-  side.hits.assign(static_cast<size_t>(ns), ContactHit{});
-  side.tangential_force.resize(static_cast<size_t>(ns), Vec3::Zero());
+// The nearest candidate face of slave node k and, when the node lies behind it, the penalty and
+// friction force (into side.hits[k] and side.tangential_force[k]).
+void detect_node(const ContactPair& pair, const ContactSurface& slave, const ContactSurface& master,
+                 const SolverState& s, ContactSide& side, index_t k, real dt, real dt0) {
+  const index_t n = slave.nodes[k];
+  ContactHit& hit = side.hits[k];
+  if (!slave.rigid && !(s.mass[n] > 0)) return; // an orphan node left by erosion
+  // The face nearest to the node decides (LS-DYNA's closest-segment search): a node is in
+  // contact when it lies behind that face, by less than its depth limit. Where several faces
+  // are equally near (the nearest point is on their common edge or vertex), the one the node
+  // is most in front of decides, which is exact at convex edges.
+  real nearest = std::numeric_limits<real>::infinity();
+  TriangleProjection best_projection;
+  for (index_t c = side.candidates.offsets[k]; c < side.candidates.offsets[k + 1]; ++c) {
+    const index_t f = side.candidates.faces[c];
+    const auto& face = master.faces[f];
+    if (face[0] == n || face[1] == n || face[2] == n) continue; // bonded parts share nodes
+    const Vec3 &xa = s.x[face[0]], &xb = s.x[face[1]], &xc = s.x[face[2]];
+    const real distance = (closest_point_on_triangle(s.x[n], xa, xb, xc) - s.x[n]).norm();
+    const bool tie = hit.face >= 0 && std::abs(distance - nearest) <= 1e-9 * nearest;
+    if (distance > nearest && !tie) continue;
+    const TriangleProjection p = project_onto_triangle(s.x[n], xa, xb, xc);
+    if (tie && p.signed_distance <= best_projection.signed_distance) continue;
+    nearest = std::min(nearest, distance);
+    best_projection = p;
+    hit.face = f;
+  }
+  const real best = -best_projection.signed_distance;
+  if (hit.face >= 0 && (best <= 0 || best > master.face_depth_limit[hit.face])) hit.face = -1;
+  if (hit.face < 0) {
+    side.tangential_force[k] = Vec3::Zero();
+    return;
+  }
+  const auto& face = master.faces[hit.face];
+  hit.weights = clipped_weights(best_projection.weights);
+  hit.penetration = best;
+  const real stiffness = contact_stiffness(pair, slave, k, master, hit.face, s.mass, dt0);
+  const real normal_force = stiffness * best;
+  Vec3 face_velocity = Vec3::Zero();
+  for (int a = 0; a < 3; ++a)
+    face_velocity += hit.weights[a] * s.v[face[a]];
+  const FrictionUpdate friction =
+      coulomb_update(pair.friction, side.tangential_force[k], best_projection.normal,
+                     s.v[n] - face_velocity, dt, stiffness, normal_force);
+  side.tangential_force[k] = friction.force;
+  hit.force = normal_force * best_projection.normal + friction.force;
+  hit.slip_work = friction.slip_work;
+}
+
+// Every pair and side in one parallel region: each slave node writes only its own hit, so the
+// nodes are handed out dynamically (a descheduled thread's share is taken over) with no effect
+// on the result.
+void detect_all(const Model& m, SolverState& s, real dt) {
+  ContactState& cs = s.contact;
+  index_t total = 0;
+  for (size_t p = 0; p < m.contacts.size(); ++p)
+    for (int side = 0; side < 2; ++side) {
+      const ContactSurface& slave =
+          cs.surfaces[side == 0 ? m.contacts[p].surface_a : m.contacts[p].surface_b];
+      const auto ns = slave.nodes.size();
+      ContactSide& cside = cs.pairs[p].sides[side];
+      cside.hits.assign(ns, ContactHit{});
+      cside.tangential_force.resize(ns, Vec3::Zero());
+      total += static_cast<index_t>(ns);
+    }
   const real dt0 = m.summary.initial_dt;
-#pragma omp parallel for schedule(static) if (ns >= contact_parallel_threshold)
-  for (index_t k = 0; k < ns; ++k) {
-    const index_t n = slave.nodes[k];
-    ContactHit& hit = side.hits[k];
-    if (!slave.rigid && !(s.mass[n] > 0)) continue; // an orphan node left by erosion
-    // The face nearest to the node decides (LS-DYNA's closest-segment search): a node is in
-    // contact when it lies behind that face, by less than its depth limit. Where several faces
-    // are equally near (the nearest point is on their common edge or vertex), the one the node
-    // is most in front of decides, which is exact at convex edges.
-    real nearest = std::numeric_limits<real>::infinity();
-    TriangleProjection best_projection;
-    for (index_t c = side.candidates.offsets[k]; c < side.candidates.offsets[k + 1]; ++c) {
-      const index_t f = side.candidates.faces[c];
-      const auto& face = master.faces[f];
-      if (face[0] == n || face[1] == n || face[2] == n) continue; // bonded parts share nodes
-      const Vec3 &xa = s.x[face[0]], &xb = s.x[face[1]], &xc = s.x[face[2]];
-      const real distance = (closest_point_on_triangle(s.x[n], xa, xb, xc) - s.x[n]).norm();
-      const bool tie = hit.face >= 0 && std::abs(distance - nearest) <= 1e-9 * nearest;
-      if (distance > nearest && !tie) continue;
-      const TriangleProjection p = project_onto_triangle(s.x[n], xa, xb, xc);
-      if (tie && p.signed_distance <= best_projection.signed_distance) continue;
-      nearest = std::min(nearest, distance);
-      best_projection = p;
-      hit.face = f;
-    }
-    const real best = -best_projection.signed_distance;
-    if (hit.face >= 0 && (best <= 0 || best > master.face_depth_limit[hit.face])) hit.face = -1;
-    if (hit.face < 0) {
-      side.tangential_force[k] = Vec3::Zero();
-      continue;
-    }
-    const auto& face = master.faces[hit.face];
-    hit.weights = clipped_weights(best_projection.weights);
-    hit.penetration = best;
-    const real stiffness = contact_stiffness(pair, slave, k, master, hit.face, s.mass, dt0);
-    const real normal_force = stiffness * best;
-    Vec3 face_velocity = Vec3::Zero();
-    for (int a = 0; a < 3; ++a)
-      face_velocity += hit.weights[a] * s.v[face[a]];
-    const FrictionUpdate friction =
-        coulomb_update(pair.friction, side.tangential_force[k], best_projection.normal,
-                       s.v[n] - face_velocity, dt, stiffness, normal_force);
-    side.tangential_force[k] = friction.force;
-    hit.force = normal_force * best_projection.normal + friction.force;
-    hit.slip_work = friction.slip_work;
+  const auto pairs = m.contacts.size();
+#pragma omp parallel if (total >= contact_parallel_threshold)
+  {
+    for (size_t p = 0; p < pairs; ++p)
+      for (int side = 0; side < 2; ++side) {
+        const ContactPair& pair = m.contacts[p];
+        const ContactSurface& slave = cs.surfaces[side == 0 ? pair.surface_a : pair.surface_b];
+        const ContactSurface& master = cs.surfaces[side == 0 ? pair.surface_b : pair.surface_a];
+        ContactSide& cside = cs.pairs[p].sides[side];
+        const auto ns = static_cast<index_t>(slave.nodes.size());
+#pragma omp for schedule(dynamic, 64) nowait
+        for (index_t k = 0; k < ns; ++k)
+          detect_node(pair, slave, master, s, cside, k, dt, dt0);
+      }
   }
 }
 
@@ -109,8 +138,12 @@ void search_if_due(const ContactPair& pair, const ContactState& cs, ContactPairS
     ps.search_due = moved > pair.margin;
   }
   if (!ps.search_due) return;
-  ps.sides[0].candidates = find_candidates(*surface[0], *surface[1], x, pair.margin);
-  ps.sides[1].candidates = find_candidates(*surface[1], *surface[0], x, pair.margin);
+  // The two directions are independent searches: one per thread.
+  const bool parallel =
+      surface[0]->nodes.size() + surface[1]->nodes.size() >= size_t(contact_parallel_threshold);
+#pragma omp parallel for schedule(static, 1) num_threads(2) if (parallel)
+  for (int side = 0; side < 2; ++side)
+    ps.sides[side].candidates = find_candidates(*surface[side], *surface[1 - side], x, pair.margin);
   for (int side = 0; side < 2; ++side) {
     ps.x_at_search[side].clear();
     for (const index_t n : surface[side]->nodes)
@@ -138,20 +171,24 @@ ContactState initial_contact_state(const Model& m) {
   return cs;
 }
 
-void compute_contact_forces(const Model& m, SolverState& s, real dt) {
+void search_contacts(const Model& m, SolverState& s) {
+  ContactState& cs = s.contact;
+  for (size_t p = 0; p < m.contacts.size(); ++p)
+    search_if_due(m.contacts[p], cs, cs.pairs[p], s.x, cs.searches);
+}
+
+void apply_contact_forces(const Model& m, SolverState& s, real dt) {
   if (m.contacts.empty()) return;
   ContactState& cs = s.contact;
   std::swap(s.f_contact_prev, s.f_contact);
   for (const index_t n : cs.nodes)
     s.f_contact[n] = Vec3::Zero();
+  detect_all(m, s, dt);
   for (size_t p = 0; p < m.contacts.size(); ++p) {
     const ContactPair& pair = m.contacts[p];
     ContactPairState& ps = cs.pairs[p];
-    search_if_due(pair, cs, ps, s.x, cs.searches);
     const ContactSurface& a = cs.surfaces[pair.surface_a];
     const ContactSurface& b = cs.surfaces[pair.surface_b];
-    detect_side(m, pair, a, b, s, ps.sides[0], dt);
-    detect_side(m, pair, b, a, s, ps.sides[1], dt);
     // Scatter in a fixed order (side, then slave node), so that forces do not depend on the
     // thread count.
     ps.force_on_a = Vec3::Zero();
@@ -182,6 +219,11 @@ void compute_contact_forces(const Model& m, SolverState& s, real dt) {
   for (const index_t n : cs.nodes)
     power += (s.f_contact_prev[n] + s.f_contact[n]).dot(s.v[n]);
   cs.work -= 0.5 * dt * power;
+}
+
+void compute_contact_forces(const Model& m, SolverState& s, real dt) {
+  search_contacts(m, s);
+  apply_contact_forces(m, s, dt);
 }
 
 void refresh_contact_surfaces(const Model& m, SolverState& s) {

@@ -16,7 +16,16 @@ ContactState initial_contact_state(const Model& m);
 
 // Contact forces at the current positions into s.f_contact (the last ones move to
 // s.f_contact_prev) and the energy they took over the step dt just made with velocities s.v.
+// search_contacts, then apply_contact_forces.
 void compute_contact_forces(const Model& m, SolverState& s, real dt);
+
+// The broad phase of every pair whose surfaces have moved past its search margin since its last
+// search (the lists of candidate faces per surface node).
+void search_contacts(const Model& m, SolverState& s);
+
+// The narrow phase over the current candidate lists: nearest face, penalty and friction forces,
+// scattered in a fixed order, and the contact work.
+void apply_contact_forces(const Model& m, SolverState& s, real dt);
 
 // After erosion: the surfaces of parts that lost elements are extracted again, so that the
 // faces erosion exposed take part in contact from the next step on.

@@ -5,6 +5,8 @@
 #include "model/data/contact_state.hpp"
 #include "model/data/model.hpp"
 
+#include <algorithm>
+#include <limits>
 #include <variant>
 #include <vector>
 
@@ -54,6 +56,36 @@ struct EnergyAccounts {           // all J, cumulative from t = 0
   real eroded_mass = 0; // kg
 };
 
+// A fixed range [first, last) of one block's elements (or of its local nodes): the unit of work
+// of the element pass. The ranges depend on the model only, never on the thread count.
+struct BlockRange {
+  int block = 0;
+  index_t first = 0, last = 0;
+};
+
+// What the element pass found, per chunk; chunks are merged in their fixed order.
+struct ElementPassResult {
+  real min_dt = std::numeric_limits<real>::infinity();    // stable step before the safety factor
+  index_t inverted = std::numeric_limits<index_t>::max(); // lowest inverted tet (topology id)
+  long failed = 0;                                        // elements that failed in this pass
+  bool non_finite = false;                                // a NaN or infinite stress appeared
+
+  void merge(const ElementPassResult& o) {
+    min_dt = std::min(min_dt, o.min_dt);
+    inverted = std::min(inverted, o.inverted);
+    failed += o.failed;
+    non_finite = non_finite || o.non_finite;
+  }
+};
+
+// The element pass's work list across all blocks (made once by initial_state), so that a model
+// of many small parts spreads over the threads like one large block.
+struct ElementPassPlan {
+  std::vector<BlockRange> element_chunks;       // every block's elements, in block order
+  std::vector<BlockRange> anp_node_chunks;      // local nodes of the averaged-pressure blocks
+  std::vector<ElementPassResult> chunk_results; // one per element chunk, scratch
+};
+
 struct SolverState {
   real time = 0;
   long step = 0;
@@ -73,6 +105,7 @@ struct SolverState {
   std::vector<Vec3> f_contact_prev; // at t_{n-1}, for the contact-work trapezoid
   ContactState contact;
   EnergyAccounts energy;
+  ElementPassPlan plan;
 };
 
 } // namespace blunt

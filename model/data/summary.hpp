@@ -33,6 +33,19 @@ struct ModelSummary {
   std::vector<PartSummary> parts;
 };
 
+// Wall seconds per phase of the time loop (see docs/time_loop.md); they add up to a little less
+// than the run's wall time (set-up and the time between phases are in none).
+struct PhaseSeconds {
+  double elements = 0;       // element pass: kinematics, laws, failure, corner forces
+  double contact_search = 0; // broad phase, when the surfaces have moved past the margin
+  double contact_forces = 0; // nearest face, penalty and friction, scatter
+  double gather_update = 0;  // corner gather, velocities, constraints, rigid bodies, positions
+  double outputs = 0;        // energy balance, history rows, frames, observers
+  double total() const {
+    return elements + contact_search + contact_forces + gather_update + outputs;
+  }
+};
+
 struct RunStatistics {
   bool completed = false; // false: stopped early, `stop_reason` says why
   std::string stop_reason;
@@ -40,10 +53,11 @@ struct RunStatistics {
   real end_time = 0; // simulated time reached, s
   real min_dt = 0, max_dt = 0;
   double wall_seconds = 0;
-  double output_seconds = 0;      // part of wall_seconds spent in observers (writing outputs)
+  double output_seconds = 0;      // part of wall_seconds spent on outputs (= phases.outputs)
   double ns_per_element_step = 0; // solver wall time (without outputs) / (elements * steps)
   real energy_error = 0;          // final relative energy-balance error
   int threads = 1;
+  PhaseSeconds phases;
 };
 
 // The outcome of a [settle] stage: the settled positions of each settling part's nodes (in

@@ -1,12 +1,10 @@
-// Phase 2 of a step: for every element of one block, kinematics -> law -> failure -> internal
-// force, written to the element's four corner slots (never summed into nodes here, so the
-// result does not depend on thread scheduling).
+// Phase 2 of a step: for every element, kinematics -> law -> failure -> internal force, written
+// to the element's four corner slots (never summed into nodes here, so the result does not
+// depend on thread scheduling). The work is cut into fixed chunks of elements across all blocks
+// (ElementPassPlan); a chunk is the unit a thread takes.
 #pragma once
 
-#include "model/core/parallel.hpp"
 #include "model/data/state.hpp"
-
-#include <limits>
 
 namespace blunt {
 
@@ -17,23 +15,25 @@ struct ElementPassSettings {
   bool store_outputs = false; // write stress and plastic strain for a frame
 };
 
-struct ElementPassResult {
-  real min_dt = std::numeric_limits<real>::infinity();    // stable step before the safety factor
-  index_t inverted = std::numeric_limits<index_t>::max(); // lowest inverted tet (topology id)
-  long failed = 0;                                        // elements that failed in this pass
-  bool non_finite = false;                                // a NaN or infinite stress appeared
+// Elements per chunk: fixed (never derived from the thread count), a multiple of any batch
+// width, small enough that 60 parts of a few hundred elements keep two threads busy and large
+// enough that taking a chunk costs nothing next to its work.
+inline constexpr index_t element_chunk_size = 512;
+inline constexpr index_t node_chunk_size = 2048;
 
-  void merge(const ElementPassResult& o) {
-    min_dt = std::min(min_dt, o.min_dt);
-    inverted = std::min(inverted, o.inverted);
-    failed += o.failed;
-    non_finite = non_finite || o.non_finite;
-  }
-};
+// The chunk lists of a model (called by initial_state).
+ElementPassPlan make_element_pass_plan(const Model& model);
 
-ElementPassResult compute_block_forces(const Model& model, int block_index, const SolverState& kin,
-                                       const ElementPassSettings& settings, BlockState& block_state,
-                                       std::vector<Vec3>& corner_force);
+// Locking-free tet, first half: the current volume of the chunk's elements.
+void compute_chunk_volumes(const TetBlock& b, const BlockRange& chunk, const std::vector<Vec3>& x,
+                           BlockState& s);
+// Second half, over local nodes: J of each node from the volumes around it.
+void average_chunk_jacobians(const TetBlock& b, const BlockRange& nodes, BlockState& s);
+
+// The element forces of one chunk into its corner slots; `inverted` is the topology id.
+ElementPassResult compute_chunk_forces(const Model& model, const BlockRange& chunk,
+                                       const SolverState& kin, const ElementPassSettings& settings,
+                                       BlockState& block_state, std::vector<Vec3>& corner_force);
 
 // Reference volume of the alive elements around each local node of a locking-free block (call
 // at the start and after erosion).

@@ -1,16 +1,18 @@
 // Central-difference time loop (see docs/time_loop.md for the order of phases):
 //   v(n+1/2) = v(n-1/2) + dt_avg f(n)/m ; constraints ; x(n+1) = x(n) + dt v(n+1/2) ;
 //   f(n+1) from the elements ; dt(n+1) = safety * min over elements.
+// run_model reads as the list of phases; TimeLoop holds what they share, and its clock books
+// the wall time of each phase (RunStatistics::phases).
 #include "model/contact/penalty_contact.hpp"
-#include "model/elements/tet4.hpp"
 #include "model/solver/energy_balance.hpp"
 #include "model/solver/outputs.hpp"
-#include "model/solver/rigid_bodies.hpp"
 #include "model/solver/run.hpp"
 #include "model/solver/step_phases.hpp"
+#include "model/solver/stop_diagnostics.hpp"
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <omp.h>
 #include <sstream>
 
@@ -22,48 +24,6 @@ std::string format_time(real t) {
   std::ostringstream o;
   o << t;
   return o.str();
-}
-
-std::string describe_inversion(const Model& m, const SolverState& s, index_t global_e) {
-  for (size_t b = 0; b < m.blocks.size(); ++b) {
-    const TetBlock& block = m.blocks[b];
-    if (global_e >= block.size()) {
-      global_e -= block.size();
-      continue;
-    }
-    const auto& c = block.nodes[global_e];
-    const Mat3 F =
-        tet4::nodal_gradient({s.x[c[0]], s.x[c[1]], s.x[c[2]], s.x[c[3]]}, block.grad_N0[global_e]);
-    std::ostringstream msg;
-    msg << "element " << global_e << " of part '" << m.parts[block.part].name
-        << "' inverted at t = " << s.time << " s (J = " << F.determinant()
-        << "); reduce dt_safety, refine the mesh there, or use formulation = \"tet4_anp\"";
-    return msg.str();
-  }
-  return "an element inverted";
-}
-
-// The element with the smallest altitude: the one a collapsing time step points at.
-std::string describe_collapse(const Model& m, const SolverState& s, real first_dt, real dt) {
-  real smallest = std::numeric_limits<real>::infinity();
-  index_t which = 0, topo = 0;
-  int part = -1;
-  for (size_t b = 0; b < m.blocks.size(); ++b) {
-    const TetBlock& block = m.blocks[b];
-    for (index_t e = 0; e < block.size(); ++e, ++topo) {
-      if (!s.blocks[b].alive[e]) continue;
-      const auto& c = block.nodes[e];
-      const std::array<Vec3, 4> x{s.x[c[0]], s.x[c[1]], s.x[c[2]], s.x[c[3]]};
-      const real h = tet4::min_altitude(x, std::abs(tet4::signed_volume(x[0], x[1], x[2], x[3])));
-      if (h < smallest) smallest = h, which = topo, part = block.part;
-    }
-  }
-  std::ostringstream msg;
-  msg << "the time step collapsed from " << first_dt << " s to " << dt << " s at t = " << s.time
-      << " s: element " << which << " of part '" << (part >= 0 ? m.parts[part].name : "?")
-      << "' is crushed to an altitude of " << smallest
-      << " m; refine the mesh there, use formulation = \"tet4_anp\" or reduce the loading rate";
-  return msg.str();
 }
 
 struct OutputClock { // due times for history rows and frames
@@ -79,133 +39,188 @@ struct OutputClock { // due times for history rows and frames
   }
 };
 
+// The case's thread count holds for this run only; the caller's setting is restored after.
+struct ThreadCount {
+  int saved = omp_get_max_threads();
+  explicit ThreadCount(int wanted) {
+    if (wanted > 0) omp_set_num_threads(wanted);
+  }
+  ~ThreadCount() { omp_set_num_threads(saved); }
+};
+
+class TimeLoop {
+public:
+  TimeLoop(const Model& m, Observer& observer)
+      : m_(m), observer_(observer), threads_(m.run.threads), s_(initial_state(m)),
+        end_(m.run.end_time), history_clock_{m.run.history_interval, 0},
+        frame_clock_{m.run.frame_interval > 0 ? m.run.frame_interval : m.run.end_time, 0},
+        settings_{0, m.run.bulk_viscosity_quadratic, m.run.bulk_viscosity_linear, true} {
+    stats_.threads = omp_get_max_threads();
+    stats_.min_dt = std::numeric_limits<real>::infinity();
+    clock_.skip(); // set-up is no phase
+    observer_.on_start(m.topology, history_columns(m));
+    clock_.lap(&PhaseSeconds::outputs);
+    compute_forces(0);
+    last_progress_ = wall_seconds();
+  }
+
+  // Phase 1-2: an invalid element pass stops the run; failed elements erode.
+  void check_element_pass() {
+    if (pass_.inverted != std::numeric_limits<index_t>::max())
+      failure_ = describe_inversion(m_, s_, pass_.inverted);
+    else if (pass_.non_finite)
+      failure_ = "non-finite stress at t = " + format_time(s_.time) + " s: the run went unstable";
+    if (pass_.failed > 0) {
+      erode_failed_elements(m_, s_);
+      refresh_contact_surfaces(m_, s_);
+    }
+  }
+
+  // Phase 3: dt(n) from the element pass, cut to land on the end time.
+  real next_step() {
+    const real dt_stable = m_.run.dt_safety * pass_.min_dt;
+    if (s_.step == 0) first_dt_ = dt_stable;
+    // A step that has collapsed by six orders of magnitude would never reach the end time: some
+    // element is being crushed (Laghos stops the same way when its step "crashes").
+    if (failure_.empty() && s_.step > 0 && dt_stable < 1e-6 * first_dt_)
+      failure_ = describe_collapse(m_, s_, first_dt_, dt_stable);
+    // Without deformable elements nothing limits the step: take a thousandth of the run, so
+    // that rigid bodies rotate accurately and every output interval gets its rows and frames.
+    const real dt_limit = std::isfinite(dt_stable) ? dt_stable : 1e-3 * end_;
+    return std::min(dt_limit, std::max(end_ - s_.time, 0.0));
+  }
+
+  // Phase 4: v(n+1/2); at the end (dt = 0) this still brings the velocities to t_n.
+  void advance_velocities(real dt) {
+    if (failure_.empty() && (dt_prev_ > 0 || dt > 0))
+      update_velocities(m_, 0.5 * dt_prev_, 0.5 * dt, s_);
+    clock_.lap(&PhaseSeconds::gather_update);
+  }
+
+  bool at_end() const {
+    const bool rebounded =
+        m_.rebound_body >= 0 && s_.rigid[m_.rebound_body].velocity_full_step.dot(
+                                    m_.rigid_bodies[m_.rebound_body].velocity0) < 0;
+    return s_.time >= end_ * (1 - 1e-12) || !failure_.empty() || rebounded;
+  }
+
+  // Phase 5: energy balance, history row and frame at t_n, when due.
+  void write_outputs(real dt, bool at_end) {
+    if (history_clock_.due(s_.time, end_) || at_end || s_.step % 200 == 0) check_energy(dt, at_end);
+    if (frame_clock_.due(s_.time, end_) || at_end || !failure_.empty()) {
+      observer_.on_frame(capture_frame(m_, s_));
+      frame_clock_.advance(s_.time);
+    }
+    clock_.lap(&PhaseSeconds::outputs);
+  }
+
+  // Phase 6: x(n+1).
+  void advance_positions(real dt) {
+    update_positions(m_, dt, s_);
+    s_.time += dt;
+    ++s_.step;
+    dt_prev_ = dt;
+    stats_.min_dt = std::min(stats_.min_dt, dt);
+    stats_.max_dt = std::max(stats_.max_dt, dt);
+    clock_.lap(&PhaseSeconds::gather_update);
+  }
+
+  // Phases 7-8 at x(n+1): element pass and gather, contact search and forces.
+  void compute_forces(real dt) {
+    settings_.dt = dt;
+    settings_.store_outputs = s_.step == 0 || frame_clock_.due(s_.time, end_);
+    pass_ = compute_internal_forces(m_, s_, settings_, &clock_);
+    search_contacts(m_, s_);
+    clock_.lap(&PhaseSeconds::contact_search);
+    apply_contact_forces(m_, s_, dt);
+    clock_.lap(&PhaseSeconds::contact_forces);
+  }
+
+  void report_progress() {
+    if ((s_.step & 63) != 0 || wall_seconds() - last_progress_ <= 0.5) return;
+    last_progress_ = wall_seconds();
+    observer_.on_progress(Progress{s_.time, end_, s_.step, last_progress_});
+    clock_.lap(&PhaseSeconds::outputs);
+  }
+
+  bool stopped() const { return !failure_.empty(); }
+
+  RunStatistics finish(bool completed) {
+    stats_.completed = completed;
+    stats_.stop_reason = failure_;
+    stats_.steps = s_.step;
+    stats_.end_time = s_.time;
+    stats_.wall_seconds = wall_seconds();
+    stats_.phases = clock_.seconds();
+    stats_.output_seconds = stats_.phases.outputs;
+    long elements = 0;
+    for (const TetBlock& b : m_.blocks)
+      elements += b.size();
+    if (s_.step > 0 && elements > 0)
+      stats_.ns_per_element_step = 1e9 * (stats_.wall_seconds - stats_.output_seconds) /
+                                   (double(elements) * double(s_.step));
+    if (!std::isfinite(stats_.min_dt)) stats_.min_dt = 0;
+    return stats_;
+  }
+
+private:
+  double wall_seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  }
+
+  // The balance at t_n; above 50 % error the run stops, naming the part whose energy grew most
+  // since the last check.
+  void check_energy(real dt, bool at_end) {
+    const EnergyReport e = energy_report(m_, s_);
+    if (!have_energy0_) energy0_ = e, have_energy0_ = true;
+    const real err = energy_error(e, energy0_);
+    stats_.energy_error = err;
+    if (history_clock_.due(s_.time, end_) || at_end) {
+      observer_.on_history(history_row(m_, s_, dt, e, err));
+      history_clock_.advance(s_.time);
+    }
+    if (failure_.empty() && s_.step > 10 && std::abs(err) > 0.5)
+      failure_ = describe_energy_growth(m_, s_, err, part_energy_, part_energy_time_);
+    part_energy_ = part_energies(m_, s_);
+    part_energy_time_ = s_.time;
+  }
+
+  const Model& m_;
+  Observer& observer_;
+  ThreadCount threads_;
+  std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
+  PhaseClock clock_;
+  SolverState s_;
+  RunStatistics stats_;
+  real end_;
+  OutputClock history_clock_, frame_clock_;
+  ElementPassSettings settings_;
+  ElementPassResult pass_;
+  std::string failure_;
+  EnergyReport energy0_;
+  bool have_energy0_ = false;
+  real dt_prev_ = 0, first_dt_ = 0;
+  double last_progress_ = 0;
+  std::vector<real> part_energy_; // part_energies at the last energy check
+  real part_energy_time_ = 0;
+};
+
 } // namespace
 
 RunStatistics run_model(const Model& m, Observer& observer) {
-  // The case's thread count holds for this run only; the caller's setting is restored after.
-  struct ThreadCount {
-    int saved = omp_get_max_threads();
-    explicit ThreadCount(int wanted) {
-      if (wanted > 0) omp_set_num_threads(wanted);
-    }
-    ~ThreadCount() { omp_set_num_threads(saved); }
-  } thread_count(m.run.threads);
-  RunStatistics stats;
-  stats.threads = omp_get_max_threads();
-  const auto wall_start = std::chrono::steady_clock::now();
-  const auto wall_seconds = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  };
-
-  // Observer calls are timed apart so that ns per element per step measures the solver only.
-  double output_seconds = 0;
-  const auto timed = [&](auto&& call) {
-    const double start = wall_seconds();
-    call();
-    output_seconds += wall_seconds() - start;
-  };
-  SolverState s = initial_state(m);
-  timed([&] { observer.on_start(m.topology, history_columns(m)); });
-  const real end = m.run.end_time;
-  OutputClock history_clock{m.run.history_interval, 0};
-  OutputClock frame_clock{m.run.frame_interval > 0 ? m.run.frame_interval : end, 0};
-
-  ElementPassSettings settings{0, m.run.bulk_viscosity_quadratic, m.run.bulk_viscosity_linear,
-                               true};
-  ElementPassResult pass = compute_internal_forces(m, s, settings);
-  compute_contact_forces(m, s, 0);
-  EnergyReport energy0;
-  bool have_energy0 = false;
-  real dt_prev = 0, first_dt = 0;
-  long elements = 0;
-  for (const TetBlock& b : m.blocks)
-    elements += b.size();
-  stats.min_dt = std::numeric_limits<real>::infinity();
-
-  auto last_progress = wall_seconds();
+  TimeLoop loop(m, observer);
   for (;;) {
-    // Stop on an invalid state: keep what was written, push the failing frame.
-    std::string failure;
-    if (pass.inverted != std::numeric_limits<index_t>::max())
-      failure = describe_inversion(m, s, pass.inverted);
-    else if (pass.non_finite)
-      failure = "non-finite stress at t = " + format_time(s.time) + " s: the run went unstable";
-    if (pass.failed > 0) {
-      erode_failed_elements(m, s);
-      refresh_contact_surfaces(m, s);
-    }
-
-    const real dt_stable = m.run.dt_safety * pass.min_dt;
-    if (s.step == 0) first_dt = dt_stable;
-    // A step that has collapsed by six orders of magnitude would never reach the end time: some
-    // element is being crushed (Laghos stops the same way when its step "crashes").
-    if (failure.empty() && s.step > 0 && dt_stable < 1e-6 * first_dt)
-      failure = describe_collapse(m, s, first_dt, dt_stable);
-    // Without deformable elements nothing limits the step: take a thousandth of the run, so
-    // that rigid bodies rotate accurately and every output interval gets its rows and frames.
-    const real dt_limit = std::isfinite(dt_stable) ? dt_stable : 1e-3 * end;
-    const real dt = std::min(dt_limit, std::max(end - s.time, 0.0));
-    // At the end (dt = 0) this still brings the velocities to t_n for the last outputs.
-    if (failure.empty() && (dt_prev > 0 || dt > 0))
-      update_velocities(m, 0.5 * dt_prev, 0.5 * dt, s);
-
-    const bool rebounded = m.rebound_body >= 0 && s.rigid[m.rebound_body].velocity_full_step.dot(
-                                                      m.rigid_bodies[m.rebound_body].velocity0) < 0;
-    const bool at_end = s.time >= end * (1 - 1e-12) || !failure.empty() || rebounded;
-    const bool history_due = history_clock.due(s.time, end) || at_end || s.step % 200 == 0;
-    if (history_due) {
-      const EnergyReport e = energy_report(m, s);
-      if (!have_energy0) energy0 = e, have_energy0 = true;
-      const real err = energy_error(e, energy0);
-      stats.energy_error = err;
-      if (history_clock.due(s.time, end) || at_end) {
-        timed([&] { observer.on_history(history_row(m, s, dt, e, err)); });
-        history_clock.advance(s.time);
-      }
-      if (failure.empty() && s.step > 10 && std::abs(err) > 0.5)
-        failure = "energy balance error " + format_time(100 * err) +
-                  " % at t = " + format_time(s.time) +
-                  " s: the run went unstable; reduce dt_safety";
-    }
-    if (frame_clock.due(s.time, end) || at_end || !failure.empty()) {
-      timed([&] { observer.on_frame(capture_frame(m, s)); });
-      frame_clock.advance(s.time);
-    }
-    if (!failure.empty()) {
-      stats.stop_reason = failure;
-      break;
-    }
-    if (at_end) {
-      stats.completed = true;
-      break;
-    }
-
-    update_positions(m, dt, s);
-    s.time += dt;
-    ++s.step;
-    dt_prev = dt;
-    stats.min_dt = std::min(stats.min_dt, dt);
-    stats.max_dt = std::max(stats.max_dt, dt);
-
-    settings.dt = dt;
-    settings.store_outputs = frame_clock.due(s.time, end);
-    pass = compute_internal_forces(m, s, settings);
-    compute_contact_forces(m, s, dt);
-
-    if ((s.step & 63) == 0 && wall_seconds() - last_progress > 0.5) {
-      last_progress = wall_seconds();
-      timed([&] { observer.on_progress(Progress{s.time, end, s.step, last_progress}); });
-    }
+    loop.check_element_pass();
+    const real dt = loop.next_step();
+    loop.advance_velocities(dt);
+    const bool at_end = loop.at_end();
+    loop.write_outputs(dt, at_end);
+    if (loop.stopped()) return loop.finish(false);
+    if (at_end) return loop.finish(true);
+    loop.advance_positions(dt);
+    loop.compute_forces(dt);
+    loop.report_progress();
   }
-  stats.steps = s.step;
-  stats.end_time = s.time;
-  stats.wall_seconds = wall_seconds();
-  stats.output_seconds = output_seconds;
-  if (s.step > 0 && elements > 0)
-    stats.ns_per_element_step =
-        1e9 * (stats.wall_seconds - output_seconds) / (double(elements) * double(s.step));
-  if (!std::isfinite(stats.min_dt)) stats.min_dt = 0;
-  return stats;
 }
 
 } // namespace blunt

@@ -1,6 +1,7 @@
 #include "model/solver/step_phases.hpp"
 
 #include "model/contact/penalty_contact.hpp"
+#include "model/core/parallel.hpp"
 #include "model/solver/rigid_bodies.hpp"
 
 #include <algorithm>
@@ -43,28 +44,61 @@ SolverState initial_state(const Model& m) {
     if (b.formulation == Formulation::tet4_anp) sum_nodal_reference_volumes(b, bs);
     s.blocks.push_back(std::move(bs));
   }
+  s.plan = make_element_pass_plan(m);
   for (const RigidBody& body : m.rigid_bodies)
     s.rigid.push_back(initial_rigid_state(body));
   return s;
 }
 
 ElementPassResult compute_internal_forces(const Model& m, SolverState& s,
-                                          const ElementPassSettings& settings) {
-  ElementPassResult result;
-  for (size_t b = 0; b < m.blocks.size(); ++b)
-    result.merge(
-        compute_block_forces(m, static_cast<int>(b), s, settings, s.blocks[b], s.corner_force));
+                                          const ElementPassSettings& settings, PhaseClock* clock) {
+  ElementPassPlan& plan = s.plan;
   std::swap(s.f_int_prev, s.f_int);
-  const auto n = static_cast<index_t>(m.x0.size());
+  const auto nodes = static_cast<index_t>(m.x0.size());
+  const auto chunks = static_cast<index_t>(plan.element_chunks.size());
+  const auto anp_chunks = static_cast<index_t>(plan.anp_node_chunks.size());
   const real dt = settings.dt;
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
-  for (index_t i = 0; i < n; ++i) {
-    Vec3 f = Vec3::Zero();
-    for (index_t k = m.node_corner_offsets[i]; k < m.node_corner_offsets[i + 1]; ++k)
-      f += s.corner_force[m.node_corners[k]];
-    s.f_int[i] = f;
-    s.node_work[i] -= 0.5 * dt * (s.f_int_prev[i] + f).dot(s.v[i]);
+  // One parallel region for the whole pass; chunks are handed out dynamically, so that a thread
+  // whose partner is descheduled (a busy machine) takes over its share instead of waiting for
+  // it. Which thread runs a chunk changes nothing: each writes only its own elements' slots.
+#pragma omp parallel if (chunks > 1 || nodes >= parallel_threshold)
+  {
+    if (anp_chunks > 0) {
+#pragma omp for schedule(dynamic, 1)
+      for (index_t c = 0; c < chunks; ++c) {
+        const BlockRange& chunk = plan.element_chunks[c];
+        const TetBlock& b = m.blocks[chunk.block];
+        if (b.formulation == Formulation::tet4_anp)
+          compute_chunk_volumes(b, chunk, s.x, s.blocks[chunk.block]);
+      }
+#pragma omp for schedule(dynamic, 1)
+      for (index_t c = 0; c < anp_chunks; ++c) {
+        const BlockRange& chunk = plan.anp_node_chunks[c];
+        average_chunk_jacobians(m.blocks[chunk.block], chunk, s.blocks[chunk.block]);
+      }
+    }
+#pragma omp for schedule(dynamic, 1)
+    for (index_t c = 0; c < chunks; ++c) {
+      const BlockRange& chunk = plan.element_chunks[c];
+      plan.chunk_results[c] =
+          compute_chunk_forces(m, chunk, s, settings, s.blocks[chunk.block], s.corner_force);
+    }
+#pragma omp master
+    if (clock) clock->lap(&PhaseSeconds::elements); // after the loop's barrier: all chunks done
+      // The gather: each node sums its corners in a fixed, ascending order.
+#pragma omp for schedule(dynamic, node_chunk_size)
+    for (index_t i = 0; i < nodes; ++i) {
+      Vec3 f = Vec3::Zero();
+      for (index_t k = m.node_corner_offsets[i]; k < m.node_corner_offsets[i + 1]; ++k)
+        f += s.corner_force[m.node_corners[k]];
+      s.f_int[i] = f;
+      s.node_work[i] -= 0.5 * dt * (s.f_int_prev[i] + f).dot(s.v[i]);
+    }
   }
+  if (clock) clock->lap(&PhaseSeconds::gather_update);
+  ElementPassResult result; // merged in chunk order
+  for (const ElementPassResult& r : plan.chunk_results)
+    result.merge(r);
   return result;
 }
 
@@ -97,7 +131,7 @@ void update_velocities(const Model& m, real dt_before, real dt_after, SolverStat
   s.energy.pending_external_work = 0;
   const auto n = static_cast<index_t>(m.x0.size());
   const real alpha = m.run.mass_damping;
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+#pragma omp parallel for schedule(dynamic, node_chunk_size) if (n >= parallel_threshold)
   for (index_t i = 0; i < n; ++i) {
     if (m.node_rigid_body[i] >= 0 || s.mass[i] <= 0) {
       s.v_full[i] = s.v[i];
@@ -145,7 +179,7 @@ void update_velocities(const Model& m, real dt_before, real dt_after, SolverStat
 
 void update_positions(const Model& m, real dt, SolverState& s) {
   const auto n = static_cast<index_t>(m.x0.size());
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+#pragma omp parallel for schedule(dynamic, node_chunk_size) if (n >= parallel_threshold)
   for (index_t i = 0; i < n; ++i)
     if (m.node_rigid_body[i] < 0) s.x[i] += dt * s.v[i];
   move_rigid_bodies(m, dt, s);

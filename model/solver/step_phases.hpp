@@ -4,6 +4,7 @@
 #pragma once
 
 #include "model/solver/element_forces.hpp"
+#include "model/solver/phase_clock.hpp"
 
 namespace blunt {
 
@@ -11,8 +12,10 @@ SolverState initial_state(const Model& m);
 
 // Element forces of every block into the corner slots, then the fixed-order gather per node.
 // Also books the internal work of the step that brought the nodes here (trapezoid rule).
+// With a clock, books the element loop on `elements` and the gather on `gather_update`.
 ElementPassResult compute_internal_forces(const Model& m, SolverState& s,
-                                          const ElementPassSettings& settings);
+                                          const ElementPassSettings& settings,
+                                          PhaseClock* clock = nullptr);
 
 // Removes the mass of elements that failed in the last pass from their nodes, booking the mass
 // and kinetic energy that leave the model.

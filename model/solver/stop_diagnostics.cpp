@@ -1,0 +1,85 @@
+#include "model/solver/stop_diagnostics.hpp"
+
+#include "model/elements/tet4.hpp"
+#include "model/solver/rigid_bodies.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace blunt {
+
+std::string describe_inversion(const Model& m, const SolverState& s, index_t global_e) {
+  for (size_t b = 0; b < m.blocks.size(); ++b) {
+    const TetBlock& block = m.blocks[b];
+    if (global_e >= block.size()) {
+      global_e -= block.size();
+      continue;
+    }
+    const auto& c = block.nodes[global_e];
+    const Mat3 F =
+        tet4::nodal_gradient({s.x[c[0]], s.x[c[1]], s.x[c[2]], s.x[c[3]]}, block.grad_N0[global_e]);
+    std::ostringstream msg;
+    msg << "element " << global_e << " of part '" << m.parts[block.part].name
+        << "' inverted at t = " << s.time << " s (J = " << F.determinant()
+        << "); reduce dt_safety, refine the mesh there, or use formulation = \"tet4_anp\"";
+    return msg.str();
+  }
+  return "an element inverted";
+}
+
+// The element with the smallest altitude: the one a collapsing time step points at.
+std::string describe_collapse(const Model& m, const SolverState& s, real first_dt, real dt) {
+  real smallest = std::numeric_limits<real>::infinity();
+  index_t which = 0, topo = 0;
+  int part = -1;
+  for (size_t b = 0; b < m.blocks.size(); ++b) {
+    const TetBlock& block = m.blocks[b];
+    for (index_t e = 0; e < block.size(); ++e, ++topo) {
+      if (!s.blocks[b].alive[e]) continue;
+      const auto& c = block.nodes[e];
+      const std::array<Vec3, 4> x{s.x[c[0]], s.x[c[1]], s.x[c[2]], s.x[c[3]]};
+      const real h = tet4::min_altitude(x, std::abs(tet4::signed_volume(x[0], x[1], x[2], x[3])));
+      if (h < smallest) smallest = h, which = topo, part = block.part;
+    }
+  }
+  std::ostringstream msg;
+  msg << "the time step collapsed from " << first_dt << " s to " << dt << " s at t = " << s.time
+      << " s: element " << which << " of part '" << (part >= 0 ? m.parts[part].name : "?")
+      << "' is crushed to an altitude of " << smallest
+      << " m; refine the mesh there, use formulation = \"tet4_anp\" or reduce the loading rate";
+  return msg.str();
+}
+
+std::vector<real> part_energies(const Model& m, const SolverState& s) {
+  std::vector<real> energy(m.parts.size(), 0);
+  for (size_t p = 0; p < m.parts.size(); ++p) {
+    const int body = m.parts[p].rigid_body;
+    if (body >= 0) {
+      energy[p] = rigid_kinetic_energy(m.rigid_bodies[body], s.rigid[body]);
+      continue;
+    }
+    for (const index_t n : m.part_nodes[p])
+      energy[p] += 0.5 * s.mass[n] * s.v_full[n].squaredNorm() + s.node_work[n];
+  }
+  return energy;
+}
+
+std::string describe_energy_growth(const Model& m, const SolverState& s, real error,
+                                   const std::vector<real>& before, real t_before) {
+  const std::vector<real> now = part_energies(m, s);
+  size_t worst = 0;
+  real growth = -std::numeric_limits<real>::infinity();
+  for (size_t p = 0; p < now.size() && p < before.size(); ++p)
+    if (now[p] - before[p] > growth) growth = now[p] - before[p], worst = p;
+  std::ostringstream msg;
+  msg << "energy balance error " << 100 * error << " % at t = " << s.time
+      << " s: the run went unstable";
+  if (!now.empty() && std::isfinite(growth))
+    msg << "; part '" << m.parts[worst].name << "' gained the most energy since t = " << t_before
+        << " s (" << growth << " J, kinetic plus internal work)";
+  msg << "; reduce dt_safety, lower the penalty_scale of its contacts, or refine its mesh";
+  return msg.str();
+}
+
+} // namespace blunt
