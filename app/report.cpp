@@ -290,6 +290,7 @@ json run_statistics_json(const RunStatistics& s) {
           {"ns_per_element_step", s.ns_per_element_step},
           {"energy_error", s.energy_error},
           {"threads", s.threads},
+          {"wait_policy", s.wait_policy},
           {"phase_seconds",
            {{"elements", s.phases.elements},
             {"contact_search", s.phases.contact_search},

@@ -57,6 +57,7 @@ struct RunStatistics {
   double ns_per_element_step = 0; // solver wall time (without outputs) / (elements * steps)
   real energy_error = 0;          // final relative energy-balance error
   int threads = 1;
+  std::string wait_policy; // OpenMP wait policy of idle threads, from OMP_WAIT_POLICY
   PhaseSeconds phases;
 };
 

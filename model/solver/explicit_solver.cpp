@@ -9,6 +9,7 @@
 #include "model/solver/run.hpp"
 #include "model/solver/step_phases.hpp"
 #include "model/solver/stop_diagnostics.hpp"
+#include "model/solver/wait_policy.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -56,6 +57,7 @@ public:
         frame_clock_{m.run.frame_interval > 0 ? m.run.frame_interval : m.run.end_time, 0},
         settings_{0, m.run.bulk_viscosity_quadratic, m.run.bulk_viscosity_linear, true} {
     stats_.threads = omp_get_max_threads();
+    stats_.wait_policy = omp_wait_policy();
     stats_.min_dt = std::numeric_limits<real>::infinity();
     clock_.skip(); // set-up is no phase
     observer_.on_start(m.topology, history_columns(m));
