@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <omp.h>
 
 namespace blunt {
 
@@ -138,8 +139,10 @@ void search_if_due(const ContactPair& pair, const ContactState& cs, ContactPairS
     ps.search_due = moved > pair.margin;
   }
   if (!ps.search_due) return;
-  // The two directions are independent searches: one per thread.
+  // The two directions are independent searches: one per thread (never more threads than the
+  // run allows).
   const bool parallel =
+      omp_get_max_threads() > 1 &&
       surface[0]->nodes.size() + surface[1]->nodes.size() >= size_t(contact_parallel_threshold);
 #pragma omp parallel for schedule(static, 1) num_threads(2) if (parallel)
   for (int side = 0; side < 2; ++side)
