@@ -58,158 +58,124 @@ ElementPassPlan make_element_pass_plan(const Model& model) {
 
 namespace {
 
-// The kernel's steps for one element, each inlined into the monomorphic chunk loop (g++ stops
-// inlining small functions inside a large kernel unless told to).
-#define BLUNT_INLINE [[gnu::always_inline]] inline
-
-// Geometry of one element at the current positions.
-struct ElementKinematics {
-  Mat3 F;                 // deformation gradient
-  real J = 0;             // det F
-  std::array<Vec3, 4> gx; // spatial shape gradients grad_x N_a
-  real div_v = 0;         // tr D
-  real length = 0;        // smallest altitude
-};
-
-// F and J; false when the element is inverted (J <= 0 or not a number).
-BLUNT_INLINE bool deformation(const std::array<Vec3, 4>& xa, const tet4::ShapeGradients& g0,
-                              ElementKinematics& k, Mat3& cof) {
-  k.F = tet4::nodal_gradient(xa, g0);
-  cof = tet4::cofactor(k.F); // J F^-T
-  k.J = k.F.col(0).dot(cof.col(0));
-  return k.J > 0;
-}
-
-// Spatial shape gradients grad_x N_a = F^-T grad_X N_a. They give the divergence of the velocity
-// (tr D = sum_a v_a . grad_x N_a), the smallest altitude (1 / max_a |grad_x N_a|, since N_a falls
-// from 1 to 0 across the altitude from node a) and the corner forces.
-BLUNT_INLINE void spatial_gradients(const Mat3& cof, const tet4::ShapeGradients& g0,
-                                    const std::array<Vec3, 4>& va, ElementKinematics& k) {
-  const Mat3 F_invT = cof * (1 / k.J); // one division, not nine
-  auto& gx = k.gx;
-  gx[1] = tet4::mul(F_invT, g0[0]);
-  gx[2] = tet4::mul(F_invT, g0[1]);
-  gx[3] = tet4::mul(F_invT, g0[2]);
-  gx[0] = -(gx[1] + gx[2] + gx[3]);
-  k.div_v = va[0].dot(gx[0]) + va[1].dot(gx[1]) + va[2].dot(gx[2]) + va[3].dot(gx[3]);
-  k.length = 1 / std::sqrt(std::max(std::max(gx[0].squaredNorm(), gx[1].squaredNorm()),
-                                    std::max(gx[2].squaredNorm(), gx[3].squaredNorm())));
-}
-
-// Bulk viscosity (LS-DYNA theory manual, solid elements): for a compressing element,
-// q = rho l (Q1^2 l d^2 - Q2 c d) with d = tr(D) < 0; the stable step shrinks to
-// l / (Q + sqrt(Q^2 + c^2)), Q = Q2 c + Q1^2 l |d|.
-struct BulkViscosity {
-  real q = 0;         // viscous pressure, Pa
-  real stable_dt = 0; // before the safety factor
-};
-
-BLUNT_INLINE BulkViscosity bulk_viscosity(const ElementKinematics& k, real rho0, real c, real q1_sq,
-                                          real q2) {
-  real q = 0, Q = 0;
-  if (k.div_v < 0) {
-    const real rho = rho0 / k.J;
-    const real l = k.length, d = k.div_v;
-    q = rho * l * (q1_sq * l * d * d - q2 * c * d);
-    Q = q2 * c + q1_sq * l * (-d);
-  }
-  return {q, k.length / (Q + std::sqrt(Q * Q + c * c))};
-}
-
-// f_a = -v sigma grad_x N_a with sigma = cauchy - q I; false when the stress is not finite.
-BLUNT_INLINE bool corner_forces(const Mat3& cauchy, real q, real volume, const ElementKinematics& k,
-                                Vec3* cf) {
-  Mat3 sigma = cauchy;
-  sigma.diagonal().array() -= q;
-  const Mat3 A = -volume * sigma;
-  cf[1] = tet4::mul(A, k.gx[1]);
-  cf[2] = tet4::mul(A, k.gx[2]);
-  cf[3] = tet4::mul(A, k.gx[3]);
-  cf[0] = -(cf[1] + cf[2] + cf[3]);
-  return sigma.allFinite();
-}
-
-BLUNT_INLINE void zero_corners(Vec3* cf) {
-  cf[0] = cf[1] = cf[2] = cf[3] = Vec3::Zero();
-}
-
-BLUNT_INLINE bool fails(const FailureCriterion& failure, const LawOutput& out, const Mat3& F) {
-  if (!failure.active()) return false;
-  const real mps = failure.kind == FailureCriterion::Kind::max_principal_strain
-                       ? max_principal_log_strain(F)
-                       : 0;
-  return failure.failed(out, mps);
-}
-
-BLUNT_INLINE void erode(index_t e, const LawOutput& out, real V0, BlockState& s) {
-  s.alive[e] = 0;
-  s.failed_now[e] = 1;
-  s.eroded_energy[e] = out.stored_energy * V0;
-}
-
-BLUNT_INLINE void store_outputs(index_t e, const LawOutput& out, BlockState& s) {
-  s.cauchy[e] = {out.cauchy(0, 0), out.cauchy(1, 1), out.cauchy(2, 2),
-                 out.cauchy(0, 1), out.cauchy(1, 2), out.cauchy(0, 2)};
-  s.plastic_strain[e] = out.plastic_strain;
-}
-
 // One chunk of one block with a known law and formulation: no virtual call, no allocation.
+// Per element: kinematics (F, J, spatial gradients, div v, altitude) -> law -> bulk viscosity
+// and stable step -> energy book-keeping -> failure -> corner forces -> frame outputs. The steps
+// stay in one loop body on purpose: split into inlined helpers (ElementKinematics,
+// bulk_viscosity, corner_forces) the same arithmetic ran 15-20 % slower on one thread with g++ 12
+// (measured with BM_mooney_rivlin_anp_in_cache, CPU time, same sitting).
 template <class Law, bool averaged_pressure>
 ElementPassResult chunk_kernel(const Law& law, std::vector<typename Law::State>& law_states,
                                const TetBlock& b, const BlockRange& chunk, const Material& mat,
                                const SolverState& kin, const ElementPassSettings& set,
                                BlockState& s, std::vector<Vec3>& corner_force) {
   const real q1_sq = set.bulk_quadratic * set.bulk_quadratic;
-  ElementPassResult r;
-  for (index_t e = chunk.first; e < chunk.last; ++e) {
+  const real q2 = set.bulk_linear;
+  const FailureCriterion& failure = mat.failure;
+  // Reductions in locals, not in the returned struct (a store to any real might alias those).
+  real min_dt = std::numeric_limits<real>::infinity();
+  index_t inverted = std::numeric_limits<index_t>::max();
+  long failed = 0;
+  int non_finite = 0;
+  const index_t first = chunk.first, last = chunk.last;
+  for (index_t e = first; e < last; ++e) {
     Vec3* cf = &corner_force[static_cast<size_t>(b.first_corner) + 4 * static_cast<size_t>(e)];
     if (!s.alive[e]) {
-      zero_corners(cf);
+      cf[0] = cf[1] = cf[2] = cf[3] = Vec3::Zero();
       continue;
     }
     const auto& conn = b.nodes[e];
     const std::array<Vec3, 4> xa{kin.x[conn[0]], kin.x[conn[1]], kin.x[conn[2]], kin.x[conn[3]]};
-    ElementKinematics k;
-    Mat3 cof;
-    if (!deformation(xa, b.grad_N0[e], k, cof)) {
-      r.inverted = std::min(r.inverted, e);
-      zero_corners(cf);
+    const std::array<Vec3, 4> va{kin.v[conn[0]], kin.v[conn[1]], kin.v[conn[2]], kin.v[conn[3]]};
+    const tet4::ShapeGradients& g0 = b.grad_N0[e]; // dN1/dX, dN2/dX, dN3/dX
+
+    const Mat3 F = tet4::nodal_gradient(xa, g0);
+    const Mat3 cof = tet4::cofactor(F); // J F^-T
+    const real J = F.col(0).dot(cof.col(0));
+    if (!(J > 0)) {
+      inverted = std::min(inverted, e);
+      cf[0] = cf[1] = cf[2] = cf[3] = Vec3::Zero();
       continue;
     }
-    real J_vol = k.J;
-    if constexpr (averaged_pressure)
+    real J_vol = J;
+    if constexpr (averaged_pressure) {
       J_vol = 0.25 *
               (s.nodal_J[conn[0]] + s.nodal_J[conn[1]] + s.nodal_J[conn[2]] + s.nodal_J[conn[3]]);
-    LawOutput out;
-    law.update(LawInput{k.F, J_vol, set.dt}, law_states[e], out);
+    }
 
-    const std::array<Vec3, 4> va{kin.v[conn[0]], kin.v[conn[1]], kin.v[conn[2]], kin.v[conn[3]]};
-    spatial_gradients(cof, b.grad_N0[e], va, k);
+    LawOutput out;
+    law.update(LawInput{F, J_vol, set.dt}, law_states[e], out);
+    const real J_prev = s.J[e];
+    s.J[e] = J;
+
+    const real V0 = b.volume0[e];
+    const real volume = V0 * J;
+    // Spatial shape gradients grad_x N_a = F^-T grad_X N_a. They give the divergence of the
+    // velocity (tr D = sum_a v_a . grad_x N_a), the smallest altitude (1 / max_a |grad_x N_a|,
+    // since N_a falls from 1 to 0 across the altitude from node a) and the corner forces.
+    const Mat3 F_invT = cof * (1 / J); // one division, not nine
+    std::array<Vec3, 4> gx;
+    gx[1] = tet4::mul(F_invT, g0[0]);
+    gx[2] = tet4::mul(F_invT, g0[1]);
+    gx[3] = tet4::mul(F_invT, g0[2]);
+    gx[0] = -(gx[1] + gx[2] + gx[3]);
+    const real div_v = va[0].dot(gx[0]) + va[1].dot(gx[1]) + va[2].dot(gx[2]) + va[3].dot(gx[3]);
+    const real l = 1 / std::sqrt(std::max(std::max(gx[0].squaredNorm(), gx[1].squaredNorm()),
+                                          std::max(gx[2].squaredNorm(), gx[3].squaredNorm())));
+
+    // Bulk viscosity (LS-DYNA theory manual, solid elements): for a compressing element,
+    // q = rho l (Q1^2 l d^2 - Q2 c d) with d = tr(D) < 0; the stable step shrinks to
+    // l / (Q + sqrt(Q^2 + c^2)), Q = Q2 c + Q1^2 l |d|.
     const real scale = b.density_scale_of(e);
     const real c = scale == 1 ? out.wave_speed : out.wave_speed / std::sqrt(scale);
-    const BulkViscosity bulk = bulk_viscosity(k, mat.density * scale, c, q1_sq, set.bulk_linear);
-    r.min_dt = std::min(r.min_dt, bulk.stable_dt);
-
+    real q = 0, Q = 0;
+    if (div_v < 0) {
+      const real rho = mat.density * scale / J;
+      q = rho * l * (q1_sq * l * div_v * div_v - q2 * c * div_v);
+      Q = q2 * c + q1_sq * l * (-div_v);
+    }
+    min_dt = std::min(min_dt, l / (Q + std::sqrt(Q * Q + c * c)));
     // Work of the viscous pressure over the step, by the trapezoid rule like the nodal work.
-    const real V0 = b.volume0[e];
-    s.bulk_viscous_work[e] += 0.5 * (s.bulk_q[e] + bulk.q) * V0 * (s.J[e] - k.J);
-    s.bulk_q[e] = bulk.q;
-    s.J[e] = k.J;
+    s.bulk_viscous_work[e] += 0.5 * (s.bulk_q[e] + q) * V0 * (J_prev - J);
+    s.bulk_q[e] = q;
     if (out.dissipation_increment != 0) s.dissipated[e] += out.dissipation_increment * V0;
 
-    if (fails(mat.failure, out, k.F)) {
-      erode(e, out, V0, s);
-      ++r.failed;
-      zero_corners(cf);
-      continue;
+    if (failure.active()) {
+      const real mps = failure.kind == FailureCriterion::Kind::max_principal_strain
+                           ? max_principal_log_strain(F)
+                           : 0;
+      if (failure.failed(out, mps)) {
+        s.alive[e] = 0;
+        s.failed_now[e] = 1;
+        s.eroded_energy[e] = out.stored_energy * V0;
+        ++failed;
+        cf[0] = cf[1] = cf[2] = cf[3] = Vec3::Zero();
+        continue;
+      }
     }
-    if (!corner_forces(out.cauchy, bulk.q, V0 * k.J, k, cf)) r.non_finite = true;
-    if (set.store_outputs) store_outputs(e, out, s);
+
+    Mat3 sigma = out.cauchy;
+    sigma.diagonal().array() -= q;
+    if (!sigma.allFinite()) non_finite = 1;
+    const Mat3 A = -volume * sigma; // f_a = -v sigma grad_x N_a
+    cf[1] = tet4::mul(A, gx[1]);
+    cf[2] = tet4::mul(A, gx[2]);
+    cf[3] = tet4::mul(A, gx[3]);
+    cf[0] = -(cf[1] + cf[2] + cf[3]);
+
+    if (set.store_outputs) {
+      s.cauchy[e] = {out.cauchy(0, 0), out.cauchy(1, 1), out.cauchy(2, 2),
+                     out.cauchy(0, 1), out.cauchy(1, 2), out.cauchy(0, 2)};
+      s.plastic_strain[e] = out.plastic_strain;
+    }
   }
+  ElementPassResult r;
+  r.min_dt = min_dt;
+  r.inverted = inverted;
+  r.failed = failed;
+  r.non_finite = non_finite;
   return r;
 }
-
-#undef BLUNT_INLINE
 
 } // namespace
 
