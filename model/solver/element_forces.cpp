@@ -7,22 +7,20 @@
 
 namespace blunt {
 
-namespace {
-
 // Averaged nodal pressure tetrahedron (Bonet & Burton 1998, Commun. Numer. Meth. Engng 14:437):
 // each node's Jacobian is the ratio of current to reference volume of the (alive) elements of
 // the block around it, and an element's volumetric Jacobian is the mean of its nodes'. The
 // deviatoric response stays element-wise, so only the volumetric constraint is relaxed.
-void average_nodal_jacobians(const TetBlock& b, const std::vector<Vec3>& x, BlockState& s) {
-  const index_t n = b.size();
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
-  for (index_t e = 0; e < n; ++e) {
+void compute_chunk_volumes(const TetBlock& b, const BlockRange& chunk, const std::vector<Vec3>& x,
+                           BlockState& s) {
+  for (index_t e = chunk.first; e < chunk.last; ++e) {
     const auto& c = b.nodes[e];
     s.current_volume[e] = s.alive[e] ? tet4::signed_volume(x[c[0]], x[c[1]], x[c[2]], x[c[3]]) : 0;
   }
-  const auto local_count = static_cast<index_t>(b.local_to_global.size());
-#pragma omp parallel for schedule(static) if (local_count >= parallel_threshold)
-  for (index_t a = 0; a < local_count; ++a) {
+}
+
+void average_chunk_jacobians(const TetBlock& b, const BlockRange& nodes, BlockState& s) {
+  for (index_t a = nodes.first; a < nodes.last; ++a) {
     real v = 0; // eroded elements hold a current volume of 0
     for (index_t k = b.local_node_elem_offsets[a]; k < b.local_node_elem_offsets[a + 1]; ++k)
       v += s.current_volume[b.local_node_elems[k]];
@@ -30,8 +28,6 @@ void average_nodal_jacobians(const TetBlock& b, const std::vector<Vec3>& x, Bloc
     s.nodal_J[b.local_to_global[a]] = v0 > 0 ? v / v0 : 1;
   }
 }
-
-} // namespace
 
 void sum_nodal_reference_volumes(const TetBlock& b, BlockState& s) {
   const auto local_count = static_cast<index_t>(b.local_to_global.size());
@@ -43,25 +39,46 @@ void sum_nodal_reference_volumes(const TetBlock& b, BlockState& s) {
     }
 }
 
+ElementPassPlan make_element_pass_plan(const Model& model) {
+  ElementPassPlan plan;
+  const auto cut = [](int block, index_t count, index_t size, std::vector<BlockRange>& into) {
+    for (index_t first = 0; first < count; first += size)
+      into.push_back({block, first, std::min(count, first + size)});
+  };
+  for (size_t b = 0; b < model.blocks.size(); ++b) {
+    const TetBlock& block = model.blocks[b];
+    cut(static_cast<int>(b), block.size(), element_chunk_size, plan.element_chunks);
+    if (block.formulation == Formulation::tet4_anp)
+      cut(static_cast<int>(b), static_cast<index_t>(block.local_to_global.size()), node_chunk_size,
+          plan.anp_node_chunks);
+  }
+  plan.chunk_results.resize(plan.element_chunks.size());
+  return plan;
+}
+
 namespace {
 
+// One chunk of one block with a known law and formulation: no virtual call, no allocation.
+// Per element: kinematics (F, J, spatial gradients, div v, altitude) -> law -> bulk viscosity
+// and stable step -> energy book-keeping -> failure -> corner forces -> frame outputs. The steps
+// stay in one loop body on purpose: split into inlined helpers (ElementKinematics,
+// bulk_viscosity, corner_forces) the same arithmetic ran 15-20 % slower on one thread with g++ 12
+// (measured with BM_mooney_rivlin_anp_in_cache, CPU time, same sitting).
 template <class Law, bool averaged_pressure>
-ElementPassResult block_kernel(const Law& law, std::vector<typename Law::State>& law_states,
-                               const TetBlock& b, const Material& mat, const SolverState& kin,
-                               const ElementPassSettings& set, BlockState& s,
-                               std::vector<Vec3>& corner_force) {
-  const index_t n = b.size();
+ElementPassResult chunk_kernel(const Law& law, std::vector<typename Law::State>& law_states,
+                               const TetBlock& b, const BlockRange& chunk, const Material& mat,
+                               const SolverState& kin, const ElementPassSettings& set,
+                               BlockState& s, std::vector<Vec3>& corner_force) {
   const real q1_sq = set.bulk_quadratic * set.bulk_quadratic;
   const real q2 = set.bulk_linear;
   const FailureCriterion& failure = mat.failure;
+  // Reductions in locals, not in the returned struct (a store to any real might alias those).
   real min_dt = std::numeric_limits<real>::infinity();
   index_t inverted = std::numeric_limits<index_t>::max();
   long failed = 0;
   int non_finite = 0;
-
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold) \
-    reduction(min : min_dt, inverted) reduction(+ : failed) reduction(max : non_finite)
-  for (index_t e = 0; e < n; ++e) {
+  const index_t first = chunk.first, last = chunk.last;
+  for (index_t e = first; e < last; ++e) {
     Vec3* cf = &corner_force[static_cast<size_t>(b.first_corner) + 4 * static_cast<size_t>(e)];
     if (!s.alive[e]) {
       cf[0] = cf[1] = cf[2] = cf[3] = Vec3::Zero();
@@ -156,30 +173,30 @@ ElementPassResult block_kernel(const Law& law, std::vector<typename Law::State>&
   r.min_dt = min_dt;
   r.inverted = inverted;
   r.failed = failed;
-  r.non_finite = non_finite != 0;
+  r.non_finite = non_finite;
   return r;
 }
 
 } // namespace
 
-ElementPassResult compute_block_forces(const Model& model, int block_index, const SolverState& kin,
-                                       const ElementPassSettings& settings, BlockState& s,
-                                       std::vector<Vec3>& corner_force) {
-  const TetBlock& b = model.blocks[block_index];
+ElementPassResult compute_chunk_forces(const Model& model, const BlockRange& chunk,
+                                       const SolverState& kin, const ElementPassSettings& settings,
+                                       BlockState& s, std::vector<Vec3>& corner_force) {
+  const TetBlock& b = model.blocks[chunk.block];
   const Material& mat = model.materials[b.material];
   const bool averaged = b.formulation == Formulation::tet4_anp;
-  if (averaged) average_nodal_jacobians(b, kin.x, s);
   ElementPassResult r = std::visit(
       [&](const auto& law) {
         using Law = std::decay_t<decltype(law)>;
         auto& states = std::get<std::vector<typename Law::State>>(s.law_states);
-        return averaged
-                   ? block_kernel<Law, true>(law, states, b, mat, kin, settings, s, corner_force)
-                   : block_kernel<Law, false>(law, states, b, mat, kin, settings, s, corner_force);
+        return averaged ? chunk_kernel<Law, true>(law, states, b, chunk, mat, kin, settings, s,
+                                                  corner_force)
+                        : chunk_kernel<Law, false>(law, states, b, chunk, mat, kin, settings, s,
+                                                   corner_force);
       },
       *mat.law);
   if (r.inverted != std::numeric_limits<index_t>::max())
-    r.inverted += model.block_tet_offset[block_index];
+    r.inverted += model.block_tet_offset[chunk.block];
   return r;
 }
 
