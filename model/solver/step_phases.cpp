@@ -58,26 +58,28 @@ ElementPassResult compute_internal_forces(const Model& m, SolverState& s,
   const auto chunks = static_cast<index_t>(plan.element_chunks.size());
   const auto anp_chunks = static_cast<index_t>(plan.anp_node_chunks.size());
   const real dt = settings.dt;
-  // One parallel region for the whole pass; chunks are handed out dynamically, so that a thread
-  // whose partner is descheduled (a busy machine) takes over its share instead of waiting for
-  // it. Which thread runs a chunk changes nothing: each writes only its own elements' slots.
+  // One parallel region for the whole pass. Chunks are handed out statically: a thread then
+  // gathers the nodes of roughly the elements it computed, whose corner forces are still in its
+  // cache (dynamic hand-out measured 75 -> 88-94 ns per element-step on two threads, 100k-tet
+  // Mooney-Rivlin ANP block, and gained nothing beside a busy process once threads wait
+  // passively). Which thread runs a chunk changes nothing: each writes only its own slots.
 #pragma omp parallel if (chunks > 1 || nodes >= parallel_threshold)
   {
     if (anp_chunks > 0) {
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(static)
       for (index_t c = 0; c < chunks; ++c) {
         const BlockRange& chunk = plan.element_chunks[c];
         const TetBlock& b = m.blocks[chunk.block];
         if (b.formulation == Formulation::tet4_anp)
           compute_chunk_volumes(b, chunk, s.x, s.blocks[chunk.block]);
       }
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(static)
       for (index_t c = 0; c < anp_chunks; ++c) {
         const BlockRange& chunk = plan.anp_node_chunks[c];
         average_chunk_jacobians(m.blocks[chunk.block], chunk, s.blocks[chunk.block]);
       }
     }
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(static)
     for (index_t c = 0; c < chunks; ++c) {
       const BlockRange& chunk = plan.element_chunks[c];
       plan.chunk_results[c] =
@@ -86,7 +88,7 @@ ElementPassResult compute_internal_forces(const Model& m, SolverState& s,
 #pragma omp master
     if (clock) clock->lap(&PhaseSeconds::elements); // after the loop's barrier: all chunks done
       // The gather: each node sums its corners in a fixed, ascending order.
-#pragma omp for schedule(dynamic, node_chunk_size)
+#pragma omp for schedule(static)
     for (index_t i = 0; i < nodes; ++i) {
       Vec3 f = Vec3::Zero();
       for (index_t k = m.node_corner_offsets[i]; k < m.node_corner_offsets[i + 1]; ++k)
@@ -131,7 +133,7 @@ void update_velocities(const Model& m, real dt_before, real dt_after, SolverStat
   s.energy.pending_external_work = 0;
   const auto n = static_cast<index_t>(m.x0.size());
   const real alpha = m.run.mass_damping;
-#pragma omp parallel for schedule(dynamic, node_chunk_size) if (n >= parallel_threshold)
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
   for (index_t i = 0; i < n; ++i) {
     if (m.node_rigid_body[i] >= 0 || s.mass[i] <= 0) {
       s.v_full[i] = s.v[i];
@@ -179,7 +181,7 @@ void update_velocities(const Model& m, real dt_before, real dt_after, SolverStat
 
 void update_positions(const Model& m, real dt, SolverState& s) {
   const auto n = static_cast<index_t>(m.x0.size());
-#pragma omp parallel for schedule(dynamic, node_chunk_size) if (n >= parallel_threshold)
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
   for (index_t i = 0; i < n; ++i)
     if (m.node_rigid_body[i] < 0) s.x[i] += dt * s.v[i];
   move_rigid_bodies(m, dt, s);

@@ -1,12 +1,16 @@
 // The `run` object of report.json accounts for the run's wall time phase by phase.
 #include "app/cli.hpp"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
 #include <unistd.h>
+#include <utility>
+#include <vector>
 
 namespace blunt {
 namespace {
@@ -37,6 +41,30 @@ TEST(RunReport, PhaseSecondsArePresentNonNegativeAndWithinTheWallTime) {
   EXPECT_EQ(phases.size(), 5u);
   EXPECT_GT(phases["elements"].get<double>(), 0);
   EXPECT_LE(sum, run["wall_seconds"].get<double>());
+}
+
+// The blunt executable waits passively at OpenMP barriers unless the user chose a policy or a
+// spin count (app/main.cpp): the run's report says which policy it saw.
+std::string wait_policy_of_a_run(const std::vector<std::pair<const char*, const char*>>& env) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("blunt_wait_policy_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  std::string command = "env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT";
+  for (const auto& [name, value] : env)
+    command += std::string(" ") + name + "=" + value;
+  command += std::string(" ") + BLUNT_EXECUTABLE + " run " + BLUNT_SOURCE_DIR +
+             "/cases/examples/steel_bar.toml -o " + dir.string() + " -q > /dev/null 2>&1";
+  if (std::system(command.c_str()) != 0) return "run failed";
+  std::ifstream file(dir / "report.json");
+  const std::string policy = nlohmann::json::parse(file)["run"]["wait_policy"];
+  fs::remove_all(dir);
+  return policy;
+}
+
+TEST(RunReport, ThreadsWaitPassivelyUnlessTheUserChoseOtherwise) {
+  EXPECT_EQ(wait_policy_of_a_run({}), "passive");
+  EXPECT_EQ(wait_policy_of_a_run({{"OMP_WAIT_POLICY", "active"}}), "active");
+  EXPECT_NE(wait_policy_of_a_run({{"GOMP_SPINCOUNT", "1000"}}), "passive");
 }
 
 } // namespace
