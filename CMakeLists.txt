@@ -12,6 +12,10 @@ endif()
 option(BLUNT_WERROR "Treat warnings as errors (CI builds)" ON)
 option(BLUNT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BLUNT_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# Target instruction set, e.g. x86-64-v3 (AVX2, FMA) or native: faster element loops on the machine
+# it names, but the binary runs only there, and fused multiply-adds change the last bits of results
+# (a run stays bitwise identical for any thread count within one build). Empty: baseline x86-64.
+set(BLUNT_ARCH "" CACHE STRING "-march= value for blunt's own code (empty: the compiler default)")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
@@ -41,6 +45,9 @@ target_compile_options(blunt_options INTERFACE -Wall -Wextra $<$<BOOL:${BLUNT_WE
 # sqrt and friends need not set errno (nothing reads it): lets the compiler use the sqrt
 # instruction without a library fallback. Results are unchanged.
 target_compile_options(blunt_options INTERFACE -fno-math-errno)
+if(BLUNT_ARCH)
+  target_compile_options(blunt_options INTERFACE -march=${BLUNT_ARCH})
+endif()
 # g++ 12 at -O3 reports a false -Wrestrict inside std::string concatenation (GCC bug 105651).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(blunt_options INTERFACE -Wno-restrict)
