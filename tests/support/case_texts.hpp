@@ -30,6 +30,23 @@ block = { origin = [0, 0, 0], size = ["100 mm", "10 mm", "10 mm"], divisions = [
 
 inline const std::string minimal = run_block + steel + bar;
 
+// A [run] and a cortical-bone-like plastic material, and a one-cell part of it.
+inline const std::string plastic_rib = run_block + R"(
+[[material]]
+name = "rib"
+law = "plastic_kinematic"
+density = 2000
+E = "11.5 GPa"
+nu = 0.3
+sigma_y = "88 MPa"
+)";
+inline const std::string rib_part = R"(
+[[part]]
+name = "rib"
+material = "rib"
+block = { size = [1, 1, 1], divisions = [1, 1, 1] }
+)";
+
 // 1-based number of the first line of `text` containing `needle`.
 inline int line_with(const std::string& text, const std::string& needle) {
   const std::size_t at = text.find(needle);

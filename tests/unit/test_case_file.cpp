@@ -195,20 +195,7 @@ boundary = "left_end"
 }
 
 TEST_F(CaseFileTest, DefaultsAreFilledIn) {
-  const std::string text = run_block + R"(
-[[material]]
-name = "rib"
-law = "plastic_kinematic"
-density = 2000
-E = "11.5 GPa"
-nu = 0.3
-sigma_y = "88 MPa"
-)" + R"(
-[[part]]
-name = "rib"
-material = "rib"
-block = { size = [1, 1, 1], divisions = [1, 1, 1] }
-
+  const std::string text = plastic_rib + rib_part + R"(
 [[fix]]
 part = "rib"
 )";

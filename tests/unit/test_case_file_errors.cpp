@@ -25,21 +25,6 @@ void PrintTo(const BadCase& c, std::ostream* out) {
   *out << c.name;
 }
 
-const std::string plastic_rib = run_block + R"(
-[[material]]
-name = "rib"
-law = "plastic_kinematic"
-density = 2000
-E = "11.5 GPa"
-nu = 0.3
-sigma_y = "88 MPa"
-)";
-const std::string rib_part = R"(
-[[part]]
-name = "rib"
-material = "rib"
-block = { size = [1, 1, 1], divisions = [1, 1, 1] }
-)";
 const std::string steel_without_E = run_block + R"(
 [[material]]
 name = "steel"
