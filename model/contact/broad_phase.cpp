@@ -1,8 +1,11 @@
 #include "model/contact/broad_phase.hpp"
 
+#include "model/contact/closest_point.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace blunt {
 
@@ -94,6 +97,37 @@ CandidateLists find_candidates(const ContactSurface& slave, const ContactSurface
   for (size_t k = 0; k < ns; ++k)
     out.offsets[k + 1] += out.offsets[k];
   return out;
+}
+
+void keep_possible_nearest(CandidateLists& candidates, const ContactSurface& slave,
+                           const ContactSurface& master, const std::vector<Vec3>& x, real margin) {
+  CandidateLists kept;
+  kept.offsets.reserve(candidates.offsets.size());
+  kept.faces.reserve(candidates.faces.size());
+  std::vector<real> distance;
+  const auto ns = static_cast<index_t>(slave.nodes.size());
+  for (index_t k = 0; k < ns && k + 1 < static_cast<index_t>(candidates.offsets.size()); ++k) {
+    const index_t node = slave.nodes[k];
+    const Vec3& p = x[node];
+    const index_t first = candidates.offsets[k], last = candidates.offsets[k + 1];
+    distance.assign(last - first, std::numeric_limits<real>::infinity());
+    real nearest = std::numeric_limits<real>::infinity();
+    for (index_t c = first; c < last; ++c) {
+      const auto& face = master.faces[candidates.faces[c]];
+      if (face[0] == node || face[1] == node || face[2] == node) continue;
+      distance[c - first] =
+          (closest_point_on_triangle(p, x[face[0]], x[face[1]], x[face[2]]) - p).norm();
+      nearest = std::min(nearest, distance[c - first]);
+    }
+    // The factor covers nearest_face's tie tolerance (1e-9 relative) and rounding.
+    const real reach = (nearest + 2 * margin) * (1 + 1e-6);
+    for (index_t c = first; c < last; ++c)
+      if (distance[c - first] <= reach) kept.faces.push_back(candidates.faces[c]);
+    kept.offsets.push_back(static_cast<index_t>(kept.faces.size()));
+  }
+  while (kept.offsets.size() < candidates.offsets.size())
+    kept.offsets.push_back(static_cast<index_t>(kept.faces.size()));
+  candidates = std::move(kept);
 }
 
 } // namespace blunt

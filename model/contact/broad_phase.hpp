@@ -15,4 +15,14 @@ namespace blunt {
 CandidateLists find_candidates(const ContactSurface& slave, const ContactSurface& master,
                                const std::vector<Vec3>& x, real margin);
 
+// Drops from each slave node's list the faces that cannot be its nearest (nearest_face.hpp)
+// before the next search: until then the node and the faces move, together, by at most
+// `margin`, so every distance changes by at most that much, and a face farther than the nearest
+// by more than twice the margin stays farther. The nearest face found at any step is the same
+// as with the full list, bit for bit; a liver in its cavity keeps some 4 of its 20 candidates.
+// Only for contacts that look at the current positions (not the kinematic contact's predicted
+// ones). Faces holding the node itself are dropped too (nearest_face skips them).
+void keep_possible_nearest(CandidateLists& candidates, const ContactSurface& slave,
+                           const ContactSurface& master, const std::vector<Vec3>& x, real margin);
+
 } // namespace blunt

@@ -3,6 +3,7 @@
 #include "model/contact/closest_point.hpp"
 #include "model/contact/coulomb_friction.hpp"
 #include "model/contact/nearest_face.hpp"
+#include "model/contact/penalty_contact.hpp"
 #include "model/contact/release_count.hpp"
 #include "model/core/parallel.hpp"
 
@@ -56,8 +57,9 @@ BodyPrediction predict_body(const Model& m, const SolverState& s, int b, real dt
   return p;
 }
 
-struct Constraint { // an active slave node
-  index_t slot = 0;
+struct Constraint {  // a slave node in contact
+  index_t slot = 0;  // in the slave surface
+  index_t index = 0; // in its active slots
   real mass = 0;
   real depth = 0;           // predicted penetration at t_{n+1}, m
   Vec3 foot = Vec3::Zero(); // contact point on the face at t_n (moment arm about the centre)
@@ -102,9 +104,17 @@ void apply_pair(const Model& m, SolverState& s, size_t p, real dt_before, real d
   ps.max_penetration = 0;
   ps.active_nodes = 0;
   ps.released_nodes = 0;
+  // Surfaces re-extracted after erosion are searched before they are used.
+  if (ps.search_due || cside.hits.size() != slave.nodes.size()) search_contact_pair(m, s, p);
   const auto ns = static_cast<index_t>(slave.nodes.size());
-  remember_holding_faces(cside, ns);
-  cside.hits.assign(ns, ContactHit{});
+  // Only the active slots (ContactSide::active) can touch the body before the next search.
+  const std::vector<index_t>& slots = cside.active;
+  const auto na = static_cast<index_t>(slots.size());
+  std::vector<index_t> held(na);
+  for (index_t i = 0; i < na; ++i) {
+    held[i] = cside.hits[slots[i]].face;
+    cside.hits[slots[i]] = ContactHit{};
+  }
   if (ns == 0 || master.nodes.empty()) return;
   const real dt_v = dt_before + dt_after, dt = 2 * dt_after;
   const int body = m.node_rigid_body[master.nodes[0]];
@@ -115,21 +125,21 @@ void apply_pair(const Model& m, SolverState& s, size_t p, real dt_before, real d
   xp.resize(s.x.size());
   for (const index_t n : master.nodes)
     xp[n] = s.x[n] + dt * bp.velocity_at(s.x[n]);
-  std::vector<Vec3> v_free(ns);
-  for (index_t k = 0; k < ns; ++k) {
-    const index_t n = slave.nodes[k];
-    v_free[k] = s.mass[n] > 0 ? Vec3(s.v[n] + dt_v * (s.f_int[n] + s.f_contact[n]) / s.mass[n] +
+  std::vector<Vec3> v_free(na); // by active index
+  for (index_t i = 0; i < na; ++i) {
+    const index_t n = slave.nodes[slots[i]];
+    v_free[i] = s.mass[n] > 0 ? Vec3(s.v[n] + dt_v * (s.f_int[n] + s.f_contact[n]) / s.mass[n] +
                                      dt_v * m.gravity_fraction(n) * m.gravity)
                               : s.v[n];
-    xp[n] = s.x[n] + dt * v_free[k];
+    xp[n] = s.x[n] + dt * v_free[i];
   }
-#pragma omp parallel for schedule(dynamic, 64) if (ns >= parallel_threshold / 4)
-  for (index_t k = 0; k < ns; ++k) {
-    const index_t n = slave.nodes[k];
+#pragma omp parallel for schedule(dynamic, 64) if (na >= parallel_threshold / 4)
+  for (index_t i = 0; i < na; ++i) {
+    const index_t k = slots[i], n = slave.nodes[k];
     if (!(s.mass[n] > 0)) continue; // an orphan node left by erosion
     const NearestFace nf = nearest_face(xp[n], n, k, cside.candidates, master, xp);
     ContactHit& hit = cside.hits[k];
-    hit.released = is_released(cside, k, xp[n], nf.face, nf.depth(), master, xp);
+    hit.released = is_released(held[i], xp[n], nf.face, nf.depth(), master, xp);
     if (nf.face < 0 || !(nf.depth() > 0) || hit.released) continue;
     hit.face = nf.face;
     hit.weights = clipped_weights(nf.projection.weights);
@@ -138,7 +148,8 @@ void apply_pair(const Model& m, SolverState& s, size_t p, real dt_before, real d
   }
 
   std::vector<Constraint> active;
-  for (index_t k = 0; k < ns; ++k) {
+  for (index_t i = 0; i < na; ++i) {
+    const index_t k = slots[i];
     const ContactHit& hit = cside.hits[k];
     if (hit.released) count_release(ps, slave.nodes[k], s.time);
     if (hit.face < 0) continue;
@@ -148,6 +159,7 @@ void apply_pair(const Model& m, SolverState& s, size_t p, real dt_before, real d
       foot += hit.weights[a] * s.x[face[a]];
     Constraint c;
     c.slot = k;
+    c.index = i;
     c.mass = s.mass[slave.nodes[k]];
     c.depth = hit.penetration;
     c.foot = foot;
@@ -158,14 +170,14 @@ void apply_pair(const Model& m, SolverState& s, size_t p, real dt_before, real d
   const Vec6 body_change = solve_normal_impulses(active, bp.mobility, dt);
   const Vec3 dV = body_change.head<3>(), dOmega = body_change.tail<3>();
 
-  std::vector<unsigned char> is_active(ns, 0);
+  std::vector<unsigned char> in_contact(na, 0);
   for (const Constraint& c : active) {
-    is_active[c.slot] = 1;
+    in_contact[c.index] = 1;
     ContactHit& hit = cside.hits[c.slot];
     const Vec3 normal = hit.force;
     // Friction: stop the relative tangential velocity, within the Coulomb cone.
     const Vec3 v_master = bp.velocity + dV + (bp.omega + dOmega).cross(c.foot - bp.center);
-    const Vec3 v_rel = v_free[c.slot] + c.lambda / c.mass * normal - v_master;
+    const Vec3 v_rel = v_free[c.index] + c.lambda / c.mass * normal - v_master;
     const Vec3 v_t = v_rel - v_rel.dot(normal) * normal;
     Vec3 tangential = -c.mass * v_t;
     const real limit = friction_coefficient(pair.friction, v_t.norm()) * c.lambda;
@@ -179,9 +191,10 @@ void apply_pair(const Model& m, SolverState& s, size_t p, real dt_before, real d
     hit.slip_work = -(tangential.dot(v_t) + 0.5 * tangential.squaredNorm() / c.mass);
     hit.force = (c.lambda * normal + tangential) / dt_v;
   }
-  for (index_t k = 0; k < ns; ++k) {
+  for (index_t i = 0; i < na; ++i) {
+    const index_t k = slots[i];
     ContactHit& hit = cside.hits[k];
-    if (!is_active[k]) {
+    if (!in_contact[i]) {
       hit.face = -1;
       continue;
     }

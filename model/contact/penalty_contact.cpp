@@ -58,11 +58,13 @@ void detect_node(const ContactPair& pair, const PairSides& ps, const SolverState
   const ContactSurface &slave = ps.slave, &master = ps.master;
   const index_t n = slave.nodes[k];
   ContactHit& hit = side.hits[k];
+  const index_t held = hit.face; // the face that held the node at the last step
+  hit = ContactHit{};
   if (!slave.rigid && !(s.mass[n] > 0)) return; // an orphan node left by erosion
   const NearestFace nearest = nearest_face(s.x[n], n, k, side.candidates, master, s.x);
   const real best = nearest.depth();
   hit.face = nearest.face;
-  hit.released = is_released(side, k, s.x[n], nearest.face, best, master, s.x);
+  hit.released = is_released(held, s.x[n], nearest.face, best, master, s.x);
   if (hit.face >= 0 && (best <= 0 || best > master.face_depth_limit[hit.face])) hit.face = -1;
   if (hit.face < 0) {
     side.tangential_force[k] = Vec3::Zero();
@@ -88,7 +90,7 @@ void detect_node(const ContactPair& pair, const PairSides& ps, const SolverState
 
 // Every pair and side in one parallel region: each slave node writes only its own hit, so the
 // nodes are handed out dynamically (a descheduled thread's share is taken over) with no effect
-// on the result.
+// on the result. Only a side's active slots are visited (select_active_slots).
 void detect_all(const Model& m, SolverState& s, real dt) {
   ContactState& cs = s.contact;
   cs.stiffness.resize(cs.surfaces.size());
@@ -104,12 +106,9 @@ void detect_all(const Model& m, SolverState& s, real dt) {
       if (m.contacts[p].method != ContactMethod::penalty) continue;
       const ContactSurface& slave =
           cs.surfaces[side == 0 ? m.contacts[p].surface_a : m.contacts[p].surface_b];
-      const auto ns = slave.nodes.size();
       ContactSide& cside = cs.pairs[p].sides[side];
-      remember_holding_faces(cside, ns);
-      cside.hits.assign(ns, ContactHit{});
-      cside.tangential_force.resize(ns, Vec3::Zero());
-      total += static_cast<index_t>(ns);
+      if (cside.hits.size() != slave.nodes.size()) select_active_slots(cside, slave.nodes.size());
+      total += static_cast<index_t>(cside.active.size());
     }
   const real dt0 = m.summary.initial_dt;
   const auto pairs = m.contacts.size();
@@ -124,10 +123,10 @@ void detect_all(const Model& m, SolverState& s, real dt) {
         const PairSides sides{cs.surfaces[i_slave], cs.surfaces[i_master], cs.stiffness[i_slave],
                               cs.stiffness[i_master]};
         ContactSide& cside = cs.pairs[p].sides[side];
-        const auto ns = static_cast<index_t>(sides.slave.nodes.size());
+        const auto na = static_cast<index_t>(cside.active.size());
 #pragma omp for schedule(dynamic, 64) nowait
-        for (index_t k = 0; k < ns; ++k)
-          detect_node(pair, sides, s, cside, k, dt, dt0);
+        for (index_t i = 0; i < na; ++i)
+          detect_node(pair, sides, s, cside, cside.active[i], dt, dt0);
       }
   }
 }
@@ -154,8 +153,15 @@ void search_if_due(const ContactPair& pair, const ContactState& cs, ContactPairS
       omp_get_max_threads() > 1 &&
       surface[0]->nodes.size() + surface[1]->nodes.size() >= size_t(contact_parallel_threshold);
 #pragma omp parallel for schedule(static, 1) num_threads(2) if (parallel)
-  for (int side = 0; side < 2; ++side)
-    ps.sides[side].candidates = find_candidates(*surface[side], *surface[1 - side], x, pair.margin);
+  for (int side = 0; side < 2; ++side) {
+    CandidateLists& candidates = ps.sides[side].candidates;
+    candidates = find_candidates(*surface[side], *surface[1 - side], x, pair.margin);
+    if (pair.method == ContactMethod::penalty)
+      keep_possible_nearest(candidates, *surface[side], *surface[1 - side], x, pair.margin);
+  }
+  if (pair.method != ContactMethod::tied) // tied pairs keep the hits made at their first step
+    for (int side = 0; side < 2; ++side)
+      select_active_slots(ps.sides[side], surface[side]->nodes.size());
   for (int side = 0; side < 2; ++side) {
     ps.x_at_search[side].clear();
     for (const index_t n : surface[side]->nodes)
@@ -184,9 +190,13 @@ ContactState initial_contact_state(const Model& m) {
 }
 
 void search_contacts(const Model& m, SolverState& s) {
-  ContactState& cs = s.contact;
   for (size_t p = 0; p < m.contacts.size(); ++p)
-    search_if_due(m.contacts[p], cs, cs.pairs[p], s.x, cs.searches);
+    search_contact_pair(m, s, p);
+}
+
+void search_contact_pair(const Model& m, SolverState& s, size_t p) {
+  ContactState& cs = s.contact;
+  search_if_due(m.contacts[p], cs, cs.pairs[p], s.x, cs.searches);
 }
 
 void apply_contact_forces(const Model& m, SolverState& s, real dt) {
@@ -212,7 +222,7 @@ void apply_contact_forces(const Model& m, SolverState& s, real dt) {
       const ContactSurface& slave = side == 0 ? a : b;
       const ContactSurface& master = side == 0 ? b : a;
       const ContactSide& cside = ps.sides[side];
-      for (size_t k = 0; k < cside.hits.size(); ++k) {
+      for (const index_t k : cside.active) {
         const ContactHit& hit = cside.hits[k];
         if (hit.released) count_release(ps, slave.nodes[k], s.time);
         if (hit.face < 0) continue;

@@ -22,6 +22,8 @@ void compute_contact_forces(const Model& m, SolverState& s, real dt);
 // The broad phase of every pair whose surfaces have moved past its search margin since its last
 // search (the lists of candidate faces per surface node).
 void search_contacts(const Model& m, SolverState& s);
+// The same for pair p alone.
+void search_contact_pair(const Model& m, SolverState& s, size_t p);
 
 // The narrow phase over the current candidate lists: nearest face, penalty and friction forces,
 // scattered in a fixed order, and the contact work.

@@ -12,22 +12,32 @@
 
 namespace blunt {
 
-// Before a new step's hits: remember which face held each slave node (hits of the last step).
-inline void remember_holding_faces(ContactSide& side, size_t slave_nodes) {
-  side.held_by.assign(slave_nodes, -1);
-  if (side.hits.size() != slave_nodes) return; // the surface changed (erosion): start afresh
-  for (size_t k = 0; k < slave_nodes; ++k)
-    side.held_by[k] = side.hits[k].face;
+// After a search: the slots the narrow phase visits until the next one (ContactSide::active).
+// A slot leaving the set is reset, as a step without candidates would leave it. When the surface
+// changed (erosion) every hit starts afresh.
+inline void select_active_slots(ContactSide& side, size_t slave_nodes) {
+  if (side.hits.size() != slave_nodes) side.hits.assign(slave_nodes, ContactHit{});
+  side.tangential_force.resize(slave_nodes, Vec3::Zero());
+  side.active.clear();
+  const auto& offsets = side.candidates.offsets;
+  for (size_t k = 0; k < slave_nodes; ++k) {
+    const bool has_candidates = k + 1 < offsets.size() && offsets[k + 1] > offsets[k];
+    if (has_candidates || side.hits[k].face >= 0) {
+      side.active.push_back(static_cast<index_t>(k));
+    } else {
+      side.hits[k] = ContactHit{};
+      side.tangential_force[k] = Vec3::Zero();
+    }
+  }
 }
 
-// Whether slave node k at p is past the depth limit: behind its nearest face deeper than that
-// face's limit, or behind the face that held it at the last step deeper than that one's (a node
-// past the middle of a thin part is nearest to the far face, and is pushed out through it).
-inline bool is_released(const ContactSide& side, index_t k, const Vec3& p, index_t nearest,
-                        real nearest_depth, const ContactSurface& master,
-                        const std::vector<Vec3>& x) {
+// Whether a slave node at p is past the depth limit: behind its nearest face deeper than that
+// face's limit, or behind the face `held` that held it at the last step (-1: none) deeper than
+// that one's (a node past the middle of a thin part is nearest to the far face, and is pushed
+// out through it).
+inline bool is_released(index_t held, const Vec3& p, index_t nearest, real nearest_depth,
+                        const ContactSurface& master, const std::vector<Vec3>& x) {
   if (nearest >= 0 && nearest_depth > master.face_depth_limit[nearest]) return true;
-  const index_t held = k < static_cast<index_t>(side.held_by.size()) ? side.held_by[k] : -1;
   if (held < 0 || held == nearest) return false;
   const auto& f = master.faces[held];
   const real depth = -project_onto_triangle(p, x[f[0]], x[f[1]], x[f[2]]).signed_distance;

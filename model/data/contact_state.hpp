@@ -32,7 +32,10 @@ struct ContactSide { // the nodes of one surface against the faces of the other
   CandidateLists candidates;
   std::vector<Vec3> tangential_force; // per slave node slot, carried from step to step
   std::vector<ContactHit> hits;       // per slave node slot
-  std::vector<index_t> held_by;       // per slot: the face it touched at the last step, or -1
+  // The slots the narrow phase visits, ascending: those with candidate faces at the last search
+  // and those in contact then. The others hold a default hit and no friction force, so a large
+  // surface far from the other part (the skin against the liver) costs nothing per step.
+  std::vector<index_t> active;
 };
 
 struct ContactPairState {
