@@ -2,6 +2,7 @@
 // README promises (file, line, key, fix; nothing written) from the `blunt` executable itself,
 // never an abort, a question on the terminal or minutes of meshing.
 #include "app/cli.hpp"
+#include "tests/support/case_texts.hpp"
 #include "tests/support/run_executable.hpp"
 
 #include <filesystem>
@@ -14,6 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
+using blunt::testing::steel;
 
 // A steel part whose geometry is `geometry`, and `extra` sections after it.
 std::string case_with(const std::string& geometry, const std::string& extra = "",
@@ -22,14 +24,7 @@ std::string case_with(const std::string& geometry, const std::string& extra = ""
 [run]
 end_time = "20 us"
 )" + run_extra +
-         R"(
-[[material]]
-name = "steel"
-law = "elastic"
-density = "7850 kg/m^3"
-E = "210 GPa"
-nu = 0.3
-
+         steel + R"(
 [[part]]
 name = "bar"
 material = "steel"

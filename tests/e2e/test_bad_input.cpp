@@ -4,6 +4,7 @@
 #include "app/cli.hpp"
 #include "model/core/sha256.hpp"
 #include "model/materials/law_registry.hpp"
+#include "tests/support/case_texts.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -24,14 +25,7 @@ const std::string good_case = R"(title = "steel bar"
 [run]
 end_time = "20 us"
 frame_interval = "10 us"
-
-[[material]]
-name = "steel"
-law = "elastic"
-density = "7850 kg/m^3"
-E = "210 GPa"
-nu = 0.3
-
+)" + testing::steel + R"(
 [[part]]
 name = "bar"
 material = "steel"

@@ -6,6 +6,7 @@
 #include "model/data/model.hpp"
 #include "model/solver/run.hpp"
 
+#include <gtest/gtest.h>
 #include <map>
 #include <string>
 #include <vector>
@@ -156,5 +157,19 @@ public:
   std::vector<std::vector<real>> rows;
   std::vector<Frame> frames;
 };
+
+// The momentum of two parts, from their `<part>.v<axis>` history columns, stays that of the first
+// row within `tolerance` (N s) at every row and along every axis: a free impact between them.
+inline void expect_momentum_kept(const RecordingObserver& rec, const std::string& a, real mass_a,
+                                 const std::string& b, real mass_b, real tolerance) {
+  const char* axis[] = {"x", "y", "z"};
+  const auto momentum = [&](size_t row, int d) {
+    return mass_a * rec.rows[row][rec.column(a + ".v" + axis[d])] +
+           mass_b * rec.rows[row][rec.column(b + ".v" + axis[d])];
+  };
+  for (size_t r = 0; r < rec.rows.size(); ++r)
+    for (int d = 0; d < 3; ++d)
+      EXPECT_NEAR(momentum(r, d), momentum(0, d), tolerance) << "row " << r << " axis " << d;
+}
 
 } // namespace blunt::testing

@@ -119,15 +119,8 @@ TEST(KinematicContact, FreeImpactConservesMomentumToRoundOff) {
   ASSERT_TRUE(stats.completed) << stats.stop_reason;
 
   const real block_mass = 1000 * 8e-6, plate_mass = model->rigid_bodies[0].mass;
-  const auto momentum = [&](size_t row, int d) {
-    const char* axis[] = {"x", "y", "z"};
-    return block_mass * rec.rows[row][rec.column(std::string("block.v") + axis[d])] +
-           plate_mass * rec.rows[row][rec.column(std::string("plate.v") + axis[d])];
-  };
   const real p0 = block_mass * 2;
-  for (size_t r = 0; r < rec.rows.size(); ++r)
-    for (int d = 0; d < 3; ++d)
-      EXPECT_NEAR(momentum(r, d), momentum(0, d), 1e-12 * p0) << "row " << r << " axis " << d;
+  expect_momentum_kept(rec, "block", block_mass, "plate", plate_mass, 1e-12 * p0);
   // The impact happened and the plate took momentum, down and along the slide.
   EXPECT_LT(rec.series("plate.vz").back(), -0.1 * p0 / plate_mass);
   EXPECT_GT(rec.series("plate.vx").back(), 0);
