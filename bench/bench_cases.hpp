@@ -7,6 +7,7 @@
 #include <array>
 #include <benchmark/benchmark.h>
 #include <cmath>
+#include <ctime>
 #include <omp.h>
 
 namespace blunt::bench {
@@ -53,6 +54,12 @@ inline ElementKernel kernel_argument(benchmark::State& st) {
   return static_cast<ElementKernel>(k);
 }
 
+inline double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // One explicit step (velocity and position update, element pass, gather) per iteration, with
 // st.range(0) threads and the kernel st.range(1) (kernel_argument); counters give ns per
 // element per step.
@@ -75,11 +82,13 @@ inline void run_steps(benchmark::State& st, const Case& c) {
   long elements = 0;
   for (const auto& b : model->blocks)
     elements += b.size();
+  const double cpu_start = process_cpu_seconds();
   for (auto _ : st) {
     update_velocities(*model, 0.5 * dt, 0.5 * dt, s);
     update_positions(*model, dt, s);
     benchmark::DoNotOptimize(compute_internal_forces(*model, s, settings));
   }
+  const double cpu_seconds = process_cpu_seconds() - cpu_start;
   st.counters["threads"] = threads;
   st.counters["elements"] = static_cast<double>(elements);
   st.counters["blocks"] = static_cast<double>(model->blocks.size());
@@ -87,6 +96,12 @@ inline void run_steps(benchmark::State& st, const Case& c) {
   st.counters["per_elem_step"] = benchmark::Counter(static_cast<double>(elements),
                                                     benchmark::Counter::kIsIterationInvariantRate |
                                                         benchmark::Counter::kInvert);
+  // The same from the process's CPU time (all threads together): on a shared or oversubscribed
+  // machine (a VM with steal time) the wall clock counts time the process was not running;
+  // the CPU time does not. With one thread it is the cost of the work itself; with two, the
+  // excess over the one-thread figure is the cost of sharing the work (barriers, imbalance).
+  st.counters["cpu_per_elem_step"] =
+      cpu_seconds / (static_cast<double>(st.iterations()) * static_cast<double>(elements));
 }
 
 inline const ParamValues elastic{{"E", 0.5e6}, {"nu", 0.43}};
