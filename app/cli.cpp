@@ -2,6 +2,7 @@
 
 #include "app/commands.hpp"
 #include "app/help.hpp"
+#include "app/render_command.hpp"
 #include "app/sweep_command.hpp"
 #include "app/validate_command.hpp"
 #include "blunt_version.hpp"
@@ -27,6 +28,8 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
   run->add_option("--threads", run_options.threads, "OpenMP threads (0: all; default: the case's)")
       ->check(CLI::NonNegativeNumber);
   run->add_flag("-q,--quiet", run_options.quiet, "no progress line, no summary");
+  run->add_flag("!--no-figures", run_options.figures,
+                "skip figures/ and report.html (`blunt render RESULT --figures` draws them later)");
   run->add_option("--set", run_options.overrides,
                   "KEY=VALUE: replace one key of the case before reading it, e.g. "
                   "punch.speed=\"6 m/s\" or material[liver].C10=\"7 kPa\" (repeatable)");
@@ -64,6 +67,11 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
   sweep->add_option("--blunt", sweep_options.executable,
                     "blunt binary that runs the cases (default: this one)");
 
+  RenderOptions render_options;
+  CLI::App* render = app.add_subcommand(
+      "render", "draw strain maps, sections, montages and animations from a run's saved frames");
+  add_render_options(*render, render_options);
+
   std::string topic;
   CLI::App* help =
       app.add_subcommand("help", "reference: `blunt help` lists the sections of a case file, "
@@ -85,6 +93,7 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
     run_options.progress = err_is_terminal && !run_options.quiet;
     return run_command(run_options, out, err);
   }
+  if (render->parsed()) return render_command(render_options, out, err);
   if (check->parsed()) return check_command(check_path, check_overrides, out, err);
   if (sweep->parsed()) return sweep_command(sweep_options, out, err);
   if (validate->parsed()) return validate_command(validate_options, out, err);

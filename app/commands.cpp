@@ -12,6 +12,7 @@
 #include "app/output_dir.hpp"
 #include "app/progress.hpp"
 #include "app/report.hpp"
+#include "app/run_figures.hpp"
 #include "injury/injury_observer.hpp"
 #include "model/build/build_model.hpp"
 #include "model/solver/run.hpp"
@@ -91,7 +92,8 @@ void print_summary(const fs::path& dir, const ModelSummary& model, const RunOutc
       << " s (" << model.elements << " elements, " << r.stats.ns_per_element_step
       << " ns per element-step, " << r.stats.threads << " threads)\n"
       << "results: " << dir.string() << "/ (report.json, histories.csv, " << r.files.frame_count
-      << " frames in frames/frames.pvd)\n";
+      << " frames in frames/frames.pvd"
+      << (fs::is_regular_file(dir / "report.html") ? ", figures/, report.html" : "") << ")\n";
   if (r.injury) out << "injury: " << r.injury->summary << '\n';
 }
 
@@ -129,6 +131,9 @@ int run_command(const RunOptions& options, std::ostream& out, std::ostream& err)
       if (outcome.injury) report["injury"] = injury_json(*outcome.injury);
       if (settled) report["settle"] = settle_report(*settled);
       write_json_file((stage / "report.json").string(), report);
+      if (options.figures)
+        for (const std::string& w : write_figures_and_report(stage, FigureSettings{}))
+          outcome.stats.warnings.push_back(w);
       dir.commit();
     } catch (const std::exception& e) { // e.g. the disk filled up: say where the rest is
       err << "error: " << e.what() << "\n  what was written is in " << stage.string() << "/\n";

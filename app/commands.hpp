@@ -14,10 +14,12 @@ struct RunOptions {
   bool quiet = false;                 // no progress line and no summary on stdout
   bool progress = false;              // stderr is a terminal: show the progress line
   std::vector<std::string> overrides; // "key=value", --set (app/case_overrides.hpp)
+  bool figures = true;                // figures/ and report.html (app/run_figures.hpp)
 };
 
 // Validates everything (case file, model, output directory) before writing anything, runs, and
-// writes histories.csv, frames/ and report.json. Returns an exit_code.
+// writes histories.csv, frames/, report.json and (unless options.figures is false) figures/ and
+// report.html. Returns an exit_code.
 int run_command(const RunOptions& options, std::ostream& out, std::ostream& err);
 
 // Parses the case and builds the model, without running or writing. Returns an exit_code.

@@ -28,7 +28,8 @@ pid_t spawn_case(const std::string& exe, CaseRun& run) {
                                 run.output.string(),
                                 "--threads",
                                 std::to_string(run.threads),
-                                "--quiet"};
+                                "--quiet",
+                                "--no-figures"};
   args.insert(args.end(), run.extra_args.begin(), run.extra_args.end());
   std::vector<char*> argv;
   for (std::string& a : args)

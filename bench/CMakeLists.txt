@@ -1,7 +1,8 @@
 find_package(benchmark REQUIRED)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(blunt_bench ${bench_sources})
-target_link_libraries(blunt_bench PRIVATE blunt_model benchmark::benchmark)
+target_link_libraries(blunt_bench PRIVATE blunt_model blunt_app benchmark::benchmark)
+target_compile_definitions(blunt_bench PRIVATE BLUNT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # Not a Google Benchmark: paints and meshes the torso once per call and prints what it took.
 add_executable(blunt_torso_mesh_timing ${CMAKE_CURRENT_SOURCE_DIR}/torso/torso_mesh_timing.cpp)

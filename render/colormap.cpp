@@ -76,4 +76,17 @@ Rgb colormap_injury(double value, double threshold) {
   return lerp(kRed, kDarkRed, std::clamp(value / threshold - 1.0, 0.0, 1.0));
 }
 
+Rgb colormap_rainbow(double t) {
+  if (std::isnan(t)) return kNanGrey;
+  constexpr std::array<Rgb, 5> kStops = {
+      {{0, 0, 255}, {0, 255, 255}, {0, 255, 0}, {255, 255, 0}, {255, 0, 0}}};
+  const double x = std::clamp(t, 0.0, 1.0) * 4.0;
+  const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(x), 3);
+  return lerp(kStops[i], kStops[i + 1], x - static_cast<double>(i));
+}
+
+Rgb colormap(ColormapKind kind, double t) {
+  return kind == ColormapKind::rainbow ? colormap_rainbow(t) : colormap_viridis(t);
+}
+
 } // namespace blunt

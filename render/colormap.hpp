@@ -17,4 +17,15 @@ Rgb colormap_viridis(double t);
 // threshold and beyond. NaN gives mid grey. Throws std::invalid_argument unless threshold > 0.
 Rgb colormap_injury(double value, double threshold);
 
+// The rainbow LS-PrePost and ParaView users expect ("jet"-like, after LS-PrePost's default
+// fringe): blue, cyan, green, yellow, red at t = 0, 1/4, 1/2, 3/4, 1, linear between. Not
+// perceptually uniform (its yellow band looks like a boundary): an option, never the default.
+// t is clamped to [0, 1]; NaN gives mid grey.
+Rgb colormap_rainbow(double t);
+
+enum class ColormapKind { viridis, rainbow };
+
+// The map of that kind at t (clamped to [0, 1]; NaN: mid grey).
+Rgb colormap(ColormapKind kind, double t);
+
 } // namespace blunt

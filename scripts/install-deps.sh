@@ -7,8 +7,9 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libassimp-dev libopencv-dev libosmesa6-dev libgmsh-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev
-  libgtest-dev libgmock-dev libbenchmark-dev clang-format
+  libgtest-dev libgmock-dev libbenchmark-dev clang-format libpng-dev
   libcgal-dev libgmp-dev libmpfr-dev
+  gnuplot-nox fonts-dejavu-core chromium
 )
 
 missing=()

@@ -1,0 +1,52 @@
+// Line plots through gnuplot (Debian package gnuplot-nox), run as a separate process with a
+// generated script: PNG (pngcairo, antialiased, DejaVu Sans from fonts-dejavu-core) and SVG
+// from one script. gnuplot rather than PLplot because it is a plain program (no library to link,
+// nothing to crash blunt) and draws SVG and PNG with the same layout (docs/render.md). The plot
+// area has fixed margins (plot_area()), so a test can map data to pixels; gnuplot reports the axis
+// ranges it drew, which write_plot returns.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace blunt {
+
+struct PlotSeries {
+  std::string label;
+  std::vector<double> x, y; // same length; NaN points are left out
+};
+
+struct PlotSpec {
+  std::string title, xlabel, ylabel;
+  std::vector<PlotSeries> series;
+  std::optional<double> hline;           // a dashed horizontal line (a threshold) ...
+  std::string hline_label = "threshold"; // ... with this key entry
+  int width = 1200, height = 800;        // PNG pixels (the SVG gets the same size)
+};
+
+// The plot area as fractions of the image, from the left and from the bottom.
+struct PlotArea {
+  double left, right, bottom, top;
+};
+PlotArea plot_area();
+
+// The axis ranges gnuplot drew (GPVAL_X_MIN ...).
+struct PlotAxes {
+  double xmin, xmax, ymin, ymax;
+};
+
+// The series' colours, in order ("#0072b2", ...: Okabe and Ito's palette for colour-blind
+// readers), cycling when there are more series.
+std::string series_colour(std::size_t index);
+
+// Writes `png_path` and, unless empty, `svg_path` (each through "<path>.tmp" and a rename).
+// Ranges span the data (and the line) with 4 % padding. Throws std::runtime_error when gnuplot
+// cannot be run or fails (its message included), std::invalid_argument for a spec without data.
+PlotAxes write_plot(const PlotSpec& spec, const std::string& png_path, const std::string& svg_path,
+                    const std::string& gnuplot = "gnuplot");
+
+// Whether `gnuplot` runs (`gnuplot --version` exits 0).
+bool gnuplot_available(const std::string& gnuplot = "gnuplot");
+
+} // namespace blunt
