@@ -164,9 +164,11 @@ void print_help_index(std::ostream& out) {
     out << "  " << name << header(s) << ": " << key.description << '\n';
   }
   out << "  blunt help materials             material laws and their parameters\n"
-         "\nsubcommands:\n  blunt run CASE.toml [-o DIR] [--threads N] [--quiet]\n"
+         "\nsubcommands:\n  blunt run CASE.toml [-o DIR] [--threads N] [--quiet] [--no-figures]\n"
          "  blunt check CASE.toml\n"
-         "  blunt validate SET.toml [-o DIR] [-j JOBS]\n";
+         "  blunt validate SET.toml [-o DIR] [-j JOBS]\n"
+         "  blunt render RESULT_DIR [--time T] [--field F] [--parts P] [--camera C] [--section]\n"
+         "               [--montage N] [--animation] [--figures] (see blunt render --help)\n";
 }
 
 void print_section_help(std::ostream& out, std::string_view section) {

@@ -6,6 +6,7 @@
 #include "app/cli.hpp"
 #include "app/output_dir.hpp"
 #include "app/validation_compare.hpp"
+#include "app/validation_plots.hpp"
 #include "app/validation_report.hpp"
 #include "app/validation_runner.hpp"
 #include "app/validation_set.hpp"
@@ -79,9 +80,13 @@ int validate_command(const ValidateOptions& options, std::ostream& out, std::ost
 
     const std::vector<ComparisonRow> rows = compare_runs(set, runs);
     const std::string summary = write_validation_results(stage, set, runs, rows, timing);
+    std::vector<std::string> plot_notes;
+    write_validation_plots(stage, set, runs, rows, plot_notes);
+    for (const std::string& n : plot_notes)
+      err << "note: " << n << '\n';
     dir.commit();
     out << summary << "results: " << dir.final_dir().string()
-        << "/ (summary.md, validation.csv, report.json, cases/)\n";
+        << "/ (summary.md, validation.csv, report.json, figures/, cases/)\n";
     const bool all_completed =
         std::all_of(runs.begin(), runs.end(), [](const CaseRun& r) { return r.exit_status == 0; });
     return all_completed ? exit_code::ok : exit_code::unstable;

@@ -68,7 +68,7 @@ void BM_RenderTorsoMontage10(benchmark::State& st) {
     benchmark::DoNotOptimize(encode_png(image));
   }
 }
-BENCHMARK(BM_RenderTorsoMontage10)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_RenderTorsoMontage10)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_RenderTorsoAnimation100(benchmark::State& st) {
   const TorsoFrame& t = torso();

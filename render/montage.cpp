@@ -36,7 +36,7 @@ cv::Mat montage_figure(const FrameTopology& topology, const std::vector<const Fr
   if (frames.empty()) throw std::invalid_argument("a montage needs at least one frame");
   const FigureLayout layout = figure_layout(width, height);
   const int n = int(frames.size());
-  const int cols = std::min(n, 5), rows = (n + cols - 1) / cols;
+  const int rows = (n + 4) / 5, cols = (n + rows - 1) / rows; // up to five a row, rows balanced
   const int tile_w = std::max(1, layout.view.width / cols),
             tile_h = std::max(1, layout.view.height / rows);
   SceneRequest fixed = request;

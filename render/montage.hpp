@@ -15,7 +15,8 @@ std::pair<Vec3, double> common_bounds(const FrameTopology& topology,
                                       const std::vector<const Frame*>& frames,
                                       const std::vector<PartStyle>& styles);
 
-// Tiles in rows of up to five, each labelled with its time, one colour bar, the title on top.
+// Tiles in balanced rows of up to five (6 frames: 3 + 3), each labelled with its time, one colour
+// bar, the title on top.
 cv::Mat montage_figure(const FrameTopology& topology, const std::vector<const Frame*>& frames,
                        const SceneRequest& request, const ColorScale& scale, int width, int height,
                        const std::string& title);

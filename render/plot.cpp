@@ -132,8 +132,9 @@ PlotAxes write_plot(const PlotSpec& spec, const std::string& png_path, const std
     << " left top noenhanced spacing 1.2\n";
   std::string plot = "plot ";
   for (std::size_t i = 0; i < spec.series.size(); ++i)
-    plot += "$s" + std::to_string(i) + " using 1:2 with lines lw 2.5 lc rgb '" + series_colour(i) +
-            "' title " + quoted(spec.series[i].label) + ", ";
+    plot += "$s" + std::to_string(i) + " using 1:2 " +
+            (spec.series[i].points ? "with points pt 7 ps 1.5" : "with lines lw 2.5") +
+            " lc rgb '" + series_colour(i) + "' title " + quoted(spec.series[i].label) + ", ";
   if (spec.hline)
     plot += number(*spec.hline) + " with lines dt 2 lw 2 lc rgb '#cc0000' title " +
             quoted(spec.hline_label) + ", ";

@@ -15,6 +15,7 @@ namespace blunt {
 struct PlotSeries {
   std::string label;
   std::vector<double> x, y; // same length; NaN points are left out
+  bool points = false;      // marks (a scatter) instead of a line
 };
 
 struct PlotSpec {
