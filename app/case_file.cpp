@@ -149,6 +149,16 @@ Case parse_case_text(std::string text, const std::string& path,
 
   if (std::optional<TableReader> settle = root.table("settle")) c.settle = read_settle(*settle, c);
 
+  NameRegistry effect_names("perfusion or capsule");
+  for (TableReader& t : root.tables("perfusion")) {
+    c.perfusions.push_back(read_perfusion(t, c));
+    effect_names.add(c.perfusions.back().name, name_location(t));
+  }
+  for (TableReader& t : root.tables("capsule")) {
+    c.capsules.push_back(read_capsule(t, c));
+    effect_names.add(c.capsules.back().name, name_location(t));
+  }
+
   NameRegistry history_names("history");
   for (TableReader& t : root.tables("history")) {
     c.histories.push_back(read_history(t, c));

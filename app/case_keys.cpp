@@ -21,6 +21,10 @@ std::vector<CaseSection> all_sections() {
                "Prony terms over a hyperelastic law (each term needs "
                "both its G and its beta)",
                prony_param_specs()});
+  s.push_back({"material.damage",
+               "continuum damage (Simo 1987): the isochoric stress of a hyperelastic law scaled by "
+               "1 - d, d rising from an onset strain towards max_damage (docs/effects.md)",
+               damage_param_specs()});
   s.push_back({"material.failure", "erosion criterion of a deformable law (give exactly one key)",
                failure_param_specs()});
   s.push_back(
@@ -55,6 +59,14 @@ std::vector<CaseSection> all_sections() {
                "the run",
                settle_keys()});
   s.push_back({"history", "one recorded thing: a node, a part or a boundary", history_keys()});
+  s.push_back({"perfusion",
+               "the fluid of a perfused organ as a closed volume: p = p0 + K (V0 - V) / V0 on the "
+               "part's boundary faces (docs/effects.md)",
+               perfusion_keys()});
+  s.push_back({"capsule",
+               "a capsule: incompressible neo-Hookean membrane triangles of a thickness on the "
+               "part's boundary faces, eroded at a strain (docs/effects.md)",
+               capsule_keys()});
   s.push_back({"torso",
                "the BodyParts3D torso: ribs (cortical, trabecular), cartilage, sternum, spine, "
                "liver, organ lumps, soft tissue (docs/torso.md)",

@@ -23,6 +23,10 @@ constexpr ParamSpec root_specs[] = {
     table("settle", "settle", "no settling",
           "a settling stage under gravity before the run; the settled shape is the reference"),
     tables("history", "history", "none", "channels of histories.csv: a node, a part, a boundary"),
+    tables("perfusion", "perfusion", "none",
+           "a closed fluid volume in a part: pressure from a pressure-volume law on its boundary"),
+    tables("capsule", "capsule", "none",
+           "a membrane (Glisson's, renal capsule) of triangles on a part's boundary, with failure"),
     table("torso", "torso", "no torso",
           "the BodyParts3D torso: its parts, materials, held spine and liver contacts join the "
           "case"),

@@ -16,6 +16,9 @@ constexpr ParamSpec material_specs[] = {
     density_param_spec,
     table("viscoelastic", "material.viscoelastic", "none",
           "Prony terms over a hyperelastic law: { G1 = ..., beta1 = ..., ... }"),
+    table("damage", "material.damage", "none",
+          "continuum damage softening of a hyperelastic law beyond a strain: { onset_strain = "
+          "..., max_damage = ..., saturation_strain = ... } (docs/effects.md)"),
     table("failure", "material.failure", "none",
           "erosion criterion of a deformable law: { plastic_strain = ... } or "
           "{ max_principal_strain = ... }"),

@@ -60,6 +60,18 @@ std::vector<PronyTerm> read_prony(TableReader& v) {
   return terms;
 }
 
+// damage = { onset_strain = 0.2, max_damage = 0.5, saturation_strain = 0.1 }; absent keys take
+// their declared defaults (max_damage = 0: no softening, so `--set` can switch it on alone).
+DamageTerm read_damage(TableReader& d) {
+  d.bind(damage_param_specs());
+  DamageTerm term;
+  term.onset_strain = d.number("onset_strain");
+  term.max_damage = d.number("max_damage");
+  term.saturation_strain = d.number("saturation_strain");
+  d.check_unknown_keys();
+  return term;
+}
+
 // failure = { plastic_strain = 0.02 } or { max_principal_strain = 0.3 }: exactly one.
 FailureCriterion read_failure(TableReader& f) {
   f.bind(failure_param_specs());
@@ -89,7 +101,7 @@ FailureCriterion read_failure(TableReader& f) {
 // gives the error the file and line: the parameter's, or the material's for a relation.
 void check_law_builds(TableReader& t, const MaterialCase& m) {
   try {
-    (void)make_law(m.law, m.density, m.params, m.prony);
+    (void)make_law(m.law, m.density, m.params, m.prony, m.damage);
   } catch (const ParamRangeError& e) { // one parameter out of its declared range: its line
     const ParamSpec& spec = t.spec(e.key);
     t.fail(e.key, e.what(),
@@ -128,6 +140,12 @@ MaterialCase read_material(TableReader& t) {
         "viscoelastic", "law '" + m.law + "' takes no viscoelastic (Prony) terms",
         "use a hyperelastic law (elastic, mooney_rivlin or ogden; see `blunt help materials`) or "
         "remove viscoelastic");
+  }
+  if (law.accepts_prony) {
+    if (std::optional<TableReader> d = t.table("damage")) m.damage = read_damage(*d);
+  } else if (t.contains("damage")) {
+    t.fail("damage", "law '" + m.law + "' takes no damage",
+           "use a hyperelastic law (elastic, mooney_rivlin or ogden) or remove damage");
   }
   if (!rigid) {
     if (std::optional<TableReader> f = t.table("failure")) m.failure = read_failure(*f);

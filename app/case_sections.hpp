@@ -21,6 +21,8 @@ VelocityCase read_velocity(TableReader& t, const Case& so_far, bool prescribed);
 Vec3 read_gravity(TableReader& t);
 HistoryCase read_history(TableReader& t, const Case& so_far);
 ContactCase read_contact(TableReader& t, const Case& so_far);
+PerfusionCase read_perfusion(TableReader& t, const Case& so_far); // app/case_effects.cpp
+CapsuleCase read_capsule(TableReader& t, const Case& so_far);
 SettleCase read_settle(TableReader& t, const Case& so_far);
 // Meshes (or finds in the cache) the torso and adds its entries to `c` (app/case_torso.cpp).
 void read_torso(TableReader& t, Case& c, const std::filesystem::path& case_dir);

@@ -118,10 +118,40 @@ json failure_echo(const FailureCriterion& f) {
       .done();
 }
 
+json damage_echo(const std::optional<DamageTerm>& d) {
+  if (!d) return nullptr;
+  return SectionEcho(damage_param_specs())
+      .set("onset_strain", d->onset_strain)
+      .set("max_damage", d->max_damage)
+      .set("saturation_strain", d->saturation_strain)
+      .done();
+}
+
+json perfusion_echo(const PerfusionCase& p) {
+  return SectionEcho(perfusion_keys())
+      .set("name", p.name)
+      .set("part", p.part)
+      .set("pressure", p.pressure)
+      .set("bulk_modulus", p.bulk_modulus)
+      .done();
+}
+
+json capsule_echo(const CapsuleCase& c) {
+  return SectionEcho(capsule_keys())
+      .set("name", c.name)
+      .set("part", c.part)
+      .set("thickness", c.thickness)
+      .set("E", c.E)
+      .set("density", c.density)
+      .set("failure_strain", c.failure_strain ? json(*c.failure_strain) : json(nullptr))
+      .done();
+}
+
 json material_echo(const MaterialCase& m) {
   SectionEcho e(material_keys());
   e.set("name", m.name).set("law", m.law).set("density", m.density);
   e.nest("viscoelastic", prony_echo(m)).nest("failure", failure_echo(m.failure));
+  e.nest("damage", damage_echo(m.damage));
   if (const LawDescription* law = find_law(m.law)) {
     e.add_keys(law->params);
     for (const ParamSpec& spec : law->params) {
@@ -429,6 +459,8 @@ json input_echo(const Case& c) {
           .nest("contact", array_of(written(c, c.contacts), contact_echo))
           .nest("settle", settle_echo(c.settle))
           .nest("history", array_of(c.histories, history_echo))
+          .nest("perfusion", array_of(c.perfusions, perfusion_echo))
+          .nest("capsule", array_of(c.capsules, capsule_echo))
           .nest("torso", torso_echo(c.torso))
           .nest("punch", punch_echo(c.punch))
           .nest("injury", injury_echo(c.injury))

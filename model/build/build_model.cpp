@@ -13,6 +13,7 @@
 #include "model/build/node_selection.hpp"
 #include "model/build/rigid_parts.hpp"
 #include "model/build/strike_placement.hpp"
+#include "model/build/surface_effects.hpp"
 
 #include <map>
 
@@ -32,7 +33,7 @@ MaterialIndex add_materials(const Case& c, Model& m) {
     mat.failure = mc.failure;
     if (mc.law != "rigid") {
       try {
-        mat.law = make_law(mc.law, mc.density, mc.params, mc.prony);
+        mat.law = make_law(mc.law, mc.density, mc.params, mc.prony, mc.damage);
       } catch (const std::invalid_argument& e) {
         throw InputError(mc.where, e.what(), "correct the material's parameters");
       }
@@ -96,6 +97,8 @@ std::shared_ptr<const Model> build_model(const Case& c, const SettledGeometry* s
   m.part_nodes = a.part_nodes;
   // Deformable parts become blocks (topology tets first, in block order); rigid parts follow.
   build_blocks(c, a, reference, m);
+  build_surface_effects(c, part_index, a, m);
+  build_gather_lists(m);
   build_rigid_parts(c, a, m);
   set_rebound_body(c, part_index, m);
 

@@ -33,6 +33,8 @@ real law_wave_speed(const Material& m) {
   return std::visit([](const auto& law) { return law.reference_wave_speed(); }, *m.law);
 }
 
+} // namespace
+
 void build_gather_lists(Model& m) {
   const size_t n = m.x0.size();
   std::vector<index_t> count(n + 1, 0);
@@ -40,6 +42,14 @@ void build_gather_lists(Model& m) {
     for (const auto& t : b.nodes)
       for (const index_t i : t)
         ++count[i + 1];
+  for (const PressurisedVolume& v : m.volumes)
+    for (const auto& f : v.faces)
+      for (const index_t i : f)
+        ++count[v.nodes[i] + 1];
+  for (const MembraneSet& ms : m.membranes)
+    for (const auto& f : ms.tris)
+      for (const index_t i : f)
+        ++count[ms.nodes[i] + 1];
   std::partial_sum(count.begin(), count.end(), count.begin());
   m.node_corner_offsets = count;
   m.node_corners.assign(static_cast<size_t>(count[n]), 0);
@@ -49,7 +59,20 @@ void build_gather_lists(Model& m) {
     for (index_t e = 0; e < b.size(); ++e)
       for (int k = 0; k < 4; ++k)
         m.node_corners[fill[b.nodes[e][k]]++] = b.first_corner + 4 * e + k;
+  // Then the surface effects' corners, whose indices follow the tetrahedra's in this order.
+  for (const PressurisedVolume& v : m.volumes)
+    for (size_t f = 0; f < v.faces.size(); ++f)
+      for (int k = 0; k < 3; ++k)
+        m.node_corners[fill[v.nodes[v.faces[f][k]]]++] =
+            v.first_corner + 3 * static_cast<index_t>(f) + k;
+  for (const MembraneSet& ms : m.membranes)
+    for (size_t f = 0; f < ms.tris.size(); ++f)
+      for (int k = 0; k < 3; ++k)
+        m.node_corners[fill[ms.nodes[ms.tris[f][k]]]++] =
+            ms.first_corner + 3 * static_cast<index_t>(f) + k;
 }
+
+namespace {
 
 void build_local_numbering(TetBlock& b, size_t model_nodes) {
   std::vector<index_t> local(model_nodes, -1);
@@ -207,7 +230,6 @@ void build_blocks(const Case& c, const Assembly& a, ReferenceGeometry& ref, Mode
       if (m.mass[n] > 0) m.physical_mass_fraction[n] = 1 - added_node_mass[n] / m.mass[n];
   }
   m.summary.initial_dt = std::isfinite(initial_dt) ? initial_dt : 0;
-  build_gather_lists(m);
 }
 
 } // namespace blunt

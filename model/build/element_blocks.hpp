@@ -22,7 +22,11 @@ ReferenceGeometry compute_reference_geometry(const Case& c, Assembly& a, Model& 
 
 // One block per deformable part, in part order, with its topology tets first in the output
 // topology; mass scaling to c.run.mass_scaling_dt (the added mass goes to m.mass and the
-// summary); m.summary.initial_dt; then the node-corner gather lists.
+// summary); m.summary.initial_dt.
 void build_blocks(const Case& c, const Assembly& a, ReferenceGeometry& ref, Model& m);
+
+// The node-corner gather lists of every tetrahedron, then of the surface effects (perfusion
+// volumes, capsules): each node's corners in ascending order.
+void build_gather_lists(Model& m);
 
 } // namespace blunt

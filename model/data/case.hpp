@@ -9,6 +9,7 @@
 #include "model/data/injury_case.hpp"
 #include "model/data/punch_case.hpp"
 #include "model/data/shapes.hpp"
+#include "model/materials/damage_term.hpp"
 #include "model/materials/failure.hpp"
 #include "model/materials/param_spec.hpp"
 #include "model/materials/prony_term.hpp"
@@ -38,6 +39,29 @@ inline constexpr std::array<double, 3> settle_gravity{0, 0, -9.81}; // m/s^2
 inline constexpr std::array<bool, 3> free_axes{true, true, true};   // rigid body freedoms
 } // namespace case_defaults
 
+// [[perfusion]]: the fluid in a perfused organ as a closed volume bounded by a part's boundary
+// faces, with the pressure-volume law p = pressure + bulk_modulus (V0 - V) / V0.
+struct PerfusionCase {
+  std::string name;
+  std::string part;
+  real pressure = 0;     // Pa at the reference volume (applied from t = 0)
+  real bulk_modulus = 0; // Pa, V0 / compliance
+  InputLocation where;
+};
+
+// [[capsule]]: triangle membrane elements of a thickness on a part's boundary faces, sharing its
+// nodes (Glisson's or the renal capsule), an incompressible neo-Hookean membrane with E = 3 mu,
+// eroded at a principal engineering strain.
+struct CapsuleCase {
+  std::string name;
+  std::string part;
+  real thickness = 0; // m; 0: no capsule
+  real E = 0;         // Pa, small-strain Young's modulus
+  real density = 0;   // kg/m^3
+  std::optional<real> failure_strain;
+  InputLocation where;
+};
+
 struct MaterialCase {
   std::string name;
   std::string law;    // registry name: "elastic", "mooney_rivlin", "plastic_kinematic", "rigid"
@@ -45,6 +69,7 @@ struct MaterialCase {
   ParamValues params; // law parameters in SI (density excluded), defaults filled in
   std::vector<PronyTerm>
       prony; // viscoelastic terms composed over a hyperelastic law (may be empty)
+  std::optional<DamageTerm> damage; // damage softening over a hyperelastic law
   FailureCriterion failure;
   InputLocation where;
 };
@@ -231,6 +256,8 @@ struct Case {
   Vec3 gravity = Vec3::Zero();
   std::vector<HistoryCase> histories;
   std::vector<ContactCase> contacts;
+  std::vector<PerfusionCase> perfusions; // closed fluid volumes (docs/effects.md)
+  std::vector<CapsuleCase> capsules;     // membranes over parts' surfaces (docs/effects.md)
   std::optional<SettleCase> settle;
   std::optional<TorsoCase> torso;
   std::optional<InjuryCase> injury;

@@ -8,6 +8,7 @@
 #include "model/data/contact_surface.hpp"
 #include "model/data/frame.hpp"
 #include "model/data/summary.hpp"
+#include "model/data/surface_effects.hpp"
 #include "model/elements/tet4.hpp"
 #include "model/materials/law_registry.hpp"
 
@@ -110,7 +111,7 @@ struct Model {
   std::vector<Part> parts;
   std::vector<std::vector<index_t>> part_nodes; // ascending, per part
   std::vector<TetBlock> blocks;
-  index_t corner_count = 0;
+  index_t corner_count = 0; // tetrahedra's, then volumes' and membranes' (3 per face)
   // CSR over nodes: the corner slots (4 per element, all blocks) gathered into each node, in
   // ascending order. Summing in this fixed order makes forces independent of thread count.
   std::vector<index_t> node_corner_offsets;
@@ -119,6 +120,10 @@ struct Model {
   std::vector<RigidBody> rigid_bodies;
   std::vector<NodeConstraint> constraints; // fixes first, then prescribed velocities
   std::vector<HistoryChannel> histories;
+
+  // Perfusion volumes and capsules; their corner slots follow the tetrahedra's, in this order.
+  std::vector<PressurisedVolume> volumes;
+  std::vector<MembraneSet> membranes;
 
   std::vector<ContactSurface> contact_surfaces; // one per part that takes part in contact
   std::vector<ContactPair> contacts;

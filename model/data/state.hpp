@@ -38,6 +38,22 @@ struct BlockState {
   std::vector<real> nodal_volume0; // reference volume of the alive elements around each node
 };
 
+// A perfusion volume at the last pass.
+struct VolumeState {
+  real volume = 0;            // m^3
+  real pressure = 0;          // Pa
+  std::vector<Vec3> gradient; // dV/dx per node of the volume (scratch)
+};
+
+// A capsule's triangles.
+struct MembraneState {
+  std::vector<unsigned char> alive; // 0 once eroded
+  std::vector<real> eroded_energy;  // stored energy at erosion, J
+  std::vector<real> stiffness;      // per node of the set: stiffness bound of the pass (scratch)
+  real stored_energy = 0;           // J, alive triangles, last pass
+  long eroded = 0;                  // triangles eroded so far
+};
+
 struct RigidBodyState {
   Vec3 center = Vec3::Zero();
   Vec3 velocity = Vec3::Zero();         // v at the half step
@@ -100,6 +116,8 @@ struct SolverState {
   std::vector<Vec3> corner_force;
   std::vector<Vec3> reaction; // constraint reaction at each node (zero elsewhere)
   std::vector<BlockState> blocks;
+  std::vector<VolumeState> volumes;     // per Model::volumes
+  std::vector<MembraneState> membranes; // per Model::membranes
   std::vector<RigidBodyState> rigid;
   std::vector<Vec3> f_contact;      // contact force at t_n (zero away from contact surfaces)
   std::vector<Vec3> f_contact_prev; // at t_{n-1}, for the contact-work trapezoid

@@ -81,6 +81,8 @@ public:
 
   real pressure(real J) const { return K_ * (J - 1); }
   real reference_wave_speed() const { return c_ref_; }
+  // The volumetric part of the stored energy, U(J) with p = dU/dJ (per reference volume).
+  real volumetric_energy(real J) const { return 0.5 * K_ * (J - 1) * (J - 1); }
 
   const Params& params() const { return params_; }
   real density() const { return params_.density; }

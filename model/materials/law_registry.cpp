@@ -17,8 +17,17 @@ namespace {
 
 using namespace key_builders;
 
+// The law, wrapped in Damage<> when damage softens it.
+template <class Law> AnyLaw with_damage(const Law& law, const std::optional<DamageTerm>& damage) {
+  if (!damage) return law;
+  check_damage_ranges(*damage);
+  if (damage->max_damage == 0) return law; // softens nothing: the undamaged law, same bits
+  return Damage<Law>(law, *damage);
+}
+
 template <class Base>
-AnyLaw with_prony(const typename Base::Params& p, std::span<const PronyTerm> prony) {
+AnyLaw with_prony(const typename Base::Params& p, std::span<const PronyTerm> prony,
+                  const std::optional<DamageTerm>& damage) {
   std::array<PronyTerm, Viscoelastic<Base>::max_terms> kept{};
   std::size_t n = 0;
   check_prony_ranges(prony); // before the terms with G = 0 are left out
@@ -28,12 +37,13 @@ AnyLaw with_prony(const typename Base::Params& p, std::span<const PronyTerm> pro
       throw std::invalid_argument("at most 6 Prony terms (G1..G6, beta1..beta6) are supported.");
     kept[n++] = t;
   }
-  if (n == 0) return Base(p);
-  return Viscoelastic<Base>(p, std::span<const PronyTerm>(kept.data(), n));
+  if (n == 0) return with_damage(Base(p), damage);
+  return with_damage(Viscoelastic<Base>(p, std::span<const PronyTerm>(kept.data(), n)), damage);
 }
 
 AnyLaw build_elastic(const LawArguments& a) {
-  return with_prony<ElasticLaw>({.density = a.density, .E = a["E"], .nu = a["nu"]}, a.prony);
+  return with_prony<ElasticLaw>({.density = a.density, .E = a["E"], .nu = a["nu"]}, a.prony,
+                                a.damage);
 }
 
 AnyLaw build_mooney_rivlin(const LawArguments& a) {
@@ -44,7 +54,7 @@ AnyLaw build_mooney_rivlin(const LawArguments& a) {
                                       .C20 = a["C20"],
                                       .C02 = a["C02"],
                                       .C11 = a["C11"]},
-                                     a.prony);
+                                     a.prony, a.damage);
 }
 
 AnyLaw build_ogden(const LawArguments& a) {
@@ -56,7 +66,7 @@ AnyLaw build_ogden(const LawArguments& a) {
                                .alpha1 = a["alpha1"],
                                .alpha2 = a["alpha2"],
                                .alpha3 = a["alpha3"]},
-                              a.prony);
+                              a.prony, a.damage);
 }
 
 AnyLaw build_plastic_kinematic(const LawArguments& a) {
@@ -164,12 +174,16 @@ std::span<const ParamSpec> prony_param_specs() {
   return law_parameters::prony;
 }
 
+std::span<const ParamSpec> damage_param_specs() {
+  return law_parameters::damage;
+}
+
 std::span<const ParamSpec> failure_param_specs() {
   return failure_params;
 }
 
 AnyLaw make_law(std::string_view name, real density, const ParamValues& values,
-                std::span<const PronyTerm> prony) {
+                std::span<const PronyTerm> prony, const std::optional<DamageTerm>& damage) {
   const LawDescription* d = find_law(name);
   if (!d)
     throw std::invalid_argument("unknown material law '" + std::string(name) +
@@ -180,8 +194,12 @@ AnyLaw make_law(std::string_view name, real density, const ParamValues& values,
     throw std::invalid_argument(prefix +
                                 " takes no Prony (viscoelastic) terms; use them with 'elastic', "
                                 "'mooney_rivlin' or 'ogden'.");
+  if (damage && !d->accepts_prony)
+    throw std::invalid_argument(prefix +
+                                " takes no damage; use it with 'elastic', 'mooney_rivlin' or "
+                                "'ogden'.");
   const ParamValues all = complete_values(*d, values);
-  return d->build(LawArguments{density, all, prony}); // the law checks the ranges
+  return d->build(LawArguments{density, all, prony, damage}); // the law checks the ranges
 }
 
 } // namespace blunt

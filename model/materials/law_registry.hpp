@@ -8,6 +8,7 @@
 // `max_principal_strain`) belong to any deformable law.
 #pragma once
 
+#include "model/materials/damage.hpp"
 #include "model/materials/elastic.hpp"
 #include "model/materials/mooney_rivlin.hpp"
 #include "model/materials/ogden.hpp"
@@ -17,22 +18,26 @@
 #include "model/materials/viscoelastic.hpp"
 
 #include <limits>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <variant>
 
 namespace blunt {
 
-using AnyLaw =
-    std::variant<ElasticLaw, MooneyRivlinLaw, OgdenLaw, Viscoelastic<ElasticLaw>,
-                 Viscoelastic<MooneyRivlinLaw>, Viscoelastic<OgdenLaw>, PlasticKinematicLaw>;
+using AnyLaw = std::variant<ElasticLaw, MooneyRivlinLaw, OgdenLaw, Viscoelastic<ElasticLaw>,
+                            Viscoelastic<MooneyRivlinLaw>, Viscoelastic<OgdenLaw>,
+                            PlasticKinematicLaw, Damage<ElasticLaw>, Damage<MooneyRivlinLaw>,
+                            Damage<OgdenLaw>, Damage<Viscoelastic<ElasticLaw>>,
+                            Damage<Viscoelastic<MooneyRivlinLaw>>, Damage<Viscoelastic<OgdenLaw>>>;
 
 // What a law's factory receives from make_law: the density and every parameter of the law,
 // each inside its declared range, defaults filled in.
 struct LawArguments {
   real density;
   const ParamValues& values;
-  std::span<const PronyTerm> prony; // empty unless the law accepts Prony terms
+  std::span<const PronyTerm> prony;        // empty unless the law accepts Prony terms
+  const std::optional<DamageTerm>& damage; // empty unless the law accepts damage
 
   // The value of a declared parameter; std::logic_error for a key the law does not declare
   // (a bug in the catalogue row, not an input error).
@@ -44,7 +49,7 @@ struct LawDescription {
   std::string_view summary; // one line
   std::string_view source;  // paper / LS-DYNA equivalent
   std::span<const ParamSpec> params;
-  bool accepts_prony = false; // may carry Prony terms (hyperelastic laws)
+  bool accepts_prony = false; // may carry Prony terms and damage (hyperelastic laws)
   // Builds the law from its arguments; each row names its own, so a catalogued law cannot be
   // built as another one. Throws std::invalid_argument for cross-parameter violations.
   AnyLaw (*build)(const LawArguments&) = nullptr;
@@ -59,12 +64,16 @@ const LawDescription* find_law(std::string_view name);
 // "G1".."G6" (pressure, >= 0, default 0) and "beta1".."beta6" (rate, >= 0, default 0).
 std::span<const ParamSpec> prony_param_specs();
 
+// "onset_strain", "max_damage", "saturation_strain" (dimensionless): damage = { ... }.
+std::span<const ParamSpec> damage_param_specs();
+
 // "plastic_strain" and "max_principal_strain" (dimensionless, > 0). These keys are alternatives:
 // a material gives at most one of them, or none; there is no default threshold.
 std::span<const ParamSpec> failure_param_specs();
 
 // Builds the law `name` from SI values keyed by ParamSpec::name (missing optional keys take their
-// defaults). `prony` non-empty wraps a hyperelastic law in Viscoelastic<>. Throws
+// defaults). `prony` non-empty wraps a hyperelastic law in Viscoelastic<>, `damage` (checked
+// against its declarations; max_damage = 0 adds nothing) wraps that in Damage<>. Throws
 // std::invalid_argument with one clear sentence for an unknown law or key, a missing or
 // out-of-range value (ParamRangeError naming the key: each law's constructor checks its
 // declarations, the one range check of law parameters), a cross-parameter violation (E_t >= E, C10
@@ -72,6 +81,7 @@ std::span<const ParamSpec> failure_param_specs();
 // takes none, or "rigid" (a rigid body, handled by the solver, has no law value); the caller adds
 // the file and line.
 AnyLaw make_law(std::string_view name, real density, const ParamValues& values,
-                std::span<const PronyTerm> prony);
+                std::span<const PronyTerm> prony,
+                const std::optional<DamageTerm>& damage = std::nullopt);
 
 } // namespace blunt

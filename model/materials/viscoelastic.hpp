@@ -141,6 +141,7 @@ public:
   }
 
   real pressure(real J) const { return base_.pressure(J); }
+  real volumetric_energy(real J) const { return base_.volumetric_energy(J); }
   real reference_wave_speed() const { return c_ref_; }
 
   const Base& base() const { return base_; }

@@ -30,7 +30,15 @@ EnergyReport energy_report(const Model& model, const SolverState& s) {
       r.bulk_viscous += bs.bulk_viscous_work[e];
       eroded_internal += bs.eroded_energy[e];
     }
+  for (const MembraneState& ms : s.membranes)
+    for (const real e : ms.eroded_energy)
+      eroded_internal += e;
   r.internal = internal_work - r.dissipated - r.bulk_viscous - eroded_internal;
+  for (size_t i = 0; i < model.volumes.size() && i < s.volumes.size(); ++i) {
+    const PressurisedVolume& v = model.volumes[i];
+    const real dV = v.volume0 - s.volumes[i].volume; // U = p0 dV + K dV^2 / (2 V0)
+    r.fluid += v.pressure0 * dV + 0.5 * v.bulk_modulus * dV * dV / v.volume0;
+  }
   r.eroded = eroded_internal + s.energy.eroded_kinetic;
   r.external_work = gravity_work + s.energy.external_work;
   for (const PartSummary& p : model.summary.parts)
@@ -42,9 +50,10 @@ EnergyReport energy_report(const Model& model, const SolverState& s) {
 }
 
 real energy_error(const EnergyReport& now, const EnergyReport& initial) {
-  const real scale = std::max(
-      {std::abs(initial.total()), now.kinetic, std::abs(now.internal), std::abs(now.external_work),
-       now.dissipated + now.bulk_viscous + std::abs(now.contact), real(1e-30)});
+  const real scale =
+      std::max({std::abs(initial.total()), now.kinetic, std::abs(now.internal), std::abs(now.fluid),
+                std::abs(now.internal - now.fluid), std::abs(now.external_work),
+                now.dissipated + now.bulk_viscous + std::abs(now.contact), real(1e-30)});
   return (now.total() - initial.total()) / scale;
 }
 

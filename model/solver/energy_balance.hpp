@@ -19,8 +19,12 @@ struct EnergyReport {
   real contact = 0;       // taken by contact forces: penalty springs and friction
   real friction = 0;      // the friction part of `contact`
   real damping = 0;       // removed by mass damping (settling runs)
-  real added_mass = 0;    // kg, by mass scaling
-  real eroded_mass = 0;   // kg
+  // The perfusion volumes' stored energy, part of `internal`: -int p dV from the reference
+  // volume, negative while a pressure p0 has inflated them (docs/effects.md). Only a scale of
+  // the error: the tissue's energy and the fluid's cancel in `internal` under inflation.
+  real fluid = 0;
+  real added_mass = 0;  // kg, by mass scaling
+  real eroded_mass = 0; // kg
   real total() const {
     return kinetic + internal + dissipated + bulk_viscous + eroded + contact + damping -
            external_work;
@@ -29,7 +33,8 @@ struct EnergyReport {
 
 EnergyReport energy_report(const Model& model, const SolverState& s);
 
-// Relative balance error against the initial total, scaled by the largest energy in play.
+// Relative balance error against the initial total, scaled by the largest energy in play (the
+// fluid's and the rest of the internal energy counted apart).
 real energy_error(const EnergyReport& now, const EnergyReport& initial);
 
 } // namespace blunt

@@ -63,6 +63,15 @@ std::vector<std::string> history_columns(const Model& model) {
     cols.push_back(pair.name + ".nodes");
     cols.push_back(pair.name + ".released");
   }
+  // Per perfusion volume its pressure and enclosed volume; per capsule its eroded triangles.
+  for (const PressurisedVolume& v : model.volumes) {
+    cols.push_back(v.name + ".pressure");
+    cols.push_back(v.name + ".volume");
+  }
+  for (const MembraneSet& ms : model.membranes) {
+    cols.push_back(ms.name + ".energy");
+    cols.push_back(ms.name + ".eroded");
+  }
   return cols;
 }
 
@@ -121,6 +130,10 @@ std::vector<real> history_row(const Model& model, const SolverState& s, real dt,
     row.push_back(static_cast<real>(pair.active_nodes));
     row.push_back(static_cast<real>(pair.released_nodes));
   }
+  for (const VolumeState& v : s.volumes)
+    row.insert(row.end(), {v.pressure, v.volume});
+  for (const MembraneState& ms : s.membranes)
+    row.insert(row.end(), {ms.stored_energy, static_cast<real>(ms.eroded)});
   return row;
 }
 

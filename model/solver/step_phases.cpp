@@ -3,6 +3,7 @@
 #include "model/contact/penalty_contact.hpp"
 #include "model/core/parallel.hpp"
 #include "model/solver/rigid_bodies.hpp"
+#include "model/solver/surface_forces.hpp"
 
 #include <algorithm>
 
@@ -45,6 +46,7 @@ SolverState initial_state(const Model& m) {
     if (b.formulation == Formulation::tet4_anp) sum_nodal_reference_volumes(b, bs);
     s.blocks.push_back(std::move(bs));
   }
+  initial_surface_states(m, s);
   s.plan = make_element_pass_plan(m);
   for (const RigidBody& body : m.rigid_bodies)
     s.rigid.push_back(initial_rigid_state(body));
@@ -59,6 +61,8 @@ ElementPassResult compute_internal_forces(const Model& m, SolverState& s,
   const auto chunks = static_cast<index_t>(plan.element_chunks.size());
   const auto anp_chunks = static_cast<index_t>(plan.anp_node_chunks.size());
   const real dt = settings.dt;
+  // Perfusion volumes and capsules first, serially: their corner slots join the gather below.
+  const real surface_omega2 = compute_surface_forces(m, s);
   // One parallel region for the whole pass. Chunks are handed out statically: a thread then
   // gathers the nodes of roughly the elements it computed, whose corner forces are still in its
   // cache (dynamic hand-out measured 75 -> 88-94 ns per element-step on two threads, 100k-tet
@@ -102,6 +106,7 @@ ElementPassResult compute_internal_forces(const Model& m, SolverState& s,
   ElementPassResult result; // merged in chunk order
   for (const ElementPassResult& r : plan.chunk_results)
     result.merge(r);
+  result.min_dt = combined_stable_dt(result.min_dt, surface_omega2);
   return result;
 }
 

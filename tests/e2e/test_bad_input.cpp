@@ -382,6 +382,70 @@ TEST_F(BadInputTest, GoodRunWritesACompleteResult) {
   EXPECT_EQ(again.code, exit_code::ok) << again.err;
 }
 
+// The candidate effects (docs/effects.md) on the steel bar: each is usable on its own in a case
+// file, echoed in report.json with its units and recorded in histories.csv; a bad value of
+// each is refused with exit 2 and nothing written.
+const std::string effects = R"(
+[[perfusion]]
+name = "blood"
+part = "bar"
+pressure = "1 kPa"
+bulk_modulus = "1 MPa"
+
+[[capsule]]
+name = "skin"
+part = "bar"
+thickness = "0.05 mm"
+E = "50 MPa"
+failure_strain = 0.35
+)";
+const std::string damage_line = "damage = { onset_strain = 0.1, max_damage = 0.4 }\n";
+
+TEST_F(BadInputTest, CandidateEffectsRunAndAreEchoed) {
+  const std::string text = replaced(good_case, "nu = 0.3\n", "nu = 0.3\n" + damage_line) + effects;
+  const CliResult r = run_case(text);
+  ASSERT_EQ(r.code, exit_code::ok) << r.err;
+  std::ifstream csv(out_dir_ / "histories.csv");
+  std::string header;
+  std::getline(csv, header);
+  for (const char* column : {"blood.pressure", "blood.volume", "skin.energy", "skin.eroded"})
+    EXPECT_NE(header.find(column), std::string::npos) << column << " in " << header;
+  const nlohmann::json report = read_json(out_dir_ / "report.json");
+  EXPECT_EQ(report["run"]["completed"], true);
+  const nlohmann::json& input = report["input"];
+  EXPECT_DOUBLE_EQ(input["material"][0]["damage"]["max_damage"]["value"].get<double>(), 0.4);
+  EXPECT_DOUBLE_EQ(input["material"][0]["damage"]["saturation_strain"]["value"].get<double>(),
+                   0.1); // the declared default, echoed
+  EXPECT_DOUBLE_EQ(input["perfusion"][0]["bulk_modulus"]["value"].get<double>(), 1e6);
+  EXPECT_EQ(input["perfusion"][0]["bulk_modulus"]["unit"], "Pa");
+  EXPECT_DOUBLE_EQ(input["capsule"][0]["thickness"]["value"].get<double>(), 5e-5);
+  EXPECT_EQ(input["capsule"][0]["thickness"]["unit"], "m");
+  EXPECT_DOUBLE_EQ(input["capsule"][0]["density"]["value"].get<double>(), 1100); // default
+}
+
+TEST_F(BadInputTest, BadCandidateEffectsExit2) {
+  const std::string with_effects = good_case + effects;
+  const std::pair<std::string, std::string> bad[] = {
+      {replaced(with_effects, "part = \"bar\"\npressure", "part = \"rod\"\npressure"),
+       "perfusion[1].part"},
+      {replaced(with_effects, "bulk_modulus = \"1 MPa\"", "bulk_modulus = \"-1 MPa\""),
+       "perfusion[1].bulk_modulus"},
+      {replaced(with_effects, "E = \"50 MPa\"", "E = \"50 mm\""), "capsule[1].E"},
+      {replaced(with_effects, "thickness = \"0.05 mm\"", "thickness = \"5 cm\""),
+       "capsule[1].thickness"},
+      {replaced(good_case, "nu = 0.3\n", "nu = 0.3\ndamage = { max_damage = 1.5 }\n"),
+       "material[1].damage.max_damage"},
+  };
+  for (const auto& [text, key] : bad) {
+    const CliResult r = run_case(text);
+    EXPECT_EQ(r.code, exit_code::input) << key << "\n" << r.err;
+    EXPECT_NE(r.err.find("case.toml:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("key '" + key + "'"), std::string::npos) << key << "\n" << r.err;
+    EXPECT_NE(r.err.find("\n  fix: "), std::string::npos) << r.err;
+    expect_nothing_written();
+  }
+}
+
 TEST_F(BadInputTest, UnstableRunKeepsFramesAndExits3) {
   // The tip face starts at 1000 km/s into the bar, with no bulk viscosity to slow the time step
   // down: it passes through the last element (12.5 mm) in the first step (dt about 0.7 us),

@@ -32,6 +32,7 @@ mu3 = "0.01 kPa"
 alpha3 = 3
 viscoelastic = { G1 = "0.5 kPa", beta1 = "10 1/s", G2 = "0.4 kPa", beta2 = "20 1/s", G3 = "0.3 kPa", beta3 = "30 1/s", G4 = "0.2 kPa", beta4 = "40 1/s", G5 = "0.1 kPa", beta5 = "50 1/s", G6 = "0.05 kPa", beta6 = "60 1/s" }
 failure = { max_principal_strain = 0.5 }
+damage = { onset_strain = 0.1, max_damage = 0.3, saturation_strain = 0.2 }
 
 [[material]]
 name = "bone"
@@ -159,6 +160,20 @@ part = "ball"
 [[history]]
 name = "held"
 boundary = "held"
+
+[[perfusion]]
+name = "blood"
+part = "organ"
+pressure = "1 kPa"
+bulk_modulus = "100 kPa"
+
+[[capsule]]
+name = "skin"
+part = "organ"
+thickness = "0.02 mm"
+E = "160 MPa"
+density = "1.1 g/cm^3"
+failure_strain = 0.3
 
 [punch]
 direction = [0, 0, -1]

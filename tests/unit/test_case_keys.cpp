@@ -264,6 +264,26 @@ TEST(CaseKeys, DeclaredRangesAreThereForACalibrationToSearch) {
   EXPECT_TRUE(declared_range("material.viscoelastic.G3"));
   EXPECT_TRUE(declared_range("prescribed_velocity.rise_time"));
   EXPECT_TRUE(declared_range("settle.damping"));
+  // The candidate effects' keys (docs/effects.md), as the calibration loop sets them.
+  const std::optional<DeclaredRange> damage = declared_range("material[1].damage.max_damage");
+  ASSERT_TRUE(damage); // [0, 1)
+  EXPECT_EQ(damage->min, 0);
+  EXPECT_TRUE(damage->min_inclusive);
+  EXPECT_EQ(damage->max, 1);
+  EXPECT_FALSE(damage->max_inclusive);
+  EXPECT_TRUE(declared_range("material.damage.onset_strain"));
+  EXPECT_TRUE(declared_range("material.damage.saturation_strain"));
+  const std::optional<DeclaredRange> fluid = declared_range("perfusion[1].bulk_modulus");
+  ASSERT_TRUE(fluid);
+  EXPECT_EQ(fluid->dimension, dim::pressure);
+  EXPECT_EQ(fluid->min, 0);
+  EXPECT_TRUE(declared_range("perfusion.pressure"));
+  const std::optional<DeclaredRange> skin = declared_range("capsule.thickness");
+  ASSERT_TRUE(skin); // [0, 10 mm]
+  EXPECT_EQ(skin->dimension, dim::length);
+  EXPECT_EQ(skin->max, 0.01);
+  EXPECT_TRUE(declared_range("capsule.E"));
+  EXPECT_TRUE(declared_range("capsule.failure_strain"));
   EXPECT_FALSE(declared_range("contact.name"));        // text: no range
   EXPECT_FALSE(declared_range("contact.friction"));    // a table
   EXPECT_FALSE(declared_range("contact.no_such_key")); // undeclared
@@ -304,7 +324,8 @@ TEST(CaseKeys, EveryDeclarationIsCompleteAndConsistent) {
   EXPECT_EQ(top_level_sections(),
             (std::vector<std::string_view>{"run", "material", "part", "fix", "initial_velocity",
                                            "prescribed_velocity", "gravity", "contact", "settle",
-                                           "history", "torso", "punch", "injury"}));
+                                           "history", "perfusion", "capsule", "torso", "punch",
+                                           "injury"}));
 }
 
 TEST(CaseKeys, StructDefaultsAreTheDeclaredDefaults) {
