@@ -1,6 +1,7 @@
 // Damage softening in the solver: a bar stretched homogeneously (every node slice prescribed)
 // dissipates exactly the closed-form integral of Psi0 dd, books it as the balance's dissipated
-// term, keeps the rest as internal energy, and gives the same bits on one and two threads.
+// term, keeps the rest as internal energy, and gives the same bits on one and two threads, with
+// a perfusion volume and an eroding capsule on it too.
 #include "tests/support/model_cases.hpp"
 
 #include <cmath>
@@ -76,11 +77,38 @@ TEST(DamageEnergy, DissipatedTermIsTheClosedFormAndTheBalanceCloses) {
   EXPECT_GT(dissipated.back(), 0.1 * V0 * 1.5 * mu * xi_end * xi_end); // 17 % here
 }
 
+// With every candidate effect on the bar at once: damage, a perfusion volume and a capsule that
+// erodes on the way (the surface effects run serially, the elements in two chunks).
+Case bar_with_every_effect(real t_end, int threads) {
+  Case c = stretched_bar(t_end, threads);
+  PerfusionCase fluid;
+  fluid.name = "fluid";
+  fluid.part = "bar";
+  fluid.pressure = 500;
+  fluid.bulk_modulus = 2e5;
+  fluid.where.file = "test";
+  c.perfusions.push_back(fluid);
+  CapsuleCase skin;
+  skin.name = "skin";
+  skin.part = "bar";
+  skin.thickness = 5e-5;
+  skin.E = 1e6;
+  skin.density = 1100;
+  skin.failure_strain = 0.2;
+  skin.where.file = "test";
+  c.capsules.push_back(skin);
+  return c;
+}
+
 TEST(DamageEnergy, OneAndTwoThreadsGiveTheSameBits) {
   const real t_end = 0.3 / rate;
   RecordingObserver one, two;
-  ASSERT_TRUE(run_model(*build_model(stretched_bar(t_end, 1)), one).completed);
-  ASSERT_TRUE(run_model(*build_model(stretched_bar(t_end, 2)), two).completed);
+  ASSERT_TRUE(run_model(*build_model(bar_with_every_effect(t_end, 1)), one).completed);
+  ASSERT_TRUE(run_model(*build_model(bar_with_every_effect(t_end, 2)), two).completed);
+  ASSERT_FALSE(one.series("skin.eroded").empty());
+  EXPECT_GT(one.series("skin.eroded").back(), 0);    // the capsule tore on the way
+  EXPECT_LT(one.series("fluid.pressure").back(), 0); // the bar's volume grew by 30 %
+
   ASSERT_EQ(one.rows.size(), two.rows.size());
   for (size_t i = 0; i < one.rows.size(); ++i)
     EXPECT_EQ(one.rows[i], two.rows[i]) << "row " << i;
