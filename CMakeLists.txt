@@ -58,6 +58,7 @@ target_link_libraries(blunt_options INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX)
 add_subdirectory(model)
 add_subdirectory(injury)
 add_subdirectory(render)
+add_subdirectory(calibrate)
 add_subdirectory(app)
 
 if(BLUNT_BUILD_TESTS)

@@ -1,5 +1,6 @@
 #include "app/cli.hpp"
 
+#include "app/calibrate_command.hpp"
 #include "app/commands.hpp"
 #include "app/help.hpp"
 #include "app/sweep_command.hpp"
@@ -64,6 +65,34 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
   sweep->add_option("--blunt", sweep_options.executable,
                     "blunt binary that runs the cases (default: this one)");
 
+  CalibrateOptions calibrate_options;
+  CLI::App* calibrate = app.add_subcommand(
+      "calibrate", "fit the candidate effects of a calibration set to its measurements, held out");
+  calibrate->add_option("set", calibrate_options.set_path, "calibration set (TOML)")->required();
+  calibrate->add_option("--data", calibrate_options.data_file,
+                        "measurements in the set's own CSV format, instead of its table");
+  calibrate
+      ->add_option("--effects", calibrate_options.effects,
+                   "candidate effects to try, comma-separated (default: all of the set's)")
+      ->delimiter(',');
+  calibrate->add_option("-o,--output", calibrate_options.output_dir,
+                        "output directory (default: out/<set name>)");
+  calibrate->add_option("--cache", calibrate_options.cache_dir,
+                        "folder of cached solver runs (default: <output directory>.runs)");
+  calibrate
+      ->add_option("-j,--jobs", calibrate_options.jobs,
+                   "solver runs at once, one process each (default: one per core)")
+      ->check(CLI::NonNegativeNumber);
+  calibrate->add_option("--blunt", calibrate_options.executable,
+                        "blunt binary that runs the cases (default: this one)");
+  calibrate
+      ->add_option("--levels", calibrate_options.levels,
+                   "designed runs per parameter, 2 to 9 (default: the set's levels)")
+      ->check(CLI::Range(2, 9));
+  calibrate->add_option("--set", calibrate_options.overrides,
+                        "KEY=VALUE, as for run, on every run of the calibration, e.g. "
+                        "part[liver].surface.element_size=\"20 mm\" (repeatable)");
+
   std::string topic;
   CLI::App* help =
       app.add_subcommand("help", "reference: `blunt help` lists the sections of a case file, "
@@ -88,6 +117,11 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
   if (check->parsed()) return check_command(check_path, check_overrides, out, err);
   if (sweep->parsed()) return sweep_command(sweep_options, out, err);
   if (validate->parsed()) return validate_command(validate_options, out, err);
+  if (calibrate->parsed()) {
+    for (const std::string& a : args)
+      calibrate_options.command_line += (calibrate_options.command_line.empty() ? "" : " ") + a;
+    return calibrate_command(calibrate_options, out, err);
+  }
   if (!topic.empty()) {
     print_section_help(out, topic);
     return exit_code::ok;

@@ -166,7 +166,9 @@ void print_help_index(std::ostream& out) {
   out << "  blunt help materials             material laws and their parameters\n"
          "\nsubcommands:\n  blunt run CASE.toml [-o DIR] [--threads N] [--quiet]\n"
          "  blunt check CASE.toml\n"
-         "  blunt validate SET.toml [-o DIR] [-j JOBS]\n";
+         "  blunt validate SET.toml [-o DIR] [-j JOBS]\n"
+         "  blunt calibrate SET.toml [--data FILE] [--effects a,b] [-j JOBS] "
+         "(docs/calibration.md)\n";
 }
 
 void print_section_help(std::ostream& out, std::string_view section) {

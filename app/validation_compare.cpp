@@ -33,7 +33,7 @@ ComparisonRow compare(const ValidationSet& set, const CaseRun& r, const RunResul
   ComparisonRow row;
   row.id = r.id;
   row.comparison = c.name;
-  row.measured = *cell(set, r.row, c.measured_column);
+  row.measured = c.measured_scale * *cell(set, r.row, c.measured_column);
   if (!c.seed_column.empty()) row.seed = cell(set, r.row, c.seed_column);
   if (r.exit_status != 0) {
     row.note =

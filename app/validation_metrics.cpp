@@ -55,6 +55,14 @@ Simulated evaluate(const Comparison& c, const CsvTable& histories, const nlohman
     s.note = "never in contact";
     return s;
   }
+  if (c.kind == Comparison::Kind::peak_strain) {
+    double largest = 0;
+    for (size_t i = first; i < value.size(); ++i)
+      largest = std::max(largest, std::abs(travel[i] - travel[first]) / *height);
+    s.value = largest;
+    s.note = "initial height " + std::to_string(*height * 1e3) + " mm";
+    return s;
+  }
   double reached = 0;
   for (size_t i = first; i < value.size(); ++i) {
     const double strain = std::abs(travel[i] - travel[first]) / *height;

@@ -56,9 +56,10 @@ nlohmann::ordered_json write_rows(const ValidationSet& set, const std::vector<Co
       csv << row.id << ',' << c.name << ',' << row.measured << ',' << fixed(row.simulated, 3) << ','
           << fixed(e, 2) << ',' << fixed(row.seed, 3) << ',' << fixed(se, 2) << ",\"" << row.note
           << "\"\n";
-      md << "| " << row.id << " | " << c.name << " | " << fixed(row.measured, 0) << " | "
-         << fixed(row.simulated, 0) << " | " << fixed(e, 1) << " | " << fixed(row.seed, 0) << " | "
-         << fixed(se, 1) << " | " << row.note << " |\n";
+      const int digits = std::abs(row.measured) < 10 ? 3 : 0; // a strain, or a force in N
+      md << "| " << row.id << " | " << c.name << " | " << fixed(row.measured, digits) << " | "
+         << fixed(row.simulated, digits) << " | " << fixed(e, 1) << " | " << fixed(row.seed, 0)
+         << " | " << fixed(se, 1) << " | " << row.note << " |\n";
     }
     const Stats s = stats_of(ours), ss = stats_of(seeds);
     summary.push_back({{"comparison", c.name},

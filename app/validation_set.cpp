@@ -37,6 +37,7 @@ Comparison read_comparison(TableReader& t, const CsvTable& data) {
   c.seed_column = t.string("seed").value_or("");
   c.value = t.required_string("value", "impactor_kidney.fz");
   c.sign = t.quantity("sign", dim::none).value_or(1.0);
+  c.measured_scale = t.quantity("measured_scale", dim::none).value_or(1.0);
   const std::string kind = t.string("kind").value_or("peak");
   for (const std::string* column : {&c.measured_column, &c.seed_column})
     if (!column->empty() && data.column(*column) < 0)
@@ -53,10 +54,14 @@ Comparison read_comparison(TableReader& t, const CsvTable& data) {
     if (data.column(c.strain_column) < 0)
       t.fail("strain", "the data table has no column '" + c.strain_column + "'",
              "use a column of " + data.file);
+  } else if (kind == "peak_strain") {
+    c.kind = Comparison::Kind::peak_strain;
+    c.travel = t.required_string("travel", "plate_node.uz");
+    c.height_part = t.required_string("height_part", "liver");
   } else {
     t.fail("kind", "unknown comparison kind '" + kind + "'",
-           "use \"peak\" (largest value over the run) or \"at_strain\" (value at the measured "
-           "strain)");
+           "use \"peak\" (largest value over the run), \"at_strain\" (value at the measured "
+           "strain) or \"peak_strain\" (the largest compression)");
   }
   t.check_unknown_keys();
   return c;

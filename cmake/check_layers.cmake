@@ -21,6 +21,8 @@ set(model_below_build model/core model/materials model/elements model/data model
     model/contact model/solver)
 set(allowed_injury ${model_below_build} injury)
 set(allowed_render ${model_below_build} injury render)
+# calibrate: the calibration loop's mathematics, unit-tested without the solver.
+set(allowed_calibrate model/core calibrate)
 
 
 if(NOT ROOT)
@@ -42,7 +44,7 @@ function(check_folder folder key)  # folder: path under ROOT; key: the allowed_<
         else()
           set(layer_name "model/${target_layer}")
         endif()
-      elseif(header MATCHES "^(app|injury|render)/")
+      elseif(header MATCHES "^(app|injury|render|calibrate)/")
         set(layer_name "${CMAKE_MATCH_1}")
       else()
         continue() # generated headers (blunt_version.hpp) and the like
@@ -61,6 +63,7 @@ foreach(layer core materials elements data io mesh anatomy contact solver build)
 endforeach()
 check_folder(injury injury)
 check_folder(render render)
+check_folder(calibrate calibrate)
 
 if(violations)
   list(JOIN violations "\n  " text)

@@ -9,6 +9,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev clang-format
   libcgal-dev libgmp-dev libmpfr-dev
+  gnuplot-nox
 )
 
 missing=()

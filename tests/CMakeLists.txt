@@ -48,6 +48,7 @@ if(CLANG_FORMAT)
     ${CMAKE_SOURCE_DIR}/model/*.cpp ${CMAKE_SOURCE_DIR}/model/*.hpp
     ${CMAKE_SOURCE_DIR}/injury/*.cpp ${CMAKE_SOURCE_DIR}/injury/*.hpp
     ${CMAKE_SOURCE_DIR}/render/*.cpp ${CMAKE_SOURCE_DIR}/render/*.hpp
+    ${CMAKE_SOURCE_DIR}/calibrate/*.cpp ${CMAKE_SOURCE_DIR}/calibrate/*.hpp
     ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/*.hpp
     ${CMAKE_SOURCE_DIR}/bench/*.cpp)
   add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run -Werror ${formatted_sources})

@@ -5,7 +5,7 @@
 cmake_minimum_required(VERSION 3.25)
 
 file(REMOVE_RECURSE "${SCRATCH}")
-foreach(folder model injury render cmake)
+foreach(folder model injury render calibrate cmake)
   file(COPY "${ROOT}/${folder}" DESTINATION "${SCRATCH}")
 endforeach()
 
@@ -19,12 +19,14 @@ endif()
 file(WRITE "${SCRATCH}/model/data/planted_up.hpp" "#include \"model/solver/run.hpp\"\n")
 file(WRITE "${SCRATCH}/model/contact/planted_up.cpp" "#include \"model/build/build_model.hpp\"\n")
 file(WRITE "${SCRATCH}/injury/planted_up.cpp" "#include \"model/build/build_model.hpp\"\n")
+file(WRITE "${SCRATCH}/calibrate/planted_up.cpp" "#include \"model/solver/run.hpp\"\n")
 execute_process(COMMAND ${CMAKE_COMMAND} -DROOT=${SCRATCH} -P ${SCRATCH}/cmake/check_layers.cmake
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(rc EQUAL 0)
   message(FATAL_ERROR "check_layers accepted upward includes")
 endif()
-foreach(planted model/data/planted_up.hpp model/contact/planted_up.cpp injury/planted_up.cpp)
+foreach(planted model/data/planted_up.hpp model/contact/planted_up.cpp injury/planted_up.cpp
+                calibrate/planted_up.cpp)
   string(FIND "${err}" "${planted} includes" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "check_layers did not name ${planted}:\n${err}")

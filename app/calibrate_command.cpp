@@ -1,0 +1,369 @@
+// `blunt calibrate`: read and check everything, register every designed run (each case parsed
+// before anything runs), run what the cache lacks, then check the data, rank the covariates,
+// cross-validate each model, select, verify with solver runs at the fitted values, and write.
+#include "app/calibrate_command.hpp"
+
+#include "app/calibrate_outcome.hpp"
+#include "app/calibrate_report.hpp"
+#include "app/calibration_set.hpp"
+#include "app/case_overrides.hpp"
+#include "app/cli.hpp"
+#include "app/output_dir.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+namespace blunt {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<double> start_values(const EffectSpec& e) {
+  std::vector<double> v;
+  for (const calibrate::Parameter& p : e.parameters)
+    v.push_back(p.start);
+  return v;
+}
+
+std::vector<size_t> selected_rows(const CalibrationSet& set) {
+  const ValidationSet& v = set.validation;
+  std::vector<size_t> rows;
+  for (size_t r = 0; r < v.data.rows.size(); ++r) {
+    const std::string& id = v.data.rows[r][v.data.column(v.id_column)];
+    if (v.cases.empty() || std::find(v.cases.begin(), v.cases.end(), id) != v.cases.end())
+      rows.push_back(r);
+  }
+  return rows;
+}
+
+// The covariates the set can give: names and units, then per case the values.
+void describe_covariates(const CalibrationSet& set, CalibrationOutcome& o) {
+  const CalibrationCovariates& c = set.covariates;
+  const bool height = !c.height_part.empty();
+  const auto add = [&](bool available, const char* name, const char* unit) {
+    if (!available) return;
+    o.covariate_names.push_back(name);
+    o.covariate_units.push_back(unit);
+  };
+  add(c.speed.has_value(), "impact_speed", "m/s");
+  add(c.speed && c.impactor_mass, "impactor_energy", "J");
+  add(c.speed && c.impactor_mass, "impactor_momentum", "kg m/s");
+  add(c.organ_mass.has_value(), "organ_mass", "kg");
+  add(c.speed && height, "strain_rate", "1/s");
+  add(c.peak_strain.has_value(), "peak_strain", "1");
+}
+
+void fill_covariates(const CalibrationSet& set, CalibrationCase& k, std::optional<double> h) {
+  const CalibrationCovariates& c = set.covariates;
+  const std::optional<double> v =
+      c.speed ? std::optional<double>(std::abs(column_value(set, k.row, *c.speed))) : std::nullopt;
+  if (v) k.covariates.push_back(*v);
+  if (v && c.impactor_mass) {
+    k.covariates.push_back(0.5 * *c.impactor_mass * *v * *v);
+    k.covariates.push_back(*c.impactor_mass * *v);
+  }
+  if (c.organ_mass) k.covariates.push_back(column_value(set, k.row, *c.organ_mass));
+  if (v && !c.height_part.empty()) k.covariates.push_back(h && *h > 0 ? *v / *h : NAN);
+  if (c.peak_strain) k.covariates.push_back(column_value(set, k.row, *c.peak_strain));
+  if (v && c.impactor_mass && c.peak_force && c.peak_strain && h)
+    k.check =
+        calibrate::check_work_bound({*c.impactor_mass, *v, column_value(set, k.row, *c.peak_force),
+                                     column_value(set, k.row, *c.peak_strain), *h});
+}
+
+std::vector<std::vector<calibrate::CovariateEffect>>
+rank_residuals(const CalibrationOutcome& o, const std::vector<std::vector<double>>& errors) {
+  std::vector<calibrate::Covariate> covariates;
+  for (size_t k = 0; k < o.covariate_names.size(); ++k) {
+    calibrate::Covariate c{o.covariate_names[k], o.covariate_units[k], {}};
+    for (const size_t u : o.used)
+      c.values.push_back(o.cases[u].covariates[k]);
+    if (std::all_of(c.values.begin(), c.values.end(), [](double x) { return std::isfinite(x); }))
+      covariates.push_back(c);
+  }
+  std::vector<std::vector<calibrate::CovariateEffect>> ranking;
+  for (size_t t = 0; t < o.targets.size(); ++t) {
+    std::vector<double> residual;
+    for (const auto& e : errors)
+      residual.push_back(e[t]);
+    ranking.push_back(calibrate::rank_covariates(residual, covariates));
+  }
+  return ranking;
+}
+
+// The cases whose every run of `models` (and the baseline's start run) gave every target.
+void mark_failed_cases(const CalibrationRuns& runs, const std::vector<CalibrationModel>& models,
+                       const std::vector<size_t>& before, CalibrationOutcome& o) {
+  for (CalibrationCase& k : o.cases) {
+    if (!k.dropped.empty()) continue;
+    std::vector<size_t> all{before[k.slot]};
+    for (const CalibrationModel& m : models)
+      for (const auto& point : m.runs)
+        all.push_back(point[k.slot]);
+    for (const size_t r : all)
+      if (!runs[r].ok) {
+        k.dropped = "a run failed (" + runs[r].note + "): the loop goes on without this case";
+        break;
+      }
+  }
+}
+
+std::vector<std::vector<double>> measured_of(const CalibrationOutcome& o) {
+  std::vector<std::vector<double>> m;
+  for (const size_t u : o.used)
+    m.push_back(o.cases[u].measured);
+  return m;
+}
+
+std::string rms_text(const std::vector<std::vector<double>>& errors) {
+  double sum = 0;
+  size_t n = 0;
+  for (const auto& e : errors)
+    for (const double x : e) {
+      sum += x * x;
+      ++n;
+    }
+  char s[32];
+  std::snprintf(s, sizeof s, "%.1f %%", n ? 100 * std::sqrt(sum / n) : 0.0);
+  return s;
+}
+
+// Compares each candidate with its base, and decides (calibrate/effect_selection.hpp).
+void select(CalibrationOutcome& o, const std::vector<size_t>& candidates, size_t base) {
+  calibrate::SelectionOptions options{o.alpha};
+  int best = -1;
+  for (const size_t k : candidates) {
+    CalibrationModel& m = o.models[k];
+    m.improvement = calibrate::test_improvement(o.models[base].cv.held_out, m.cv.held_out, options);
+    m.bias = calibrate::test_bias(m.cv.held_out, options);
+    o.candidates_tried.push_back(k);
+    if (m.improvement.significant &&
+        (best < 0 || m.improvement.mean_score_after < o.models[best].improvement.mean_score_after))
+      best = static_cast<int>(k);
+  }
+  const CalibrationModel& b = o.models[base];
+  if (best < 0) {
+    o.unexplained = b.bias.biased;
+    o.verdict = b.bias.biased
+                    ? "Nothing in the library explains the residual: no candidate lowers the "
+                      "held-out error of " +
+                          b.name + " (" + rms_text(b.cv.held_out) +
+                          " RMS) beyond chance, and its held-out error is biased."
+                    : "No effect added: no candidate lowers the held-out error of " + b.name +
+                          " (" + rms_text(b.cv.held_out) +
+                          " RMS) beyond chance, and its residual shows no bias.";
+    return;
+  }
+  const CalibrationModel& m = o.models[best];
+  char p[32];
+  std::snprintf(p, sizeof p, "%.2g", m.improvement.p_value);
+  if (!m.bias.biased) {
+    o.chosen = best;
+    o.unexplained = false;
+    o.verdict = "Adopted " + m.name + ": it lowers the held-out error from " +
+                rms_text(b.cv.held_out) + " to " + rms_text(m.cv.held_out) +
+                " RMS (paired sign-flip p = " + p + ") and leaves no bias.";
+    return;
+  }
+  o.partial = best;
+  o.unexplained = true;
+  o.verdict = "Nothing in the library explains the residual: " + m.name +
+              " lowers the held-out error from " + rms_text(b.cv.held_out) + " to " +
+              rms_text(m.cv.held_out) + " RMS (p = " + p +
+              "), but its held-out error is still biased, so it explains part of the residual "
+              "at most and is not adopted.";
+}
+
+// The designed runs of a model, each case parsed now; a bad override names the effect too.
+void register_checked(CalibrationModel& m, CalibrationRuns& runs, const std::vector<size_t>& rows) {
+  try {
+    register_design(m, runs, rows);
+  } catch (const InputError& e) {
+    const EffectSpec& part = *m.parts.back();
+    throw InputError(part.where,
+                     part.name + ": a case with its overrides is invalid:\n  " + e.what(),
+                     "give the parameter a unit of the key's quantity, within its range");
+  }
+}
+
+int job_count(const CalibrateOptions& o) {
+  return o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+} // namespace
+
+int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::ostream& err) {
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    CalibrationSet set = read_calibration_set(options.set_path, options.data_file);
+    select_effects(set, options.effects);
+    if (options.levels > 0) set.levels = options.levels;
+    // --set: on every run, as fixed keys of the baseline ahead of its own.
+    std::vector<CaseOverride> fixed;
+    for (const std::string& o : options.overrides)
+      fixed.push_back(parse_override(o));
+    set.baseline.set.insert(set.baseline.set.begin(), fixed.begin(), fixed.end());
+    const fs::path out_dir = options.output_dir.empty()
+                                 ? fs::path("out") / fs::path(options.set_path).stem()
+                                 : fs::path(options.output_dir);
+    OutputDirectory dir(out_dir);
+    dir.check_replaceable();
+    const fs::path cache = options.cache_dir.empty() ? fs::path(out_dir.string() + ".runs")
+                                                     : fs::path(options.cache_dir);
+    const std::string exe = options.executable.empty() ? "/proc/self/exe" : options.executable;
+    const int jobs = job_count(options);
+
+    CalibrationOutcome o;
+    o.command = options.command_line;
+    o.alpha = set.alpha;
+    for (const size_t t : set.targets)
+      o.targets.push_back(set.validation.comparisons[t].name);
+    describe_covariates(set, o);
+    const std::vector<size_t> rows = selected_rows(set);
+    CalibrationRuns runs(set, cache);
+    std::vector<size_t> before;
+    for (size_t s = 0; s < rows.size(); ++s) {
+      CalibrationCase k;
+      k.row = rows[s];
+      k.slot = s;
+      k.id = set.validation.data.rows[k.row][set.validation.data.column(set.validation.id_column)];
+      for (const size_t t : set.targets) {
+        const Comparison& c = set.validation.comparisons[t];
+        k.measured.push_back(c.measured_scale * column_value(set, k.row, {c.measured_column, 1}));
+      }
+      o.cases.push_back(k);
+      before.push_back(runs.add(k.row, effect_overrides(set.baseline, start_values(set.baseline))));
+    }
+    o.models.push_back(make_model(set, {}, set.levels));
+    o.base_of.push_back(0);
+    for (const EffectSpec& e : set.effects) {
+      o.models.push_back(make_model(set, {&e}, set.levels));
+      o.base_of.push_back(0);
+    }
+    for (CalibrationModel& m : o.models)
+      register_checked(m, runs, rows);
+
+    // Everything is parsed: from here on, files are written.
+    fs::create_directories(cache);
+    out << set.title << ": " << rows.size() << " cases, " << o.models.size() - 1
+        << " candidate effects, " << runs.size() << " solver runs (cache " << cache.string()
+        << "), " << jobs << " at a time\n";
+    o.tallies.push_back(runs.run(exe, jobs, out));
+    out << "runs: " << o.tallies.back().cached << " from the cache, " << o.tallies.back().ran
+        << " run, " << o.tallies.back().failed << " failed\n";
+
+    mark_failed_cases(runs, o.models, before, o);
+    for (CalibrationCase& k : o.cases) {
+      const CalibrationRun& r = runs[before[k.slot]];
+      fill_covariates(set, k, r.height);
+      for (size_t t = 0; t < o.targets.size(); ++t) {
+        const double sim = r.targets[t].value_or(NAN);
+        k.before_simulated.push_back(sim);
+        k.before_error.push_back((sim - k.measured[t]) / k.measured[t]);
+      }
+      if (k.dropped.empty() && set.compare == CalibrationSet::Compare::consistent && k.check &&
+          !k.check->consistent)
+        k.dropped = "inconsistent with the set-up as modelled (" + k.check->reason +
+                    "); the set compares consistent cases only";
+      if (k.dropped.empty()) o.used.push_back(k.slot);
+    }
+    if (o.used.size() < 3) {
+      o.verdict = "Too few cases to calibrate: " + std::to_string(o.used.size()) + " of " +
+                  std::to_string(o.cases.size()) + " remain (see the dropped cases).";
+      o.models.resize(0);
+    } else {
+      const std::vector<std::vector<double>> measured = measured_of(o);
+      std::vector<std::vector<double>> before_errors;
+      for (const size_t u : o.used)
+        before_errors.push_back(o.cases[u].before_error);
+      o.ranking_before = rank_residuals(o, before_errors);
+      for (CalibrationModel& m : o.models)
+        analyse_model(m, runs, o.used, measured);
+      o.models[0].bias = calibrate::test_bias(o.models[0].cv.held_out, {set.alpha});
+      std::vector<size_t> candidates;
+      for (size_t k = 1; k < o.models.size(); ++k)
+        candidates.push_back(k);
+      select(o, candidates, 0);
+
+      // A second effect on top of a partial one.
+      if (o.partial >= 0 && set.max_effects >= 2) {
+        const size_t first = static_cast<size_t>(o.partial);
+        const EffectSpec* e1 = o.models[first].parts.back();
+        std::vector<size_t> pairs;
+        for (const EffectSpec& e : set.effects) {
+          if (&e == e1) continue;
+          o.models.push_back(make_model(set, {e1, &e}, set.levels));
+          o.base_of.push_back(first);
+          register_checked(o.models.back(), runs, rows);
+          pairs.push_back(o.models.size() - 1);
+        }
+        o.tallies.push_back(runs.run(exe, jobs, out));
+        std::vector<size_t> analysed;
+        for (const size_t k : pairs) {
+          bool ok = true;
+          for (const auto& point : o.models[k].runs)
+            for (const size_t u : o.used)
+              ok = ok && runs[point[u]].ok;
+          if (!ok) continue; // reported as not analysed
+          analyse_model(o.models[k], runs, o.used, measured);
+          analysed.push_back(k);
+        }
+        if (!analysed.empty()) {
+          const std::string first_verdict = o.verdict;
+          o.partial = -1;
+          select(o, analysed, first);
+          if (o.chosen < 0 && o.partial < 0) o.partial = static_cast<int>(first);
+          o.verdict = first_verdict + " " + o.verdict;
+        }
+      }
+
+      // Solver runs at the fitted values of the adopted (or best partial) model.
+      const int verify = o.chosen >= 0 ? o.chosen : o.partial;
+      std::vector<size_t> to_verify;
+      if (verify >= 0) to_verify.push_back(static_cast<size_t>(verify));
+      if (!o.models[0].parameters.empty()) to_verify.push_back(0);
+      for (const size_t k : to_verify) {
+        CalibrationModel& m = o.models[k];
+        const std::vector<CaseOverride> ov = model_overrides(m, m.fitted);
+        for (const size_t u : o.used)
+          m.verify_runs.push_back(runs.add(o.cases[u].row, ov));
+      }
+      if (!to_verify.empty()) o.tallies.push_back(runs.run(exe, jobs, out));
+      for (const size_t k : to_verify) {
+        CalibrationModel& m = o.models[k];
+        for (size_t i = 0; i < o.used.size(); ++i) {
+          const CalibrationRun& r = runs[m.verify_runs[i]];
+          std::vector<double> e;
+          for (size_t t = 0; t < o.targets.size(); ++t) {
+            const double mt = o.cases[o.used[i]].measured[t];
+            e.push_back(r.targets[t] ? (*r.targets[t] - mt) / mt : NAN);
+          }
+          m.verified_errors.push_back(e);
+        }
+      }
+      const size_t after = verify >= 0 ? static_cast<size_t>(verify) : 0;
+      o.after_model = o.models[after].name;
+      o.ranking_after = rank_residuals(o, o.models[after].cv.held_out);
+    }
+    o.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const fs::path stage = dir.begin();
+    const std::string summary = write_calibration_results(stage, set, o);
+    dir.commit();
+    out << summary << "results: " << dir.final_dir().string()
+        << "/ (calibration.md, calibration.json, residuals.csv)\n";
+    return o.models.empty() ? exit_code::unstable : exit_code::ok;
+  } catch (const InputError& e) {
+    err << "error: " << e.what() << '\n';
+    return exit_code::input;
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << '\n';
+    return exit_code::failure;
+  }
+}
+
+} // namespace blunt

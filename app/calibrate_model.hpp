@@ -1,0 +1,53 @@
+// One model of a calibration: the baseline plus zero, one or two candidate effects, with its
+// free parameters, its designed runs (a full-factorial grid in the parameters' unit coordinates,
+// app/calibrate_runs.hpp), a quadratic surrogate per case and target fitted to them
+// (calibrate/quadratic_surrogate.hpp), and its leave-one-out fit (calibrate/cross_validation.hpp).
+#pragma once
+
+#include "app/calibrate_runs.hpp"
+#include "app/calibration_set.hpp"
+#include "calibrate/cross_validation.hpp"
+#include "calibrate/effect_selection.hpp"
+
+#include <string>
+#include <vector>
+
+namespace blunt {
+
+struct CalibrationModel {
+  std::string name;                     // "baseline", "baseline + fast_viscoelasticity"
+  std::vector<const EffectSpec*> parts; // the baseline first, then the effects
+  std::vector<calibrate::Parameter> parameters;
+  std::vector<std::vector<double>> design; // unit coordinates of the designed runs
+  std::vector<std::vector<size_t>> runs;   // [design point][case slot] run index
+
+  // Results (analyse_model):
+  bool analysed = false;
+  calibrate::CrossValidation cv;
+  std::vector<double> fitted, standard_error;     // in the parameters' units
+  std::vector<std::vector<double>> fitted_errors; // [case][target] at the full fit (surrogate)
+  double surrogate_error = 0; // largest held-out design-point error / |measured|, all cases
+  calibrate::ImprovementTest improvement; // against the model it extends
+  calibrate::BiasTest bias;
+  std::vector<size_t> verify_runs;                  // [case slot] solver runs at `fitted`
+  std::vector<std::vector<double>> verified_errors; // [case][target] from those runs
+};
+
+// The baseline alone or with `effects`; parameters in the order of the parts.
+CalibrationModel make_model(const CalibrationSet& set,
+                            const std::vector<const EffectSpec*>& effects, int levels);
+
+std::vector<double> parameter_values(const CalibrationModel& m, const std::vector<double>& u);
+std::vector<CaseOverride> model_overrides(const CalibrationModel& m,
+                                          const std::vector<double>& values);
+
+// Registers the model's designed runs for the rows `rows` (one slot each).
+void register_design(CalibrationModel& m, CalibrationRuns& runs, const std::vector<size_t>& rows);
+
+// Fits surrogates and the leave-one-out fit on the case slots `used`, against `measured`
+// ([used case][target]).
+void analyse_model(CalibrationModel& m, const CalibrationRuns& runs,
+                   const std::vector<size_t>& used,
+                   const std::vector<std::vector<double>>& measured);
+
+} // namespace blunt

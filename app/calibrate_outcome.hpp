@@ -1,0 +1,44 @@
+// What a calibration found, as the report writers (app/calibrate_report.cpp) take it.
+#pragma once
+
+#include "app/calibrate_model.hpp"
+#include "app/calibrate_runs.hpp"
+#include "calibrate/covariate_ranking.hpp"
+#include "calibrate/work_bound.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace blunt {
+
+struct CalibrationCase {
+  std::string id;
+  size_t row = 0, slot = 0; // data-table row; index in the cases registered with the models
+  std::string dropped;      // why the case is not fitted; empty when it is
+  std::vector<double> measured, before_simulated, before_error; // per target
+  std::vector<double> covariates;                               // per covariate, SI
+  std::optional<calibrate::WorkBoundCheck> check;
+};
+
+struct CalibrationOutcome {
+  std::string command;
+  std::vector<std::string> targets;
+  std::vector<std::string> covariate_names, covariate_units;
+  std::vector<CalibrationCase> cases;   // every case of the set
+  std::vector<size_t> used;             // indices into cases, fitted
+  std::vector<CalibrationModel> models; // [0] the baseline, then baseline + each candidate
+  std::vector<size_t> candidates_tried; // model indices compared with their base
+  std::vector<size_t> base_of;          // per model: the model it extends (itself for [0])
+  int chosen = -1;                      // model adopted; -1: none beyond the baseline
+  int partial = -1;                     // best model that improves but leaves a residual
+  bool unexplained = false;             // a residual remains that no candidate explains
+  std::string verdict;                  // one paragraph
+  std::vector<std::vector<calibrate::CovariateEffect>> ranking_before, ranking_after;
+  std::string after_model;       // the model whose held-out residual ranking_after ranks
+  std::vector<RunTally> tallies; // per run phase
+  double wall_seconds = 0;
+  double alpha = 0.05;
+};
+
+} // namespace blunt

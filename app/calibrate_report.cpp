@@ -1,0 +1,428 @@
+#include "app/calibrate_report.hpp"
+
+#include "app/calibrate_plots.hpp"
+#include "app/report.hpp"
+#include "blunt_version.hpp"
+#include "calibrate/statistics.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace blunt {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+namespace {
+
+constexpr const char* criterion =
+    "Each model's free parameters are fitted by BOBYQA/COBYLA (NLopt) within their bounds to the "
+    "sum of squared relative errors over cases and targets, on quadratic surrogates of the "
+    "designed runs, under leave-one-out cross-validation. A candidate is adopted when its "
+    "per-case held-out score (mean squared relative error over the targets) is lower than the "
+    "model it extends on average with a paired one-sided sign-flip permutation test p < alpha "
+    "(exact over 2^n sign vectors), and its held-out error shows no bias in any target "
+    "(two-sided sign-flip test of the mean, p < alpha / targets). A candidate that improves but "
+    "leaves a bias is reported as explaining part of the residual, not adopted.";
+
+constexpr const char* surrogate_text =
+    "full quadratic response surface in the parameters' unit coordinates, least squares on a "
+    "full-factorial grid of designed runs (5 levels for one parameter, 3 per parameter for "
+    "more, unless the set says `levels`); checked by refitting without each design point in "
+    "turn and predicting it (the error reported is the largest over cases, targets and points, "
+    "relative to the measured value)";
+
+double pct(double fraction) {
+  return 100 * fraction;
+}
+
+std::string f1(double v) {
+  if (!std::isfinite(v)) return "-";
+  char s[32];
+  std::snprintf(s, sizeof s, "%.1f", v);
+  return s;
+}
+
+std::string g4(double v) {
+  if (!std::isfinite(v)) return "-";
+  char s[32];
+  std::snprintf(s, sizeof s, "%.4g", v);
+  return s;
+}
+
+std::vector<double> target_column(const std::vector<std::vector<double>>& e, size_t t) {
+  std::vector<double> c;
+  for (const auto& row : e)
+    if (std::isfinite(row[t])) c.push_back(row[t]);
+  return c;
+}
+
+ordered_json summary_json(const calibrate::ErrorSummary& s) {
+  return {{"cases", s.count},
+          {"mean_signed_pct", pct(s.mean_signed)},
+          {"mean_absolute_pct", pct(s.mean_absolute)},
+          {"rms_pct", pct(s.rms)}};
+}
+
+ordered_json summaries_json(const CalibrationOutcome& o,
+                            const std::vector<std::vector<double>>& errors) {
+  ordered_json j = ordered_json::object();
+  for (size_t t = 0; t < o.targets.size(); ++t)
+    j[o.targets[t]] = summary_json(calibrate::summarize_errors(target_column(errors, t)));
+  return j;
+}
+
+ordered_json ranking_json(const CalibrationOutcome& o,
+                          const std::vector<std::vector<calibrate::CovariateEffect>>& r) {
+  ordered_json j = ordered_json::object();
+  for (size_t t = 0; t < r.size(); ++t) {
+    ordered_json list = ordered_json::array();
+    for (const calibrate::CovariateEffect& e : r[t])
+      list.push_back({{"covariate", e.name},
+                      {"unit", e.unit},
+                      {"r2", e.r2},
+                      {"slope_per_unit", e.slope},
+                      {"spearman", e.spearman},
+                      {"p_value", e.p_value}});
+    j[o.targets[t]] = list;
+  }
+  return j;
+}
+
+std::vector<std::vector<double>> before_errors(const CalibrationOutcome& o) {
+  std::vector<std::vector<double>> e;
+  for (const size_t u : o.used)
+    e.push_back(o.cases[u].before_error);
+  return e;
+}
+
+ordered_json model_json(const CalibrationOutcome& o, size_t k) {
+  const CalibrationModel& m = o.models[k];
+  ordered_json params = ordered_json::array();
+  for (size_t p = 0; p < m.parameters.size(); ++p) {
+    const calibrate::Parameter& q = m.parameters[p];
+    params.push_back(
+        {{"name", q.name},
+         {"unit", q.unit},
+         {"lower", q.lower},
+         {"upper", q.upper},
+         {"start", q.start},
+         {"neutral", std::isfinite(q.neutral) ? ordered_json(q.neutral) : ordered_json(nullptr)},
+         {"scale", q.log_scale ? "log" : "linear"},
+         {"fitted", m.fitted[p]},
+         {"standard_error", m.standard_error[p]}});
+  }
+  ordered_json held = ordered_json::array();
+  for (size_t i = 0; i < o.used.size(); ++i) {
+    ordered_json e = ordered_json::object();
+    for (size_t t = 0; t < o.targets.size(); ++t)
+      e[o.targets[t]] = pct(m.cv.held_out[i][t]);
+    held.push_back({{"case", o.cases[o.used[i]].id}, {"error_pct", e}});
+  }
+  ordered_json j = {{"name", m.name},
+                    {"extends", o.models[o.base_of[k]].name},
+                    {"parameters", params},
+                    {"design_points", m.design.size()},
+                    {"surrogate_held_out_error_pct", pct(m.surrogate_error)},
+                    {"held_out", held},
+                    {"held_out_summary", summaries_json(o, m.cv.held_out)},
+                    {"fitted_summary_surrogate", summaries_json(o, m.fitted_errors)}};
+  if (k != 0)
+    j["improvement"] = {{"mean_score_base", m.improvement.mean_score_before},
+                        {"mean_score", m.improvement.mean_score_after},
+                        {"p_value", m.improvement.p_value},
+                        {"significant", m.improvement.significant}};
+  ordered_json bias = ordered_json::object();
+  for (size_t t = 0; t < m.bias.p_value.size(); ++t)
+    bias[o.targets[t]] = {{"mean_error_pct", pct(m.bias.mean_error[t])},
+                          {"p_value", m.bias.p_value[t]}};
+  j["bias"] = {{"biased", m.bias.biased}, {"per_target", bias}};
+  if (!m.verified_errors.empty()) j["solver_at_fit_summary"] = summaries_json(o, m.verified_errors);
+  return j;
+}
+
+void write_csv(const fs::path& path, const CalibrationOutcome& o) {
+  std::ofstream csv(path);
+  csv << "case,target,stage,model,measured,simulated,error_pct";
+  for (size_t c = 0; c < o.covariate_names.size(); ++c)
+    csv << ',' << o.covariate_names[c];
+  csv << '\n';
+  csv.precision(8);
+  const auto row = [&](const CalibrationCase& k, size_t t, const std::string& stage,
+                       const std::string& model, double error) {
+    csv << k.id << ',' << o.targets[t] << ',' << stage << ',' << model << ',' << k.measured[t]
+        << ',' << k.measured[t] * (1 + error) << ',' << pct(error);
+    for (const double c : k.covariates)
+      csv << ',' << c;
+    csv << '\n';
+  };
+  for (const size_t u : o.used)
+    for (size_t t = 0; t < o.targets.size(); ++t)
+      row(o.cases[u], t, "before", "baseline", o.cases[u].before_error[t]);
+  for (const CalibrationModel& m : o.models)
+    for (size_t i = 0; i < o.used.size() && m.analysed; ++i)
+      for (size_t t = 0; t < o.targets.size(); ++t) {
+        row(o.cases[o.used[i]], t, "held_out", m.name, m.cv.held_out[i][t]);
+        if (!m.verified_errors.empty())
+          row(o.cases[o.used[i]], t, "solver_at_fit", m.name, m.verified_errors[i][t]);
+      }
+}
+
+void md_summary_rows(std::ostream& md, const CalibrationOutcome& o, const std::string& label,
+                     const std::vector<std::vector<double>>& errors) {
+  for (size_t t = 0; t < o.targets.size(); ++t) {
+    const calibrate::ErrorSummary s = calibrate::summarize_errors(target_column(errors, t));
+    md << "| " << label << " | " << o.targets[t] << " | " << s.count << " | "
+       << f1(pct(s.mean_signed)) << " % | " << f1(pct(s.mean_absolute)) << " % | " << f1(pct(s.rms))
+       << " % |\n";
+  }
+}
+
+void md_ranking(std::ostream& md, const CalibrationOutcome& o,
+                const std::vector<std::vector<calibrate::CovariateEffect>>& r) {
+  for (size_t t = 0; t < r.size(); ++t) {
+    md << "\n"
+       << o.targets[t] << ":\n\n| covariate | R^2 | slope (per unit) | Spearman | p |\n"
+       << "|---|---:|---:|---:|---:|\n";
+    for (const calibrate::CovariateEffect& e : r[t])
+      md << "| " << e.name << " (" << e.unit << ") | " << g4(e.r2) << " | " << g4(e.slope) << " | "
+         << g4(e.spearman) << " | " << g4(e.p_value) << " |\n";
+  }
+}
+
+void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutcome& o) {
+  md << "# Calibration: " << set.title << "\n\n";
+  if (!o.command.empty()) md << "Command: `" << o.command << "`\n\n";
+  md << "## Verdict\n\n" << o.verdict << "\n\n";
+  md << "Criterion (alpha = " << o.alpha << "): " << criterion
+     << "\n\nSurrogate: " << surrogate_text << ".\n\n";
+  md << "## Runs\n\n";
+  for (size_t p = 0; p < o.tallies.size(); ++p)
+    md << "- phase " << p + 1 << ": " << o.tallies[p].total << " solver runs, "
+       << o.tallies[p].cached << " from the cache, " << o.tallies[p].ran << " run in "
+       << f1(o.tallies[p].wall_seconds) << " s, " << o.tallies[p].failed << " failed\n";
+  md << "- whole calibration: " << f1(o.wall_seconds) << " s\n\n";
+
+  md << "## Cases and the data check\n\n"
+     << "Work bound: the impactor's energy m v^2 / 2 against the most work the measured force "
+        "could do over the measured compression of the organ as modelled, F eps h. Compared: "
+     << (set.compare == CalibrationSet::Compare::all ? "every case (`compare = \"all\"`)"
+                                                     : "only consistent cases "
+                                                       "(`compare = \"consistent\"`)")
+     << ".\n\n| case | energy J | bound J | ratio | check | would reconcile it | fitted |\n"
+     << "|---|---:|---:|---:|---|---|---|\n";
+  for (const CalibrationCase& k : o.cases) {
+    md << "| " << k.id << " | ";
+    if (k.check) {
+      md << f1(k.check->energy) << " | " << f1(k.check->work_bound) << " | " << g4(k.check->ratio)
+         << " | " << (k.check->consistent ? "consistent" : "INCONSISTENT") << " | ";
+      if (!k.check->consistent)
+        md << "an arrest taking " << f1(k.check->energy_not_absorbed)
+           << " J, or a height >= " << f1(1e3 * k.check->height_needed)
+           << " mm, or a force >= " << f1(k.check->force_needed) << " N";
+    } else {
+      md << "- | - | - | not checked | ";
+    }
+    md << " | " << (k.dropped.empty() ? "yes" : "no: " + k.dropped) << " |\n";
+  }
+  if (o.models.empty()) return;
+
+  md << "\n## Residuals before (baseline at its start values)\n\n| case |";
+  for (const std::string& t : o.targets)
+    md << " " << t << " measured | simulated | error % |";
+  md << "\n|---|";
+  for (size_t t = 0; t < o.targets.size(); ++t)
+    md << "---:|---:|---:|";
+  md << "\n";
+  for (const size_t u : o.used) {
+    const CalibrationCase& k = o.cases[u];
+    md << "| " << k.id << " |";
+    for (size_t t = 0; t < o.targets.size(); ++t)
+      md << " " << g4(k.measured[t]) << " | " << g4(k.before_simulated[t]) << " | "
+         << f1(pct(k.before_error[t])) << " |";
+    md << "\n";
+  }
+  md << "\n### What the residual follows (before)\n";
+  md_ranking(md, o, o.ranking_before);
+
+  md << "\n## Models\n\n";
+  for (size_t k = 0; k < o.models.size(); ++k) {
+    const CalibrationModel& m = o.models[k];
+    md << "### " << m.name << "\n\n";
+    if (!m.analysed) {
+      md << "Not analysed: a designed run of a fitted case failed.\n\n";
+      continue;
+    }
+    for (const EffectSpec* p : m.parts)
+      if (!p->summary.empty() || !p->signature.empty())
+        md << "- " << p->name << ": " << p->summary
+           << (p->signature.empty() ? "" : " Predicted signature: " + p->signature) << "\n";
+    for (size_t p = 0; p < m.parameters.size(); ++p) {
+      const calibrate::Parameter& q = m.parameters[p];
+      md << "- " << q.name << " = " << g4(m.fitted[p]) << " +- " << g4(m.standard_error[p]) << " "
+         << q.unit << " (jackknife over the leave-one-out fits; bounds [" << g4(q.lower) << ", "
+         << g4(q.upper) << "], start " << g4(q.start)
+         << (std::isfinite(q.neutral) ? ", neutral " + g4(q.neutral) : std::string()) << ")\n";
+    }
+    if (!m.parameters.empty())
+      md << "- " << m.design.size() << " design points per case; surrogate held-out error "
+         << f1(pct(m.surrogate_error)) << " % of the measured value at most\n";
+    if (k != 0)
+      md << "- against " << o.models[o.base_of[k]].name << ": mean held-out score "
+         << g4(m.improvement.mean_score_before) << " -> " << g4(m.improvement.mean_score_after)
+         << ", sign-flip p = " << g4(m.improvement.p_value)
+         << (m.improvement.significant ? " (significant)" : " (not significant)") << "\n";
+    md << "- held-out bias:";
+    for (size_t t = 0; t < m.bias.p_value.size(); ++t)
+      md << " " << o.targets[t] << " " << f1(pct(m.bias.mean_error[t])) << " % (p "
+         << g4(m.bias.p_value[t]) << ")";
+    md << (m.bias.biased ? " -- biased" : " -- no bias") << "\n\n";
+  }
+
+  md << "## Error before and after\n\n| model | target | cases | mean signed | mean absolute | "
+        "RMS |\n|---|---|---:|---:|---:|---:|\n";
+  md_summary_rows(md, o, "before (baseline, start values)", before_errors(o));
+  for (const CalibrationModel& m : o.models) {
+    if (!m.analysed) continue;
+    md_summary_rows(md, o, m.name + ", held out", m.cv.held_out);
+    if (!m.verified_errors.empty())
+      md_summary_rows(md, o, m.name + ", solver at the full fit", m.verified_errors);
+  }
+  const int shown = o.chosen >= 0 ? o.chosen : o.partial;
+  if (shown >= 0) {
+    const CalibrationModel& m = o.models[shown];
+    md << "\nPer case, " << m.name << " (held out: fitted without the case):\n\n| case |";
+    for (const std::string& t : o.targets)
+      md << " " << t << " before % | held out % | solver at fit % |";
+    md << "\n|---|";
+    for (size_t t = 0; t < o.targets.size(); ++t)
+      md << "---:|---:|---:|";
+    md << "\n";
+    for (size_t i = 0; i < o.used.size(); ++i) {
+      md << "| " << o.cases[o.used[i]].id << " |";
+      for (size_t t = 0; t < o.targets.size(); ++t)
+        md << " " << f1(pct(o.cases[o.used[i]].before_error[t])) << " | "
+           << f1(pct(m.cv.held_out[i][t])) << " | "
+           << (m.verified_errors.empty() ? "-" : f1(pct(m.verified_errors[i][t]))) << " |";
+      md << "\n";
+    }
+  }
+  md << "\n### What the held-out residual of " << o.after_model << " follows\n";
+  md_ranking(md, o, o.ranking_after);
+  md << "\nresiduals.csv holds every residual with the case's covariates; the figures plot them "
+        "(before: the baseline at its start values; held out: "
+     << o.after_model << ").\n\n";
+  for (const std::string& t : o.targets)
+    md << "![" << t << " residual against the covariates](residual_" << t << ".png)\n";
+}
+
+} // namespace
+
+std::string write_calibration_results(const fs::path& dir, const CalibrationSet& set,
+                                      const CalibrationOutcome& o) {
+  ordered_json j;
+  j["title"] = set.title;
+  j["set"] = set.file;
+  j["command"] = o.command;
+  j["verdict"] = o.verdict;
+  j["adopted"] = o.chosen >= 0 ? ordered_json(o.models[o.chosen].name) : ordered_json(nullptr);
+  ordered_json adopted_effects = ordered_json::array();
+  if (o.chosen >= 0)
+    for (size_t p = 1; p < o.models[o.chosen].parts.size(); ++p)
+      adopted_effects.push_back(o.models[o.chosen].parts[p]->name);
+  j["adopted_effects"] = adopted_effects;
+  j["partial"] = o.partial >= 0 ? ordered_json(o.models[o.partial].name) : ordered_json(nullptr);
+  j["unexplained_residual"] = o.unexplained;
+  j["criterion"] = criterion;
+  j["alpha"] = o.alpha;
+  j["surrogate"] = surrogate_text;
+  j["targets"] = o.targets;
+  ordered_json covariates = ordered_json::array();
+  for (size_t c = 0; c < o.covariate_names.size(); ++c)
+    covariates.push_back({{"name", o.covariate_names[c]}, {"unit", o.covariate_units[c]}});
+  j["covariates"] = covariates;
+  ordered_json runs = ordered_json::array();
+  for (const RunTally& t : o.tallies)
+    runs.push_back({{"runs", t.total},
+                    {"cached", t.cached},
+                    {"ran", t.ran},
+                    {"failed", t.failed},
+                    {"wall_seconds", t.wall_seconds}});
+  j["run_phases"] = runs;
+  j["wall_seconds"] = o.wall_seconds;
+  j["compare"] = set.compare == CalibrationSet::Compare::all ? "all" : "consistent";
+  ordered_json cases = ordered_json::array();
+  for (const CalibrationCase& k : o.cases) {
+    ordered_json c = {{"id", k.id}, {"fitted", k.dropped.empty()}, {"dropped", k.dropped}};
+    ordered_json m = ordered_json::object(), s = ordered_json::object(), e = ordered_json::object(),
+                 cov = ordered_json::object();
+    for (size_t t = 0; t < o.targets.size(); ++t) {
+      m[o.targets[t]] = k.measured[t];
+      if (t < k.before_simulated.size() && std::isfinite(k.before_simulated[t])) {
+        s[o.targets[t]] = k.before_simulated[t];
+        e[o.targets[t]] = pct(k.before_error[t]);
+      }
+    }
+    for (size_t v = 0; v < k.covariates.size(); ++v)
+      if (std::isfinite(k.covariates[v])) cov[o.covariate_names[v]] = k.covariates[v];
+    c["measured"] = m;
+    c["before_simulated"] = s;
+    c["before_error_pct"] = e;
+    c["covariates"] = cov;
+    if (k.check)
+      c["work_bound"] = {{"energy_J", k.check->energy},
+                         {"bound_J", k.check->work_bound},
+                         {"ratio", k.check->ratio},
+                         {"consistent", k.check->consistent},
+                         {"reason", k.check->reason},
+                         {"arrest_would_take_J", k.check->energy_not_absorbed},
+                         {"height_needed_m", k.check->height_needed},
+                         {"force_needed_N", k.check->force_needed}};
+    cases.push_back(c);
+  }
+  j["cases"] = cases;
+  if (!o.models.empty()) {
+    j["before_summary"] = summaries_json(o, before_errors(o));
+    j["ranking_before"] = ranking_json(o, o.ranking_before);
+    ordered_json models = ordered_json::array();
+    for (size_t k = 0; k < o.models.size(); ++k)
+      if (o.models[k].analysed)
+        models.push_back(model_json(o, k));
+      else
+        models.push_back({{"name", o.models[k].name},
+                          {"analysed", false},
+                          {"why", "a designed run of a fitted case failed"}});
+    j["models"] = models;
+    j["ranking_after"] = {{"model", o.after_model}, {"ranking", ranking_json(o, o.ranking_after)}};
+  }
+  j["provenance"] = {{"version", version_string}, {"git", git_hash}};
+  write_json_file((dir / "calibration.json").string(), j);
+  write_json_file((dir / "report.json").string(),
+                  {{"calibration", "calibration.json"}, {"provenance", j["provenance"]}});
+  std::ofstream md(dir / "calibration.md");
+  write_md(md, set, o);
+  write_csv(dir / "residuals.csv", o);
+  const std::string plots = o.models.empty() ? "" : write_residual_plots(dir, o);
+
+  std::ostringstream summary;
+  summary << o.verdict << '\n';
+  if (!plots.empty()) summary << plots << '\n';
+  if (!o.models.empty()) {
+    const auto line = [&](const std::string& label, const std::vector<std::vector<double>>& e) {
+      for (size_t t = 0; t < o.targets.size(); ++t) {
+        const calibrate::ErrorSummary s = calibrate::summarize_errors(target_column(e, t));
+        summary << "  " << label << ", " << o.targets[t] << ": mean signed "
+                << f1(pct(s.mean_signed)) << " %, mean absolute " << f1(pct(s.mean_absolute))
+                << " %, RMS " << f1(pct(s.rms)) << " %\n";
+      }
+    };
+    line("before", before_errors(o));
+    const int shown = o.chosen >= 0 ? o.chosen : o.partial;
+    if (shown >= 0) line(o.models[shown].name + ", held out", o.models[shown].cv.held_out);
+  }
+  return summary.str();
+}
+
+} // namespace blunt

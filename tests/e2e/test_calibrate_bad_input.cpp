@@ -1,0 +1,132 @@
+// `blunt calibrate` on bad input (issue 9): a data table with a missing column, a non-numeric
+// cell, a case without data or a duplicate id; a unit that does not fit its quantity; an
+// unknown effect or parameter; bounds that are empty or exclude the start; an effect parameter
+// without its neutral value. Each is an error
+// naming the file, the row or key and the column, exit 2, and nothing written (no output folder,
+// no cache).
+#include "../support/crushed_block_set.hpp"
+#include "app/cli.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <unistd.h>
+
+namespace blunt {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string good_table = "id,velocity_m_s,peak_force_N,peak_strain_pct\n"
+                               "B1,0.5,10,20\n"
+                               "B2,1.0,20,30\n"
+                               "B3,1.5,30,40\n";
+
+struct BadInput {
+  std::string name;
+  std::string table;                   // data.csv
+  std::string set;                     // set.toml
+  std::vector<std::string> extra_args; // after the standard ones
+  std::vector<std::string> expected;   // in the message
+};
+
+void PrintTo(const BadInput& b, std::ostream* os) {
+  *os << b.name;
+}
+
+std::string with(const std::string& from, const std::string& to) {
+  std::string s = testing::crushed_block_calibration("", true);
+  const size_t at = s.find(from);
+  if (at == std::string::npos) return "missing: " + from;
+  return s.replace(at, from.size(), to);
+}
+
+class CalibrateBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CalibrateBadInput, IsAnErrorNamingThePlaceAndWritesNothing) {
+  const BadInput& b = GetParam();
+  const fs::path dir = fs::temp_directory_path() /
+                       ("blunt_calibrate_bad_" + b.name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  testing::write_crushed_block_set(dir);
+  std::ofstream(dir / "data.csv") << b.table;
+  std::ofstream(dir / "set.toml") << b.set;
+  std::vector<std::string> args{
+      "blunt",   "calibrate",     (dir / "set.toml").string(), "-o", (dir / "out").string(),
+      "--blunt", BLUNT_EXECUTABLE};
+  args.insert(args.end(), b.extra_args.begin(), b.extra_args.end());
+  std::ostringstream out, err;
+  EXPECT_EQ(run_cli(args, out, err), 2) << err.str() << out.str();
+  for (const std::string& e : b.expected)
+    EXPECT_NE(err.str().find(e), std::string::npos) << "'" << e << "' not in: " << err.str();
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_FALSE(fs::exists(dir / "out.runs"));
+  fs::remove_all(dir);
+}
+
+const std::string set = testing::crushed_block_calibration("", true);
+
+INSTANTIATE_TEST_SUITE_P(
+    Calibrate, CalibrateBadInput,
+    ::testing::Values(
+        BadInput{"missing_column",
+                 "id,velocity_m_s,peak_force_N\nB1,0.5,10\n",
+                 set,
+                 {},
+                 {"data.csv", "peak_strain_pct", "no column"}},
+        BadInput{"non_numeric_cell",
+                 "id,velocity_m_s,peak_force_N,peak_strain_pct\nB1,0.5,10,20\nB2,fast,20,30\n",
+                 set,
+                 {},
+                 {"data.csv:3", "velocity_m_s", "'fast' is not a number"}},
+        BadInput{"case_without_data",
+                 "id,velocity_m_s,peak_force_N,peak_strain_pct\nB1,0.5,10,20\nB2,1.0,,30\n",
+                 set,
+                 {},
+                 {"data.csv:3", "peak_force_N", "case 'B2' has no data"}},
+        BadInput{"duplicate_id",
+                 good_table + "B2,2.0,40,50\n",
+                 set,
+                 {},
+                 {"data.csv:5", "duplicate case id 'B2' (also on line 3)"}},
+        BadInput{"unit_of_another_quantity",
+                 good_table,
+                 with("unit = \"m/s\" }", "unit = \"kg\" }"),
+                 {},
+                 {"set.toml", "covariates.speed.unit", "does not fit the impact speed"}},
+        BadInput{"parameter_unit_of_another_quantity",
+                 good_table,
+                 with("unit = \"kPa\"\nbounds = [2, 60]", "unit = \"mm\"\nbounds = [2, 60]"),
+                 {},
+                 {"block.case.toml", "G2"}},
+        BadInput{"unknown_effect",
+                 good_table,
+                 set,
+                 {"--effects", "fast_viscoelasticity,capsule"},
+                 {"no effect 'capsule'", "fast_viscoelasticity, matrix_stiffness"}},
+        BadInput{"unknown_parameter",
+                 good_table,
+                 with("= \"{{C10}}\"", "= \"{{C20}}\""),
+                 {},
+                 {"set.toml", "effect[2].set", "unknown parameter {{C20}}"}},
+        BadInput{"empty_bounds",
+                 good_table,
+                 with("bounds = [10, 40]", "bounds = [40, 10]"),
+                 {},
+                 {"set.toml", "effect[2].parameter[1].bounds", "empty"}},
+        BadInput{"effect_parameter_without_neutral",
+                 good_table,
+                 with("start = 20\nneutral = 20\n", "start = 20\n"),
+                 {},
+                 {"set.toml", "effect[2].parameter[1].neutral", "no neutral value"}},
+        BadInput{"start_outside_bounds",
+                 good_table,
+                 with("start = 20", "start = 50"),
+                 {},
+                 {"set.toml", "effect[2].parameter[1].start", "outside the bounds"}}),
+    [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
+
+} // namespace
+} // namespace blunt

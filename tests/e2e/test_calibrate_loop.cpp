@@ -1,0 +1,198 @@
+// `blunt calibrate` on sets with an undeclared effect (issue 9, item 6): "measurements" made by
+// running blunt with an effect switched on that the calibrated model lacks, plus 3 % noise; the
+// loop, started from the baseline and not told, must name the effect, recover its parameter
+// within 25 % and bring the held-out error down to about the noise; on a set with no hidden
+// effect it must add nothing, and on a set whose effect is outside the library (a lighter
+// impactor: force and compression both lower, which no stiffening or softening gives) it must
+// report an unexplained residual. A second call reuses every cached run.
+#include "../support/crushed_block_set.hpp"
+#include "app/cli.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <unistd.h>
+
+namespace blunt {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Folder {
+  fs::path path;
+  explicit Folder(const std::string& tag)
+      : path(fs::temp_directory_path() /
+             ("blunt_calibrate_" + tag + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+    testing::write_crushed_block_set(path);
+  }
+  ~Folder() { fs::remove_all(path); }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(path / name) << text;
+  }
+};
+
+constexpr double speeds[] = {0.4, 0.55, 0.7, 0.85, 1.0, 1.15, 1.3, 1.45};
+// Fixed standard-normal-like draws; 3 % of them is the noise on each measured target.
+constexpr double noise[2][8] = {{0.6, -1.1, 0.9, -0.4, 1.3, -0.8, 0.2, -0.7},
+                                {-0.5, 1.0, -1.2, 0.3, 0.8, -0.9, 1.1, -0.1}};
+constexpr double noise_level = 0.03;
+
+std::string table(const std::vector<std::array<double, 2>>& values) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "# synthetic measurements of the crushed block (tests/e2e/test_calibrate_loop.cpp)\n"
+       "id,velocity_m_s,peak_force_N,peak_strain_pct\n";
+  for (size_t i = 0; i < 8; ++i)
+    s << "B" << i + 1 << ',' << speeds[i] << ',' << values[i][0] << ',' << values[i][1] << '\n';
+  return s.str();
+}
+
+nlohmann::json calibrate(const Folder& f, const std::string& set, const std::string& out_name,
+                         std::string* output = nullptr) {
+  std::ostringstream out, err;
+  const int code =
+      run_cli({"blunt", "calibrate", (f.path / set).string(), "-o", (f.path / out_name).string(),
+               "--cache", (f.path / "cache").string(), "-j", "2", "--blunt", BLUNT_EXECUTABLE},
+              out, err);
+  EXPECT_EQ(code, 0) << err.str() << out.str();
+  if (output) *output = out.str() + err.str();
+  nlohmann::json j;
+  std::ifstream(f.path / out_name / "calibration.json") >> j;
+  return j;
+}
+
+// Runs the model with `hidden` switched on (as the baseline, no candidates) and writes its
+// results with 3 % noise as the set's data table.
+void make_measurements(const Folder& f, const std::string& hidden) {
+  f.write("data.csv", table(std::vector<std::array<double, 2>>(8, {1.0, 1.0})));
+  f.write("truth.toml", testing::crushed_block_calibration(hidden, false));
+  const nlohmann::json truth = calibrate(f, "truth.toml", "truth");
+  ASSERT_EQ(truth["cases"].size(), 8u);
+  std::vector<std::array<double, 2>> values;
+  for (size_t i = 0; i < 8; ++i) {
+    const auto& sim = truth["cases"][i]["before_simulated"];
+    values.push_back({sim["peak_force"].get<double>() * (1 + noise_level * noise[0][i]),
+                      100 * sim["peak_strain"].get<double>() * (1 + noise_level * noise[1][i])});
+  }
+  f.write("data.csv", table(values));
+  fs::remove_all(f.path / "truth");
+}
+
+double held_out_rms(const nlohmann::json& model, const std::string& target) {
+  return model["held_out_summary"][target]["rms_pct"].get<double>();
+}
+
+const nlohmann::json* model_named(const nlohmann::json& j, const std::string& name) {
+  for (const auto& m : j["models"])
+    if (m["name"] == name) return &m;
+  return nullptr;
+}
+
+TEST(CalibrateLoop, NamesAHiddenFastPronyTermRecoversItAndBringsTheErrorToTheNoise) {
+  Folder f("prony");
+  make_measurements(f, R"([baseline]
+set = { "material[tissue].viscoelastic.G2" = "40 kPa", "material[tissue].viscoelastic.beta2" = "1000 1/s" }
+)");
+  f.write("set.toml", testing::crushed_block_calibration("", true));
+  const nlohmann::json j = calibrate(f, "set.toml", "out");
+  // (a) the right effect, adopted.
+  EXPECT_EQ(j["adopted"], "baseline + fast_viscoelasticity") << j["verdict"];
+  EXPECT_FALSE(j["unexplained_residual"].get<bool>());
+  const nlohmann::json* m = model_named(j, "baseline + fast_viscoelasticity");
+  ASSERT_NE(m, nullptr);
+  // (b) its parameter within 25 %.
+  EXPECT_NEAR((*m)["parameters"][0]["fitted"].get<double>(), 40.0, 10.0);
+  // (c) held-out error about the noise (3 % draws of RMS 0.8: 2.5 %), from well above it.
+  const nlohmann::json* base = model_named(j, "baseline");
+  ASSERT_NE(base, nullptr);
+  for (const std::string t : {"peak_force", "peak_strain"}) {
+    EXPECT_GT(held_out_rms(*base, t), 10.0) << t;
+    EXPECT_LT(held_out_rms(*m, t), 2 * 100 * noise_level) << t;
+    EXPECT_LT((*m)["solver_at_fit_summary"][t]["rms_pct"].get<double>(), 2 * 100 * noise_level)
+        << t;
+  }
+  EXPECT_TRUE(fs::exists(f.path / "out/calibration.md"));
+  EXPECT_TRUE(fs::exists(f.path / "out/residuals.csv"));
+  // The residual-against-covariate figures (gnuplot, scripts/install-deps.sh): PNG files.
+  for (const std::string t : {"peak_force", "peak_strain"}) {
+    std::ifstream png(f.path / ("out/residual_" + t + ".png"), std::ios::binary);
+    char magic[8] = {};
+    png.read(magic, 8);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG") << t;
+  }
+
+  // A second call with the same inputs runs nothing and takes well under a minute.
+  const auto start = std::chrono::steady_clock::now();
+  const nlohmann::json again = calibrate(f, "set.toml", "out");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const auto& phase : again["run_phases"])
+    EXPECT_EQ(phase["ran"], 0) << phase;
+  EXPECT_LT(seconds, 60);
+  EXPECT_EQ(again["adopted"], j["adopted"]);
+}
+
+TEST(CalibrateLoop, AddsNothingWithoutAHiddenEffectAndReportsAResidualOutsideTheLibrary) {
+  Folder f("null");
+  make_measurements(f, "");
+  f.write("set.toml", testing::crushed_block_calibration("", true));
+  // (d) no hidden effect: nothing added, nothing unexplained.
+  const nlohmann::json none = calibrate(f, "set.toml", "none");
+  EXPECT_TRUE(none["adopted"].is_null()) << none["verdict"];
+  EXPECT_TRUE(none["adopted_effects"].empty());
+  EXPECT_FALSE(none["unexplained_residual"].get<bool>()) << none["verdict"];
+
+  // (e) a lighter impactor (35 g instead of the modelled 50 g): outside the library.
+  make_measurements(f, R"([baseline]
+set = { "part[plate].rigid.mass" = "35 g" }
+)");
+  const nlohmann::json outside = calibrate(f, "set.toml", "outside");
+  EXPECT_TRUE(outside["adopted"].is_null()) << outside["verdict"];
+  EXPECT_TRUE(outside["unexplained_residual"].get<bool>()) << outside["verdict"];
+  EXPECT_NE(outside["verdict"].get<std::string>().find("Nothing in the library explains"),
+            std::string::npos)
+      << outside["verdict"];
+}
+
+// A case whose runs give no result (B4: a plate at rest is no impactor, so `blunt run` refuses
+// the case's end_on_rebound) is recorded as dropped, with the run's own error, and the loop
+// goes on without it.
+TEST(CalibrateLoop, RecordsACaseWhoseRunsFailAndGoesOnWithoutIt) {
+  Folder f("failed");
+  f.write("data.csv", "id,velocity_m_s,peak_force_N,peak_strain_pct\n"
+                      "B1,0.5,4,20\nB2,0.8,6,25\nB3,1.1,8,30\nB4,0,5,20\n");
+  f.write("set.toml", testing::crushed_block_calibration("", true));
+  std::ostringstream out, err;
+  const int code = run_cli({"blunt", "calibrate", (f.path / "set.toml").string(), "-o",
+                            (f.path / "out").string(), "--effects", "matrix_stiffness", "-j", "2",
+                            "--blunt", BLUNT_EXECUTABLE},
+                           out, err);
+  ASSERT_EQ(code, 0) << err.str() << out.str();
+  nlohmann::json j;
+  std::ifstream(f.path / "out/calibration.json") >> j;
+  ASSERT_EQ(j["cases"].size(), 4u);
+  for (size_t i = 0; i < 3; ++i)
+    EXPECT_TRUE(j["cases"][i]["fitted"].get<bool>()) << j["cases"][i];
+  const nlohmann::json& b4 = j["cases"][3];
+  EXPECT_FALSE(b4["fitted"].get<bool>());
+  const std::string why = b4["dropped"].get<std::string>();
+  EXPECT_NE(why.find("a run failed"), std::string::npos) << why;
+  EXPECT_NE(why.find("exit 2"), std::string::npos) << why;
+  EXPECT_NE(why.find("end_on_rebound"), std::string::npos) << why;
+  EXPECT_NE(why.find("goes on without this case"), std::string::npos) << why;
+  // The models were fitted on the three others.
+  ASSERT_FALSE(j["models"].empty());
+  EXPECT_EQ(j["models"][0]["held_out"].size(), 3u);
+  std::ifstream md(f.path / "out/calibration.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("no: a run failed"), std::string::npos);
+}
+
+} // namespace
+} // namespace blunt
