@@ -178,6 +178,39 @@ void select(CalibrationOutcome& o, const std::vector<size_t>& candidates, size_t
               "at most and is not adopted.";
 }
 
+// An adopted model is the explanation only if its held-out residual follows no covariate (a
+// permutation p below alpha over the number of targets times covariates, Bonferroni) and no
+// parameter sits at a bound (where the data would push it further, unseen). Otherwise it
+// explains part of the residual at most, and is reported so.
+void check_adopted(CalibrationOutcome& o) {
+  const CalibrationModel& m = o.models[static_cast<size_t>(o.chosen)];
+  std::string why;
+  for (size_t p = 0; p < m.parameters.size(); ++p)
+    if (m.cv.all.u[p] < 1e-6 || m.cv.all.u[p] > 1 - 1e-6)
+      why += (why.empty() ? "" : "; ") + m.parameters[p].name + " sits at a bound";
+  size_t tests = 0;
+  for (const auto& r : o.ranking_after)
+    tests += r.size();
+  for (size_t t = 0; t < o.ranking_after.size(); ++t)
+    for (const calibrate::CovariateEffect& e : o.ranking_after[t])
+      if (e.p_value < o.alpha / static_cast<double>(std::max<size_t>(tests, 1))) {
+        char p[32];
+        std::snprintf(p, sizeof p, "%.2g", e.p_value);
+        why += (why.empty() ? "" : "; ") + std::string("its held-out ") + o.targets[t] +
+               " residual still follows " + e.name + " (p = " + p + ")";
+      }
+  if (why.empty()) return;
+  o.partial = o.chosen;
+  o.chosen = -1;
+  o.unexplained = true;
+  const size_t from = o.verdict.find("from "), to = o.verdict.find(')', from);
+  const std::string gain =
+      from == std::string::npos ? "" : " " + o.verdict.substr(from, to - from + 1);
+  o.verdict = "Nothing in the library explains the residual: " + m.name +
+              " lowers the held-out error" + gain + " without a bias of the mean, but " + why +
+              ", so it explains part of the residual at most and is not adopted.";
+}
+
 // The designed runs of a model, each case parsed now; a bad override names the effect too.
 void register_checked(CalibrationModel& m, CalibrationRuns& runs, const std::vector<size_t>& rows) {
   try {
@@ -348,6 +381,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
       const size_t after = verify >= 0 ? static_cast<size_t>(verify) : 0;
       o.after_model = o.models[after].name;
       o.ranking_after = rank_residuals(o, o.models[after].cv.held_out);
+      if (o.chosen >= 0) check_adopted(o);
     }
     o.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -66,7 +66,7 @@ void analyse_model(CalibrationModel& m, const CalibrationRuns& runs,
   const size_t targets = measured.empty() ? 0 : measured.front().size();
   // surrogate[case][target]; with no parameter, the single run's value.
   std::vector<std::vector<calibrate::QuadraticSurrogate>> surrogate(used.size());
-  m.surrogate_error = 0;
+  m.surrogate_error = NAN; // stays NaN when no design point is spare (as many as coefficients)
   for (size_t c = 0; c < used.size(); ++c)
     for (size_t t = 0; t < targets; ++t) {
       std::vector<double> values;
@@ -74,7 +74,9 @@ void analyse_model(CalibrationModel& m, const CalibrationRuns& runs,
         values.push_back(*runs[m.runs[k][used[c]]].targets[t]);
       surrogate[c].emplace_back(m.design, values); // d = 0: one point, a constant
       if (const auto e = calibrate::held_out_design_error(m.design, values))
-        m.surrogate_error = std::max(m.surrogate_error, *e / std::abs(measured[c][t]));
+        m.surrogate_error = std::isnan(m.surrogate_error)
+                                ? *e / std::abs(measured[c][t])
+                                : std::max(m.surrogate_error, *e / std::abs(measured[c][t]));
     }
   calibrate::FitProblem p;
   p.parameters = d;

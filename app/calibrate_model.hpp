@@ -26,7 +26,9 @@ struct CalibrationModel {
   calibrate::CrossValidation cv;
   std::vector<double> fitted, standard_error;     // in the parameters' units
   std::vector<std::vector<double>> fitted_errors; // [case][target] at the full fit (surrogate)
-  double surrogate_error = 0; // largest held-out design-point error / |measured|, all cases
+  // Largest held-out design-point error / |measured|, all cases; NaN when the design has no
+  // point to spare (3 levels of one parameter: the quadratic interpolates, unchecked).
+  double surrogate_error = 0;
   calibrate::ImprovementTest improvement; // against the model it extends
   calibrate::BiasTest bias;
   std::vector<size_t> verify_runs;                  // [case slot] solver runs at `fitted`

@@ -35,7 +35,7 @@ void write_script(std::ostream& gp, const CalibrationOutcome& o) {
      << after
      << "\n# fitted without the case.\n"
         "set terminal pngcairo size 1500,900 font \",10\"\n"
-        "set datafile separator \",\"\nset grid\nset key top left box opaque\n";
+        "set datafile separator \",\"\nset termoption noenhanced\nset grid\nset key below\n";
   const auto [columns, rows] = layout(o.covariate_names.size());
   for (const std::string& t : o.targets) {
     gp << "\nset output \"residual_" << t << ".png\"\n"
@@ -45,9 +45,9 @@ void write_script(std::ostream& gp, const CalibrationOutcome& o) {
     for (size_t c = 0; c < o.covariate_names.size(); ++c) {
       const size_t column = 8 + c; // case,target,stage,model,measured,simulated,error_pct,...
       gp << "set xlabel \"" << o.covariate_names[c] << " (" << o.covariate_units[c] << ")\"\n"
-         << "plot \"residuals.csv\" using " << selected(t, "before", "baseline", column)
+         << "plot \"residuals.csv\" skip 1 using " << selected(t, "before", "baseline", column)
          << " with points pt 7 ps 1.3 lc rgb \"#c0392b\" title \"before\", \\\n"
-         << "     \"\" using " << selected(t, "held_out", after, column)
+         << "     \"\" skip 1 using " << selected(t, "held_out", after, column)
          << " with points pt 5 ps 1.1 lc rgb \"#2471a3\" title \"held out: " << after
          << "\", \\\n     0 with lines lc rgb \"gray40\" notitle\n";
     }

@@ -24,8 +24,10 @@ constexpr const char* criterion =
     "per-case held-out score (mean squared relative error over the targets) is lower than the "
     "model it extends on average with a paired one-sided sign-flip permutation test p < alpha "
     "(exact over 2^n sign vectors), and its held-out error shows no bias in any target "
-    "(two-sided sign-flip test of the mean, p < alpha / targets). A candidate that improves but "
-    "leaves a bias is reported as explaining part of the residual, not adopted.";
+    "(two-sided sign-flip test of the mean, p < alpha / targets), its held-out residual follows "
+    "no covariate (permutation p < alpha / (targets x covariates)) and no parameter sits at a "
+    "bound. A candidate that improves but fails one of these is reported as explaining part of "
+    "the residual, not adopted.";
 
 constexpr const char* surrogate_text =
     "full quadratic response surface in the parameters' unit coordinates, least squares on a "
@@ -125,7 +127,9 @@ ordered_json model_json(const CalibrationOutcome& o, size_t k) {
                     {"extends", o.models[o.base_of[k]].name},
                     {"parameters", params},
                     {"design_points", m.design.size()},
-                    {"surrogate_held_out_error_pct", pct(m.surrogate_error)},
+                    {"surrogate_held_out_error_pct", std::isfinite(m.surrogate_error)
+                                                         ? ordered_json(pct(m.surrogate_error))
+                                                         : ordered_json(nullptr)},
                     {"held_out", held},
                     {"held_out_summary", summaries_json(o, m.cv.held_out)},
                     {"fitted_summary_surrogate", summaries_json(o, m.fitted_errors)}};
@@ -266,9 +270,18 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
          << g4(q.upper) << "], start " << g4(q.start)
          << (std::isfinite(q.neutral) ? ", neutral " + g4(q.neutral) : std::string()) << ")\n";
     }
-    if (!m.parameters.empty())
-      md << "- " << m.design.size() << " design points per case; surrogate held-out error "
-         << f1(pct(m.surrogate_error)) << " % of the measured value at most\n";
+    for (size_t p = 0; p < m.parameters.size(); ++p)
+      if (m.cv.all.u[p] < 1e-6 || m.cv.all.u[p] > 1 - 1e-6)
+        md << "- " << m.parameters[p].name
+           << " is at a bound: the data push it beyond, so the fit is limited by the bound and "
+              "its standard error says nothing\n";
+    if (!m.parameters.empty()) {
+      md << "- " << m.design.size() << " design points per case; surrogate held-out error ";
+      if (std::isfinite(m.surrogate_error))
+        md << f1(pct(m.surrogate_error)) << " % of the measured value at most\n";
+      else
+        md << "not checked (no design point to spare: the quadratic interpolates the runs)\n";
+    }
     if (k != 0)
       md << "- against " << o.models[o.base_of[k]].name << ": mean held-out score "
          << g4(m.improvement.mean_score_before) << " -> " << g4(m.improvement.mean_score_after)

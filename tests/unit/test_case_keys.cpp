@@ -49,7 +49,10 @@ std::vector<ShippedCase> shipped_cases() {
       cases.push_back({e.path().filename().string(), e.path().string(), file_text(e.path())});
   for (const auto& e : fs::directory_iterator(root / "validation")) {
     const std::string name = e.path().filename().string();
-    if (e.path().extension() != ".toml" || name.ends_with(".case.toml")) continue;
+    // *_calibration.toml: calibration sets (docs/calibration.md), which name a validation set.
+    if (e.path().extension() != ".toml" || name.ends_with(".case.toml") ||
+        name.ends_with("_calibration.toml"))
+      continue;
     const ValidationSet set = read_validation_set(e.path().string());
     cases.push_back({name + " row 1", set.template_path, expand_template(set, 0)});
   }
