@@ -167,8 +167,8 @@ void print_help_index(std::ostream& out) {
          "\nsubcommands:\n  blunt run CASE.toml [-o DIR] [--threads N] [--quiet]\n"
          "  blunt check CASE.toml\n"
          "  blunt validate SET.toml [-o DIR] [-j JOBS]\n"
-         "  blunt calibrate SET.toml [--data FILE] [--effects a,b] [-j JOBS] "
-         "(docs/calibration.md)\n";
+         "  blunt calibrate SET.toml [--data FILE] [--effects a,b] [--set KEY=VALUE] "
+         "[--levels N] [-j JOBS] (docs/calibration.md)\n";
 }
 
 void print_section_help(std::ostream& out, std::string_view section) {
