@@ -168,7 +168,9 @@ void print_help_index(std::ostream& out) {
          "  blunt check CASE.toml\n"
          "  blunt validate SET.toml [-o DIR] [-j JOBS]\n"
          "  blunt render RESULT_DIR [--time T] [--field F] [--parts P] [--camera C] [--section]\n"
-         "               [--montage N] [--animation] [--figures] (see blunt render --help)\n";
+         "               [--montage N] [--animation] [--figures] (see blunt render --help)\n"
+         "  blunt calibrate SET.toml [--data FILE] [--effects a,b] [--set KEY=VALUE] "
+         "[--levels N] [-j JOBS] (docs/calibration.md)\n";
 }
 
 void print_section_help(std::ostream& out, std::string_view section) {
