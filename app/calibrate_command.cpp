@@ -8,6 +8,7 @@
 #include "app/calibration_set.hpp"
 #include "app/case_overrides.hpp"
 #include "app/cli.hpp"
+#include "app/command_errors.hpp"
 #include "app/output_dir.hpp"
 
 #include <algorithm>
@@ -230,7 +231,7 @@ int job_count(const CalibrateOptions& o) {
 } // namespace
 
 int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::ostream& err) {
-  try {
+  return with_exit_codes(err, [&]() -> int {
     const auto start = std::chrono::steady_clock::now();
     CalibrationSet set = read_calibration_set(options.set_path, options.data_file);
     select_effects(set, options.effects);
@@ -391,13 +392,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
     out << summary << "results: " << dir.final_dir().string()
         << "/ (calibration.md, calibration.json, residuals.csv)\n";
     return o.models.empty() ? exit_code::unstable : exit_code::ok;
-  } catch (const InputError& e) {
-    err << "error: " << e.what() << '\n';
-    return exit_code::input;
-  } catch (const std::exception& e) {
-    err << "error: " << e.what() << '\n';
-    return exit_code::failure;
-  }
+  });
 }
 
 } // namespace blunt

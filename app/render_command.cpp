@@ -1,6 +1,7 @@
 #include "app/render_command.hpp"
 
 #include "app/cli.hpp"
+#include "app/command_errors.hpp"
 #include "app/render_setup.hpp"
 #include "app/report_html.hpp"
 #include "app/run_figures.hpp"
@@ -64,7 +65,7 @@ std::string render_to_file(const ResultDir& result, const RenderOptions& options
 }
 
 int render_command(const RenderOptions& options, std::ostream& out, std::ostream& err) {
-  try {
+  return with_exit_codes<RenderInputError>(err, [&]() -> int {
     const ResultDir result = open_result_dir(options.result_dir);
     if (options.figures) {
       const std::pair<int, int> size = parse_image_size(options.size);
@@ -81,13 +82,7 @@ int render_command(const RenderOptions& options, std::ostream& out, std::ostream
     }
     out << render_to_file(result, options) << '\n';
     return exit_code::ok;
-  } catch (const RenderInputError& e) {
-    err << "error: " << e.what() << '\n';
-    return exit_code::input;
-  } catch (const std::exception& e) {
-    err << "error: " << e.what() << '\n';
-    return exit_code::failure;
-  }
+  });
 }
 
 } // namespace blunt

@@ -1,6 +1,7 @@
 #include "app/sweep_command.hpp"
 
 #include "app/cli.hpp"
+#include "app/command_errors.hpp"
 #include "app/sweep_table.hpp"
 #include "app/validation_runner.hpp"
 
@@ -61,7 +62,7 @@ int job_count(const SweepOptions& o, const Sweep& s) {
 } // namespace
 
 int sweep_command(const SweepOptions& options, std::ostream& out, std::ostream& err) {
-  try {
+  return with_exit_codes(err, [&]() -> int {
     const Sweep sweep = read_sweep_file(options.sweep_path);
     const fs::path dir = options.output_dir.empty()
                              ? fs::path("out") / fs::path(options.sweep_path).stem()
@@ -123,13 +124,7 @@ int sweep_command(const SweepOptions& options, std::ostream& out, std::ostream& 
       return exit_code::unstable;
     }
     return exit_code::ok;
-  } catch (const InputError& e) {
-    err << "error: " << e.what() << '\n';
-    return exit_code::input;
-  } catch (const std::exception& e) {
-    err << "error: " << e.what() << '\n';
-    return exit_code::failure;
-  }
+  });
 }
 
 } // namespace blunt

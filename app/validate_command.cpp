@@ -4,6 +4,7 @@
 
 #include "app/case_file.hpp"
 #include "app/cli.hpp"
+#include "app/command_errors.hpp"
 #include "app/output_dir.hpp"
 #include "app/validation_compare.hpp"
 #include "app/validation_plots.hpp"
@@ -59,7 +60,7 @@ int job_count(const ValidateOptions& options) {
 } // namespace
 
 int validate_command(const ValidateOptions& options, std::ostream& out, std::ostream& err) {
-  try {
+  return with_exit_codes(err, [&]() -> int {
     const ValidationSet set = read_validation_set(options.set_path);
     OutputDirectory dir(options.output_dir.empty()
                             ? fs::path("out") / fs::path(options.set_path).stem()
@@ -90,13 +91,7 @@ int validate_command(const ValidateOptions& options, std::ostream& out, std::ost
     const bool all_completed =
         std::all_of(runs.begin(), runs.end(), [](const CaseRun& r) { return r.exit_status == 0; });
     return all_completed ? exit_code::ok : exit_code::unstable;
-  } catch (const InputError& e) {
-    err << "error: " << e.what() << '\n';
-    return exit_code::input;
-  } catch (const std::exception& e) {
-    err << "error: " << e.what() << '\n';
-    return exit_code::failure;
-  }
+  });
 }
 
 } // namespace blunt
