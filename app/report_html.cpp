@@ -1,5 +1,6 @@
 #include "app/report_html.hpp"
 
+#include "model/io/xml_escape.hpp"
 #include "render/png_file.hpp"
 
 #include <algorithm>
@@ -14,38 +15,15 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-    case '&':
-      out += "&amp;";
-      break;
-    case '<':
-      out += "&lt;";
-      break;
-    case '>':
-      out += "&gt;";
-      break;
-    case '"':
-      out += "&quot;";
-      break;
-    default:
-      out += c;
-    }
-  }
-  return out;
-}
-
 std::string scalar(const json& v) {
   if (v.is_null()) return "&mdash;";
-  if (v.is_string()) return escape(v.get<std::string>());
+  if (v.is_string()) return xml_escape(v.get<std::string>());
   if (v.is_number_float()) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.6g", v.get<double>());
     return buf;
   }
-  return escape(v.dump());
+  return xml_escape(v.dump());
 }
 
 // {"value": x, "unit": u, ...} reads as "x u".
@@ -58,14 +36,14 @@ std::string value_html(const json& v, int depth);
 std::string table_html(const json& obj, int depth) {
   std::string s = "<table>";
   for (auto it = obj.begin(); it != obj.end(); ++it)
-    s += "<tr><th>" + escape(it.key()) + "</th><td>" + value_html(it.value(), depth + 1) +
+    s += "<tr><th>" + xml_escape(it.key()) + "</th><td>" + value_html(it.value(), depth + 1) +
          "</td></tr>";
   return s + "</table>";
 }
 
 std::string value_html(const json& v, int depth) {
   if (is_quantity(v)) return scalar(v["value"]) + " " + scalar(v["unit"]);
-  if (v.is_object()) return depth > 6 ? escape(v.dump()) : table_html(v, depth);
+  if (v.is_object()) return depth > 6 ? xml_escape(v.dump()) : table_html(v, depth);
   if (v.is_array()) {
     const bool simple =
         std::all_of(v.begin(), v.end(), [](const json& e) { return e.is_primitive(); });
@@ -155,9 +133,9 @@ std::string report_html(const ResultDir& r, const RunFigures& figures) {
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
     << "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; "
     << "img-src data:; style-src 'unsafe-inline'; script-src 'unsafe-inline'\">"
-    << "<title>blunt report: " << escape(r.case_name) << "</title><style>" << kStyle
+    << "<title>blunt report: " << xml_escape(r.case_name) << "</title><style>" << kStyle
     << "</style></head>\n<body>\n";
-  h << "<h1>blunt case report: " << escape(r.case_name) << "</h1>\n";
+  h << "<h1>blunt case report: " << xml_escape(r.case_name) << "</h1>\n";
   const json& injury = at_or_null(j, "injury");
   const json& run = at_or_null(j, "run");
   h << "<p class=\"outcome\" id=\"outcome\">";
@@ -177,8 +155,8 @@ std::string report_html(const ResultDir& r, const RunFigures& figures) {
   const json& input = at_or_null(j, "input");
   if (input.is_object())
     for (auto it = input.begin(); it != input.end(); ++it)
-      h << "<details><summary>[" << escape(it.key()) << "]</summary>" << value_html(it.value(), 1)
-        << "</details>\n";
+      h << "<details><summary>[" << xml_escape(it.key()) << "]</summary>"
+        << value_html(it.value(), 1) << "</details>\n";
 
   h << "<h2>Model</h2>\n";
   const json& model = at_or_null(j, "model");
@@ -213,13 +191,13 @@ std::string report_html(const ResultDir& r, const RunFigures& figures) {
   for (const FigureEntry& f : figures.figures) {
     const fs::path path = r.dir / f.file;
     if (!fs::is_regular_file(path)) continue;
-    h << "<figure><img alt=\"" << escape(f.caption) << "\" data-file=\"" << escape(f.file)
+    h << "<figure><img alt=\"" << xml_escape(f.caption) << "\" data-file=\"" << xml_escape(f.file)
       << "\" src=\"data:image/png;base64," << read_bytes_base64(path) << "\"><figcaption>Figure "
-      << ++number << ". " << escape(f.caption) << " <code>" << escape(f.file)
+      << ++number << ". " << xml_escape(f.caption) << " <code>" << xml_escape(f.file)
       << "</code></figcaption></figure>\n";
   }
   for (const std::string& n : figures.notes)
-    h << "<p><em>" << escape(n) << "</em></p>\n";
+    h << "<p><em>" << xml_escape(n) << "</em></p>\n";
 
   h << "<h2>Energy balance</h2>\n<p>kinetic + internal + dissipated + bulk viscous + eroded + "
        "contact + damping &minus; external work = constant; the relative drift at the end of the "

@@ -3,6 +3,8 @@
 // header on its own would pad it with '=' in the middle of the data, which VTK cannot read.
 #include "model/io/vtu_writer.hpp"
 
+#include "model/io/xml_escape.hpp"
+
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -43,32 +45,6 @@ void write_atomically(const std::string& path, const std::function<void(std::ost
     std::filesystem::remove(tmp, ec);
     throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + reason);
   }
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-    case '&':
-      out += "&amp;";
-      break;
-    case '<':
-      out += "&lt;";
-      break;
-    case '>':
-      out += "&gt;";
-      break;
-    case '"':
-      out += "&quot;";
-      break;
-    case '\'':
-      out += "&apos;";
-      break;
-    default:
-      out += c;
-    }
-  }
-  return out;
 }
 
 // Shortest text that reads back to the same double.
