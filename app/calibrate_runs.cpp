@@ -13,21 +13,6 @@ namespace blunt {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::optional<double> part_height(const nlohmann::json& report, const std::string& part) {
-  if (part.empty() || !report.contains("model") || !report["model"].contains("parts"))
-    return std::nullopt;
-  for (const auto& p : report["model"]["parts"])
-    if (p.value("name", "") == part && p.contains("bounding_box")) {
-      const auto& box = p["bounding_box"];
-      return box["max"][2].get<double>() - box["min"][2].get<double>();
-    }
-  return std::nullopt;
-}
-
-} // namespace
-
 CalibrationRuns::CalibrationRuns(const CalibrationSet& set, fs::path cache_dir)
     : set_(set), cache_(std::move(cache_dir)) {}
 

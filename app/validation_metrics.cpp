@@ -14,9 +14,11 @@ std::string percent(double fraction) {
   return o.str();
 }
 
-// Initial height (z extent) of a part, from report.json's model summary.
+} // namespace
+
 std::optional<double> part_height(const nlohmann::json& report, const std::string& part) {
-  if (!report.contains("model") || !report["model"].contains("parts")) return std::nullopt;
+  if (part.empty() || !report.contains("model") || !report["model"].contains("parts"))
+    return std::nullopt;
   for (const auto& p : report["model"]["parts"])
     if (p.value("name", "") == part && p.contains("bounding_box")) {
       const auto& box = p["bounding_box"];
@@ -24,8 +26,6 @@ std::optional<double> part_height(const nlohmann::json& report, const std::strin
     }
   return std::nullopt;
 }
-
-} // namespace
 
 Simulated evaluate(const Comparison& c, const CsvTable& histories, const nlohmann::json& report,
                    double measured_strain) {

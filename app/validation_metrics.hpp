@@ -16,6 +16,10 @@ struct Simulated {
   std::string note;            // why not, or what was read (e.g. the height used)
 };
 
+// Initial height (z extent) of a part, from report.json's model summary; none when the part
+// is not named or has no bounding box there.
+std::optional<double> part_height(const nlohmann::json& report, const std::string& part);
+
 // `measured_strain` is the row's strain (already scaled to a fraction) for at_strain.
 Simulated evaluate(const Comparison& c, const CsvTable& histories, const nlohmann::json& report,
                    double measured_strain);
