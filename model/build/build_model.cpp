@@ -1,7 +1,8 @@
 // Case -> Model, in named stages: materials and parts, the element budget (before any part is
-// meshed), meshing and placing the parts, contacts, reference geometry and masses, blocks with
-// mass scaling and the gather lists, rigid bodies, initial velocities and constraints, histories.
-// Every check that can fail on user input happens here, before the first step.
+// meshed), meshing the parts and ordering them for locality, placing them, contacts, reference
+// geometry and masses, blocks with mass scaling and the gather lists, rigid bodies, initial
+// velocities and constraints, histories. Every check that can fail on user input happens here,
+// before the first step.
 #include "model/build/build_model.hpp"
 
 #include "model/build/assemble_parts.hpp"
@@ -9,6 +10,7 @@
 #include "model/build/element_blocks.hpp"
 #include "model/build/element_budget.hpp"
 #include "model/build/history_channels.hpp"
+#include "model/build/locality_order.hpp"
 #include "model/build/node_loads.hpp"
 #include "model/build/node_selection.hpp"
 #include "model/build/rigid_parts.hpp"
@@ -84,6 +86,7 @@ std::shared_ptr<const Model> build_model(const Case& c, const SettledGeometry* s
   PartInputs inputs = read_part_inputs(c, m);
   check_element_budget(c, estimate_part_elements(c, m, inputs));
   Assembly a = mesh_parts(c, m, inputs);
+  order_for_locality(a);
   if (settled) apply_settled_positions(c, *settled, a);
   place_parts(c, part_index, a);
   strike_parts(c, part_index, a, m.summary);
