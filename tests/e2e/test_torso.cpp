@@ -193,5 +193,44 @@ TEST(Torso, TheShippedCoarseCaseRunsAFewStepsWithTheSpineHeldAndTheEnergyBalance
   EXPECT_NE(header.find("liver_abdominal_organs.fx"), std::string::npos) << header;
 }
 
+// Issue 8's run test: the shipped punch (lateral, 8 m/s, bare hand, coarse torso) to its 10 ms
+// end. The energy balance holds to 5 % over the whole blow and the run gives an injury outcome.
+// About 3 minutes on 2 cores: the longest test of the suite.
+TEST(Torso, ACoarseLateralPunchAt8MetresPerSecondRunsTo10MsBalancedAndGivesAnOutcome) {
+  if (!have_anatomy()) GTEST_SKIP() << "no anatomy data at " << BLUNT_ANATOMY_DATA_DIR;
+  ::setenv("BLUNT_ANATOMY_DATA", BLUNT_ANATOMY_DATA_DIR, 1);
+  ::setenv("BLUNT_CACHE", BLUNT_TEST_CACHE, 1);
+  const fs::path dir =
+      fs::temp_directory_path() / ("blunt_torso_punch_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  std::ostringstream out, err;
+  const int code = run_cli({"blunt", "run",
+                            std::string(BLUNT_SOURCE_DIR) + "/cases/torso/punch_lateral_8ms.toml",
+                            "-o", dir.string(), "-q", "--no-figures"},
+                           out, err);
+  ASSERT_EQ(code, 0) << err.str();
+  std::ifstream file(dir / "report.json");
+  const nlohmann::json r = nlohmann::json::parse(file);
+  fs::remove_all(dir);
+  EXPECT_TRUE(r["run"]["completed"].get<bool>());
+  EXPECT_NEAR(r["run"]["end_time"].get<double>(), 10e-3, 1e-12);
+  EXPECT_LT(std::abs(r["run"]["energy_error"].get<double>()), 0.05);
+  // An outcome: the one-line summary names the liver's state and the ribs'.
+  const std::string summary = r["injury"]["summary"].get<std::string>();
+  EXPECT_NE(summary.find("liver"), std::string::npos) << summary;
+  EXPECT_TRUE(summary.find("fracture") != std::string::npos) << summary;
+  const double peak_strain = r["injury"]["organ"]["peak_strain"].get<double>();
+  EXPECT_GT(peak_strain, 0.01); // the blow strains the liver...
+  EXPECT_LT(peak_strain, 2.0);  // ...without tearing the mesh apart
+  // The fist (0.489 kg at 8 m/s: 3.9 N s) is stopped within the run, so its mean force over
+  // the 10 ms is at least 391 N and the filtered peak above that.
+  const double momentum = r["punch"]["momentum_kg_m_s"].get<double>();
+  EXPECT_NEAR(momentum, 0.489393 * 8, 1e-9);
+  const double fist_peak =
+      r["injury"]["contact_peaks"]["fist_soft_tissue"]["peak_force_n"].get<double>();
+  EXPECT_GT(fist_peak, momentum / 10e-3);
+  EXPECT_LT(fist_peak, 20e3);
+}
+
 } // namespace
 } // namespace blunt

@@ -1,0 +1,43 @@
+#!/bin/bash
+# Wall time of one 10 ms punch (the default case: lateral, 8 m/s, bare hand) at each torso
+# preset, issue 8's performance aims: coarse < 1 min, default < 10 min, paper < 1 h on a 2-core
+# machine. Each preset is run twice: the first run meshes the torso into a fresh cache (its
+# meshing time is the difference), the second finds the mesh there; the second is the figure.
+# Prints one line per run from report.json: preset, elements, steps, wall seconds, ns per
+# element-step, energy error, phase seconds.
+#   bench/torso/punch_presets.sh [-t THREADS] [-e END] [BLUNT] PRESET...
+# Sample run: bench/torso/punch_presets.sh build/app/blunt coarse default paper
+set -euo pipefail
+threads=2; end="10 ms"
+while getopts "t:e:" opt; do
+  case $opt in t) threads=$OPTARG ;; e) end=$OPTARG ;; *) exit 1 ;; esac
+done
+shift $((OPTIND - 1))
+root=$(cd "$(dirname "$0")/../.." && pwd)
+blunt=${1:-$root/build/app/blunt}
+shift || true
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export BLUNT_ANATOMY_DATA=${BLUNT_ANATOMY_DATA:-$root/../shared/data/anatomy}
+for preset in "$@"; do
+  export BLUNT_CACHE=$work/cache-$preset
+  for attempt in meshing cached; do
+    out=$work/out-$preset-$attempt
+    start=$(date +%s.%N)
+    OMP_NUM_THREADS=$threads "$blunt" run "$root/cases/default.toml" -o "$out" -q --no-figures \
+      --set "torso.resolution=\"$preset\"" --set "torso.data=\"$BLUNT_ANATOMY_DATA\"" \
+      --set "run.end_time=\"$end\"" > /dev/null || echo "$preset $attempt: blunt exited $?"
+    stop=$(date +%s.%N)
+    python3 - "$out/report.json" "$preset" "$attempt" "$start" "$stop" <<'PY'
+import json, sys
+path, preset, attempt, start, stop = sys.argv[1:]
+r = json.load(open(path))
+run = r["run"]
+elements = r["model"]["elements"] if "elements" in r["model"] else None
+print(f"{preset} {attempt}: elements {elements} steps {run['steps']} process {float(stop) - float(start):.1f} s "
+      f"run {run['wall_seconds']:.1f} s ns/elem-step {run['ns_per_element_step']:.1f} "
+      f"energy error {run['energy_error']:.4f} threads {run['threads']} phases "
+      + " ".join(f"{k}={v:.1f}" for k, v in run["phase_seconds"].items()))
+PY
+  done
+done
