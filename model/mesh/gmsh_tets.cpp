@@ -2,6 +2,7 @@
 
 #include "model/core/error.hpp"
 #include "model/io/gmsh_session.hpp"
+#include "model/mesh/cap_slivers.hpp"
 
 #include <algorithm>
 #include <gmsh.h>
@@ -100,6 +101,7 @@ TetMesh extract_tets(const std::string& source) {
     for (int k = 0; k < 4; ++k)
       mesh.tets[e][k] = id.at(element_nodes[4 * e + k]);
   orient_tets(source, mesh);
+  remove_cap_slivers(mesh);
   return mesh;
 }
 

@@ -29,8 +29,9 @@ void generate_tet_mesh();
 
 // The 4-node tetrahedra of the current model, nodes numbered densely from 0 in ascending Gmsh
 // tag order (nodes no tetrahedron uses are dropped), every tetrahedron turned positive (Gmsh's
-// own orientation convention is not relied upon). Throws InputError naming `source` when there
-// are none or some are flat (zero volume to rounding).
+// own orientation convention is not relied upon), boundary cap slivers removed (cap_slivers.hpp).
+// Throws InputError naming `source` when there are none or some are flat (zero volume to
+// rounding).
 TetMesh extract_tets(const std::string& source);
 
 // The text of an error Gmsh threw (Gmsh 4.8 throws std::string), or its last logged error when

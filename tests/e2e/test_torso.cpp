@@ -213,7 +213,7 @@ TEST(Torso, ACoarseLateralPunchAt8MetresPerSecondRunsTo10MsBalancedAndGivesAnOut
   const nlohmann::json r = nlohmann::json::parse(file);
   fs::remove_all(dir);
   EXPECT_TRUE(r["run"]["completed"].get<bool>());
-  EXPECT_NEAR(r["run"]["end_time"].get<double>(), 10e-3, 1e-12);
+  EXPECT_NEAR(r["run"]["end_time"]["value"].get<double>(), 10e-3, 1e-12);
   EXPECT_LT(std::abs(r["run"]["energy_error"].get<double>()), 0.05);
   // An outcome: the one-line summary names the liver's state and the ribs'.
   const std::string summary = r["injury"]["summary"].get<std::string>();
