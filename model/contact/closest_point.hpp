@@ -34,6 +34,17 @@ inline TriangleProjection project_onto_triangle(const Vec3& p, const Vec3& a, co
   return t;
 }
 
+// Whether the foot point lies on the face, extended past its edges by a tenth of its size: only
+// then is the distance behind the face's plane a penetration. A node beside a face, off its
+// edges, can be behind that face's plane while centimetres from the face itself (at t = 0 on the
+// coarse torso: 3.3-4.6 mm behind the plane, 10-16 mm from the face, barycentric weights
+// -1.8 to 4.2), which is no contact. The tenth keeps nodes that have sunk in at a concave edge,
+// whose foot points fall just outside both faces there.
+inline constexpr real face_reach = 0.1;
+inline bool over_face(const TriangleProjection& t) {
+  return t.area > 0 && t.min_weight() >= -face_reach;
+}
+
 // Weights clipped to the triangle and renormalized: where a force on a foot point slightly
 // outside the face (accepted by the extended-face tolerance) is shared among the face's nodes.
 inline std::array<real, 3> clipped_weights(const std::array<real, 3>& w) {

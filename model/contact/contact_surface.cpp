@@ -99,9 +99,15 @@ void compute_penalty_data(ContactSurface& s, const std::vector<Vec3>& x,
     const std::array<Vec3, 4> X{x[t[0]], x[t[1]], x[t[2]], x[t[3]]};
     const real volume = std::abs(tet4::signed_volume(X[0], X[1], X[2], X[3]));
     s.face_stiffness[f] = volume > 0 ? s.modulus * area * area / volume : 0;
-    s.face_depth_limit[f] = s.rigid ? rigid_depth_limit : 0.5 * tet4::min_altitude(X, volume);
     s.face_size[f] =
         std::sqrt(std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()}));
+    // Half the element's thickness (its smallest altitude), but never under a quarter of the
+    // face's longest edge: a sliver (four corners near a plane) makes its part no thinner than
+    // its neighbours do, and its own altitude released a liver node 0.63 mm behind a soft-tissue
+    // face in the 6 m/s frontal punch (before the injury time).
+    s.face_depth_limit[f] =
+        s.rigid ? rigid_depth_limit
+                : 0.5 * std::max(tet4::min_altitude(X, volume), 0.5 * s.face_size[f]);
     for (int i = 0; i < 3; ++i) {
       s.face_slots[f][i] = static_cast<index_t>(slot(face[i]));
       node_area[slot(face[i])] += area / 3;

@@ -61,7 +61,8 @@ void detect_node(const ContactPair& pair, const PairSides& ps, const SolverState
   const index_t held = hit.face; // the face that held the node at the last step
   hit = ContactHit{};
   if (!slave.rigid && !(s.mass[n] > 0)) return; // an orphan node left by erosion
-  const NearestFace nearest = nearest_face(s.x[n], n, k, side.candidates, master, s.x);
+  NearestFace nearest = nearest_face(s.x[n], n, k, side.candidates, master, s.x);
+  if (nearest.face >= 0 && !over_face(nearest.projection)) nearest.face = -1; // beside it
   const real best = nearest.depth();
   hit.face = nearest.face;
   hit.released = is_released(held, s.x[n], nearest.face, best, master, s.x);

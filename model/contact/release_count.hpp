@@ -35,13 +35,14 @@ inline void select_active_slots(ContactSide& side, size_t slave_nodes) {
 // face's limit, or behind the face `held` that held it at the last step (-1: none) deeper than
 // that one's (a node past the middle of a thin part is nearest to the far face, and is pushed
 // out through it).
+// `nearest` is -1 where the node is over no face (penetration_of).
 inline bool is_released(index_t held, const Vec3& p, index_t nearest, real nearest_depth,
                         const ContactSurface& master, const std::vector<Vec3>& x) {
   if (nearest >= 0 && nearest_depth > master.face_depth_limit[nearest]) return true;
   if (held < 0 || held == nearest) return false;
   const auto& f = master.faces[held];
-  const real depth = -project_onto_triangle(p, x[f[0]], x[f[1]], x[f[2]]).signed_distance;
-  return depth > master.face_depth_limit[held];
+  const TriangleProjection t = project_onto_triangle(p, x[f[0]], x[f[1]], x[f[2]]);
+  return over_face(t) && -t.signed_distance > master.face_depth_limit[held];
 }
 
 inline void count_release(ContactPairState& ps, index_t node, real time) {

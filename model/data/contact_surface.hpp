@@ -21,9 +21,10 @@ struct ContactSurface {
 
   // Penalty data, before the pair's penalty_scale (LS-DYNA: k = SLSFAC K A^2 / V).
   std::vector<real> face_stiffness;   // M A_f^2 / V_tet, N/m (0 when rigid)
-  std::vector<real> face_depth_limit; // deepest penetration a face accepts: half the altitude of
-                                      // its tetrahedron, so a node is never pulled through; for a
-                                      // rigid part half its thinnest bounding-box extent
+  std::vector<real> face_depth_limit; // deepest penetration a face accepts: half the smallest
+                                      // altitude of its tetrahedron (at least a quarter of the
+                                      // face's longest edge), so a node is never pulled through;
+                                      // for a rigid part half its thinnest bounding-box extent
   std::vector<real> node_stiffness;   // M A_i^2 / V_i with the node's tributary area and volume
   std::vector<real> face_size;        // longest edge, m
   std::vector<real> face_area;        // reference area, m^2
