@@ -78,6 +78,12 @@ SurfaceSource read_surface(TableReader& s, const std::filesystem::path& case_dir
                      "\"-30 deg\"] (plain numbers are radians)");
   }
   surface.bottom_center = s.optional_vec("bottom_center");
+  surface.height_exponent = s.number("height_exponent");
+  surface.reference_mass = s.optional_number("reference_mass");
+  if (surface.height_exponent != 0 && !(surface.mass && surface.reference_mass))
+    s.fail("height_exponent", "a height_exponent needs both mass and reference_mass",
+           "give mass = \"73 g\" and reference_mass = \"60 g\" (the mass at which the shape "
+           "is the file's), or set height_exponent = 0");
   s.check_unknown_keys();
   return surface;
 }

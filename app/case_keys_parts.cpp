@@ -73,6 +73,11 @@ constexpr ParamSpec surface_specs[] = {
            "angles about x, then y, then z (world axes), about the centroid"),
     vector("bottom_center", dim::length, any, std::nullopt,
            "where the bottom-face centre of the bounding box goes", "not moved"),
+    number("height_exponent", dim::none, closed(-1, 1), 0.0,
+           "allometric height: stretch z by (mass / reference_mass)^height_exponent and x, y by "
+           "its inverse square root (volume kept), after the rotation; 0: the file's shape"),
+    optional_number("reference_mass", dim::mass, positive, "none",
+                    "the mass at which height_exponent leaves the shape as it is"),
 };
 
 constexpr std::string_view kinds[] = {"cylinder", "plate", "fist", "sphere"};

@@ -89,7 +89,8 @@ struct MeshSource {  // tetrahedra of one 3D physical group of a Gmsh .msh file
 };
 
 // A closed triangle surface (any format assimp reads: STL, OBJ, PLY, ...) meshed into
-// tetrahedra. In order: file units to metres, uniform scaling to `mass`, rotation, meshing,
+// tetrahedra. In order: file units to metres, uniform scaling to `mass`, rotation, the
+// allometric height stretch, meshing,
 // then (with `mass`) a last uniform scaling of the tetrahedra to the exact mass, then the
 // translation to `bottom_center`.
 struct SurfaceSource {
@@ -99,7 +100,13 @@ struct SurfaceSource {
   std::optional<real> mass;          // kg, with the part material's density
   Vec3 rotate = Vec3::Zero();        // rad about x, then y, then z (world axes), about the centroid
   std::optional<Vec3> bottom_center; // m: where the bottom-face centre of the bounding box goes
-  InputLocation where;               // the file key of the surface = { ... } entry
+  // Allometric height (after the rotation): the surface is stretched along z by
+  // s = (mass / reference_mass)^height_exponent and by 1 / sqrt(s) along x and y, keeping its
+  // volume, so that organs of one shape but another mass can be made flatter or taller in
+  // proportion (height ~ mass^(1/3 + height_exponent)). 0: the shape of the file.
+  real height_exponent = 0;
+  std::optional<real> reference_mass; // kg; required with a non-zero height_exponent
+  InputLocation where;                // the file key of the surface = { ... } entry
 };
 
 // A built-in solid (model/mesh/shape_mesher.hpp) meshed into tetrahedra.

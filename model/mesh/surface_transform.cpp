@@ -39,6 +39,12 @@ void rotate_about_centroid(TriangleSurface& surface, const Vec3& angles) {
     v = c + R * (v - c);
 }
 
+void stretch_about_centroid(TriangleSurface& surface, const Vec3& factors) {
+  const Vec3 c = enclosed_solid(surface).centroid;
+  for (Vec3& v : surface.vertices)
+    v = c + (v - c).cwiseProduct(factors);
+}
+
 BoundingBox bounding_box(const std::vector<Vec3>& points) {
   BoundingBox box;
   if (points.empty()) return box;

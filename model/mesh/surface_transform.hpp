@@ -25,6 +25,10 @@ Mat3 xyz_rotation(const Vec3& angles);
 // Rotates every vertex by xyz_rotation(angles) about the enclosed solid's centroid.
 void rotate_about_centroid(TriangleSurface& surface, const Vec3& angles);
 
+// Stretches every vertex about the enclosed solid's centroid by factors.x(), .y(), .z() along
+// the world axes.
+void stretch_about_centroid(TriangleSurface& surface, const Vec3& factors);
+
 // Axis-aligned bounding box of the nodes.
 struct BoundingBox {
   Vec3 min = Vec3::Zero(), max = Vec3::Zero();
