@@ -26,7 +26,9 @@ constexpr ParamSpec run_specs[] = {
     reference("end_on_rebound", "part", "off",
               "a rigid part: the run ends, as completed, once it moves against its initial "
               "velocity (an impactor that has rebounded)"),
-    integer("threads", closed(0, 4096), d::threads, "OpenMP threads (0: the OpenMP default)"),
+    integer("threads", closed(0, 4096), d::threads,
+            "OpenMP threads; 0: OMP_NUM_THREADS when it is set, else one per 10,000 elements "
+            "up to the cores"),
     // 4 million: twice the 1.7 M tetrahedra of the paper-resolution torso, about 2.5 GB, which a
     // 16 GB workstation holds; a larger model is more often a unit slip than a plan.
     integer("max_elements", closed(1, 2147483647), d::max_elements,

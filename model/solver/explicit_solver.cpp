@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <omp.h>
 #include <sstream>
@@ -43,11 +44,24 @@ struct OutputClock { // due times for history rows and frames
   }
 };
 
+// With neither the case (threads = 0) nor OMP_NUM_THREADS naming a count, a run takes one
+// thread per this many elements, up to the processor's: below it a second thread costs more
+// in wake-ups and in node data moved between the cores than it saves. Measured on the liver
+// drop (docs/time_loop.md, 2-vCPU EPYC VM, passive waiting): 5,974 tets 0.45 s on one thread
+// and 0.53 s on two, quiet or beside a busy process; 17,227 tets 1.59-1.74 s on one and
+// 1.35-1.48 s on two.
+constexpr long elements_per_thread = 10000;
+
 // The case's thread count holds for this run only; the caller's setting is restored after.
 struct ThreadCount {
   int saved = omp_get_max_threads();
-  explicit ThreadCount(int wanted) {
-    if (wanted > 0) omp_set_num_threads(wanted);
+  ThreadCount(int wanted, long elements) {
+    if (wanted > 0) {
+      omp_set_num_threads(wanted);
+    } else if (!std::getenv("OMP_NUM_THREADS")) {
+      const long by_size = std::max(1L, elements / elements_per_thread);
+      omp_set_num_threads(static_cast<int>(std::min<long>(saved, by_size)));
+    }
   }
   ~ThreadCount() { omp_set_num_threads(saved); }
 };
@@ -55,7 +69,8 @@ struct ThreadCount {
 class TimeLoop {
 public:
   TimeLoop(const Model& m, Observer& observer)
-      : m_(m), observer_(observer), threads_(m.run.threads), s_(initial_state(m)),
+      : m_(m), observer_(observer),
+        threads_(m.run.threads, static_cast<long>(m.topology.tets.size())), s_(initial_state(m)),
         end_(m.run.end_time), history_clock_{m.run.history_interval, 0},
         frame_clock_{m.run.frame_interval > 0 ? m.run.frame_interval : m.run.end_time, 0},
         settings_{0, m.run.bulk_viscosity_quadratic, m.run.bulk_viscosity_linear, true} {

@@ -2,7 +2,9 @@
 // stop, which names the part whose energy ran away.
 #include "tests/support/model_cases.hpp"
 
+#include <cstdlib>
 #include <gtest/gtest.h>
+#include <omp.h>
 
 namespace blunt {
 namespace {
@@ -40,6 +42,21 @@ TEST(RunPhases, PhaseSecondsAreNonNegativeAndAddUpToNoMoreThanTheWallTime) {
   EXPECT_GT(p.outputs, 0);
   EXPECT_LE(p.total(), st.wall_seconds);
   EXPECT_EQ(st.output_seconds, p.outputs);
+}
+
+// threads = 0 without OMP_NUM_THREADS: one thread per 10,000 elements (this model has under 2,000),
+// so a small model runs on one thread; a count the case gives is taken as it is. The caller's
+// OpenMP setting is restored after the run.
+TEST(RunPhases, ASmallModelRunsOnOneThreadUnlessTheCaseAsksForMore) {
+  if (std::getenv("OMP_NUM_THREADS")) GTEST_SKIP() << "OMP_NUM_THREADS is set";
+  const int before = omp_get_max_threads();
+  RecordingObserver rec;
+  Case c = drop_case();
+  c.run.end_time = 2e-5;
+  EXPECT_EQ(run_model(*build_model(c), rec).threads, 1);
+  c.run.threads = 2;
+  EXPECT_EQ(run_model(*build_model(c), rec).threads, 2);
+  EXPECT_EQ(omp_get_max_threads(), before);
 }
 
 // Two separate blocks on a fixed base, one of 20 mm tets and one of 5 mm tets, swung sideways.
