@@ -3,14 +3,15 @@
 # preset, issue 8's performance aims: coarse < 1 min, default < 10 min, paper < 1 h on a 2-core
 # machine. Each preset is run twice: the first run meshes the torso into a fresh cache (its
 # meshing time is the difference), the second finds the mesh there; the second is the figure.
-# Prints one line per run from report.json: preset, elements, steps, wall seconds, ns per
-# element-step, energy error, phase seconds.
-#   bench/torso/punch_presets.sh [-t THREADS] [-e END] [BLUNT] PRESET...
+# With -c CACHE the torso cache CACHE is used and kept (a preset already meshed there is not
+# meshed again) and each preset runs once. Prints one line per run from report.json: preset,
+# elements, steps, wall seconds, ns per element-step, energy error, phase seconds.
+#   bench/torso/punch_presets.sh [-t THREADS] [-e END] [-c CACHE] [BLUNT] PRESET...
 # Sample run: bench/torso/punch_presets.sh build/app/blunt coarse default paper
 set -euo pipefail
-threads=2; end="10 ms"
-while getopts "t:e:" opt; do
-  case $opt in t) threads=$OPTARG ;; e) end=$OPTARG ;; *) exit 1 ;; esac
+threads=2; end="10 ms"; cache=""
+while getopts "t:e:c:" opt; do
+  case $opt in t) threads=$OPTARG ;; e) end=$OPTARG ;; c) cache=$OPTARG ;; *) exit 1 ;; esac
 done
 shift $((OPTIND - 1))
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -20,8 +21,10 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export BLUNT_ANATOMY_DATA=${BLUNT_ANATOMY_DATA:-$root/../shared/data/anatomy}
 for preset in "$@"; do
-  export BLUNT_CACHE=$work/cache-$preset
-  for attempt in meshing cached; do
+  export BLUNT_CACHE=${cache:-$work/cache-$preset}
+  attempts="meshing cached"
+  [ -n "$cache" ] && attempts="once"
+  for attempt in $attempts; do
     out=$work/out-$preset-$attempt
     start=$(date +%s.%N)
     OMP_NUM_THREADS=$threads "$blunt" run "$root/cases/default.toml" -o "$out" -q --no-figures \
