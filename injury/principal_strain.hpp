@@ -12,6 +12,7 @@
 // ln(lambda); in general it depends on the path, while ln(lambda) depends on F alone.
 #pragma once
 
+#include "injury/strain_measure.hpp"
 #include "model/core/principal_strain.hpp"
 #include "model/data/frame.hpp"
 
@@ -19,10 +20,11 @@
 
 namespace blunt {
 
-// Max principal log strain of every tet of a frame, from its reference and current node
-// positions (F of a linear tet is uniform), so criteria run on any saved frame. Throws
-// std::invalid_argument when the frame's positions do not match the topology.
-std::vector<real> max_principal_log_strain_per_tet(const FrameTopology& topology,
-                                                   const Frame& frame);
+// Max principal strain (in `measure`, strain_measure.hpp) of every tet of a frame, from its
+// reference and current node positions (F of a linear tet is uniform), so criteria and figures
+// run on any saved frame. Throws std::invalid_argument when the frame's positions do not match
+// the topology.
+std::vector<real> max_principal_strain_per_tet(const FrameTopology& topology, const Frame& frame,
+                                               StrainMeasure measure = StrainMeasure::log);
 
 } // namespace blunt

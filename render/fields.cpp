@@ -1,6 +1,6 @@
 #include "render/fields.hpp"
 
-#include "injury/strain_measure.hpp"
+#include "injury/principal_strain.hpp"
 
 #include <stdexcept>
 
@@ -27,34 +27,9 @@ const FieldInfo& field_info(const std::string& name) {
   throw std::invalid_argument("unknown field '" + name + "' (known: " + known + ")");
 }
 
-namespace {
-
-Mat3 edge_matrix(const std::vector<Vec3>& x, const std::array<index_t, 4>& tet) {
-  Mat3 m;
-  for (int k = 0; k < 3; ++k)
-    m.col(k) = x[tet[k + 1]] - x[tet[0]];
-  return m;
-}
-
-std::vector<real> strain_per_tet(const FrameTopology& topology, const Frame& frame,
-                                 StrainMeasure measure) {
-  if (frame.positions.size() != topology.reference_positions.size())
-    throw std::invalid_argument("the frame at t = " + std::to_string(frame.time) +
-                                " s and its mesh differ in node count");
-  std::vector<real> strain(topology.tets.size());
-  for (std::size_t e = 0; e < topology.tets.size(); ++e) {
-    const auto& tet = topology.tets[e];
-    const Mat3 F = edge_matrix(frame.positions, tet) *
-                   edge_matrix(topology.reference_positions, tet).inverse();
-    strain[e] = max_principal_strain(F, measure);
-  }
-  return strain;
-}
-
-} // namespace
-
 void add_max_principal_strain(const FrameTopology& topology, Frame& frame, StrainMeasure measure) {
-  frame.element_fields["max_principal_strain"] = strain_per_tet(topology, frame, measure);
+  frame.element_fields["max_principal_strain"] =
+      max_principal_strain_per_tet(topology, frame, measure);
 }
 
 std::vector<real> field_values(const FrameTopology& topology, const Frame& frame,
@@ -67,7 +42,7 @@ std::vector<real> field_values(const FrameTopology& topology, const Frame& frame
   }
   const auto it = frame.element_fields.find(field.name);
   if (it == frame.element_fields.end() && field.name == "max_principal_strain")
-    return strain_per_tet(topology, frame, StrainMeasure::log);
+    return max_principal_strain_per_tet(topology, frame, StrainMeasure::log);
   if (it == frame.element_fields.end())
     throw std::invalid_argument("the frame at t = " + std::to_string(frame.time) +
                                 " s has no field '" + field.name + "'");

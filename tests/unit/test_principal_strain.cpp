@@ -81,13 +81,13 @@ TEST(PrincipalStrain, PerTetFromFramePositions) {
   Frame frame;
   for (const Vec3& X : topo.reference_positions)
     frame.positions.push_back(F * X + Vec3(5, 0, 0));
-  const auto strain = max_principal_log_strain_per_tet(topo, frame);
+  const auto strain = max_principal_strain_per_tet(topo, frame);
   ASSERT_EQ(strain.size(), 2u);
   EXPECT_NEAR(strain[0], std::log(1.3), 1e-12);
   EXPECT_NEAR(strain[1], std::log(1.3), 1e-12);
 
   frame.positions.pop_back();
-  EXPECT_THROW(max_principal_log_strain_per_tet(topo, frame), std::invalid_argument);
+  EXPECT_THROW(max_principal_strain_per_tet(topo, frame), std::invalid_argument);
 }
 
 } // namespace
