@@ -80,6 +80,11 @@ RunOutcome run_with_writers(const Model& model, const std::optional<InjuryCase>&
   outcome.files = {"histories.csv", "frames/frames.pvd", frames.frames(), histories.rows()};
   if (injury) {
     outcome.injury = injury->outcome();
+    real first_release = -1;
+    for (const ContactPairSummary& c : outcome.stats.contacts)
+      if (c.first_release_time >= 0 && (first_release < 0 || c.first_release_time < first_release))
+        first_release = c.first_release_time;
+    note_first_release(*outcome.injury, first_release);
     write_injury_csv((dir / "injury.csv").string(), *outcome.injury);
   }
   return outcome;

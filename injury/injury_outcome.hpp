@@ -81,10 +81,20 @@ struct InjuryOutcome {
   long eroded_fracture_elements = 0;
   std::vector<ContactPeak> contacts;
   std::vector<InjurySample> series;
+  // The first time a contact released a node (it passed through a part, docs/contact.md); -1:
+  // none. Strains after it are not a result: peak_strain_before_release is the organ's peak
+  // over the frames before it (equal to organ.peak_strain without a release).
+  real first_release_time = -1;
+  real peak_strain_before_release = 0;
   std::string summary; // "liver injured at 3.3 ms, MPS 0.36; no rib fracture"
 };
 
-// One line for a forensic reader, from the outcome.
+// One line for a forensic reader, from the outcome. With a released node, the strain it gives is
+// the peak before the release, and it says from when the run is no result.
 std::string injury_summary_line(const InjuryOutcome& outcome);
+
+// Records the run's first released node (RunStatistics: the earliest first_release_time of its
+// contacts, -1 for none) and rewrites the summary.
+void note_first_release(InjuryOutcome& outcome, real first_release_time);
 
 } // namespace blunt

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 
 namespace blunt {
@@ -192,6 +193,33 @@ TEST(InjuryOutcome, NoInjuryBelowTheThresholdSaysThePeak) {
   EXPECT_FALSE(o.organ.guarded_injured);
   EXPECT_TRUE(o.fractures.empty());
   EXPECT_EQ(o.summary, "liver not injured (peak MPS 0.78 at 4.0 ms, threshold 0.90); no fracture");
+}
+
+// A contact that released a node makes the run no result from then on: the outcome keeps the
+// organ's peak strain over the frames before the release, and the summary says from when.
+TEST(InjuryOutcome, AReleasedNodeLimitsThePeakToTheFramesBeforeItAndTheSummarySaysSo) {
+  InjuryOutcome o = assess(liver_scene(), liver_case());
+  ASSERT_TRUE(o.organ.injured);
+  const real release = 2.5e-3;
+  real expected = 0;
+  for (const InjurySample& s : o.series)
+    if (s.time < release) expected = std::max(expected, s.organ_peak_strain);
+  ASSERT_LT(expected, o.organ.peak_strain); // the strain grows after the release here
+  note_first_release(o, release);
+  EXPECT_EQ(o.peak_strain_before_release, expected);
+  EXPECT_NE(o.summary.find("contact released nodes from 2.5 ms: later results are not a result"),
+            std::string::npos)
+      << o.summary;
+  char mps[32];
+  std::snprintf(mps, sizeof mps, "MPS %.2f", expected);
+  EXPECT_NE(o.summary.find(mps), std::string::npos) << o.summary;
+  // A release before the injury time: the injury itself is no result.
+  note_first_release(o, 0.5 * o.organ.injury_time);
+  EXPECT_NE(o.summary.find("before the injury: not a result"), std::string::npos) << o.summary;
+  // None: the whole run counts.
+  note_first_release(o, -1);
+  EXPECT_EQ(o.peak_strain_before_release, o.organ.peak_strain);
+  EXPECT_EQ(o.summary.find("released"), std::string::npos) << o.summary;
 }
 
 TEST(InjuryOutcome, GreenMeasureCrossesWhereHalfOfStretchSquaredMinusOneDoes) {
