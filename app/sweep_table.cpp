@@ -57,6 +57,7 @@ Table make_table(const Sweep& sweep, const std::vector<SweepRow>& rows) {
     t.header.push_back(a.key);
   const std::vector<std::string> pairs = contact_pairs(rows);
   for (const char* h : {"momentum (kg m/s)", "injury time (ms)", "MPS at injury", "peak MPS",
+                        "peak MPS before a released node", "first released node (ms)",
                         "guarded injury time (ms)", "peak organ pressure (kPa)"})
     t.header.push_back(h);
   for (const std::string& p : pairs)
@@ -75,6 +76,8 @@ Table make_table(const Sweep& sweep, const std::vector<SweepRow>& rows) {
                     : "no injury");
     c.push_back(number_or_dash(j, {"injury", "organ", "strain_at_injury"}, 1, 3));
     c.push_back(number_or_dash(j, {"injury", "organ", "peak_strain"}, 1, 3));
+    c.push_back(number_or_dash(j, {"injury", "organ", "peak_strain_before_release"}, 1, 3));
+    c.push_back(number_or_dash(j, {"injury", "organ", "first_release_time_s"}, 1e3, 2));
     c.push_back(number_or_dash(j, {"injury", "organ", "guarded", "injury_time_s"}, 1e3, 2));
     c.push_back(number_or_dash(j, {"injury", "organ", "peak_pressure_pa"}, 1e-3, 1));
     for (const std::string& p : pairs) {
