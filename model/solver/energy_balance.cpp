@@ -49,11 +49,16 @@ EnergyReport energy_report(const Model& model, const SolverState& s) {
   return r;
 }
 
+// A model at rest (no load yet, nothing moving) has energies of rounding size, 1e-24 J on the
+// paper torso before a blow arrives; their ratio is noise, not an unstable run. Below a
+// picojoule nothing is measured.
+constexpr real energy_scale_floor = 1e-12; // J
+
 real energy_error(const EnergyReport& now, const EnergyReport& initial) {
   const real scale =
       std::max({std::abs(initial.total()), now.kinetic, std::abs(now.internal), std::abs(now.fluid),
                 std::abs(now.internal - now.fluid), std::abs(now.external_work),
-                now.dissipated + now.bulk_viscous + std::abs(now.contact), real(1e-30)});
+                now.dissipated + now.bulk_viscous + std::abs(now.contact), energy_scale_floor});
   return (now.total() - initial.total()) / scale;
 }
 

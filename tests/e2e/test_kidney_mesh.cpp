@@ -21,16 +21,22 @@ std::string replaced(std::string text, const std::string& key, const std::string
   return text;
 }
 
-// The Umale template for one kidney, with `surface_extra` added to the kidney's surface entry.
-Case kidney_case(const std::string& mass, const std::string& surface_extra = "") {
+// The Umale template for one kidney; `shape` replaces the template's neutral
+// `height_exponent = 0, reference_mass = "58.4 g"` of the kidney's surface entry.
+Case kidney_case(const std::string& mass, const std::string& shape = "") {
   const std::string dir = std::string(BLUNT_SOURCE_DIR) + "/cases/validation";
   std::ifstream file(dir + "/umale_kidney.case.toml");
   std::stringstream text;
   text << file.rdbuf();
   std::string c = replaced(text.str(), "{{template_dir}}", dir);
   c = replaced(c, "{{id}}", "5");
-  c = replaced(c, "{{mass}}", "\"" + mass + "\"" + surface_extra);
+  c = replaced(c, "{{mass}}", "\"" + mass + "\"");
   c = replaced(c, "{{velocity}}", "\"-2.4 m/s\"");
+  if (!shape.empty()) {
+    const std::string neutral = R"(height_exponent = 0, reference_mass = "58.4 g")";
+    if (c.find(neutral) == std::string::npos) throw std::runtime_error("template changed");
+    c = replaced(c, neutral, shape);
+  }
   return parse_case_text(c, dir + "/kidney5.toml");
 }
 
@@ -55,7 +61,7 @@ TEST(KidneyMesh, KidneyFiveStepsAtItsRegularTetsNotAtACapSliver) {
 TEST(KidneyMesh, AHeightExponentMakesTheOrganFlatterAtTheSameMass) {
   const auto plain = build_model(kidney_case("73 g"), nullptr);
   const auto flat = build_model(
-      kidney_case("73 g", R"(, height_exponent = -0.5, reference_mass = "36.5 g")"), nullptr);
+      kidney_case("73 g", R"(height_exponent = -0.5, reference_mass = "36.5 g")"), nullptr);
   const ModelSummary plain_summary = summarize(*plain), flat_summary = summarize(*flat);
   const PartSummary &a = kidney_of(plain_summary), &b = kidney_of(flat_summary);
   EXPECT_NEAR(b.mass, a.mass, 1e-9);
@@ -67,7 +73,7 @@ TEST(KidneyMesh, AHeightExponentMakesTheOrganFlatterAtTheSameMass) {
 
 TEST(KidneyMesh, AHeightExponentWithoutAReferenceMassIsRefusedWithTheKey) {
   try {
-    kidney_case("73 g", ", height_exponent = -0.5");
+    kidney_case("73 g", "height_exponent = -0.5");
     FAIL() << "accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().key, "part[1].surface.height_exponent");

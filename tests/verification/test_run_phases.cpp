@@ -1,7 +1,9 @@
 // The run's own account of itself: seconds per phase of the time loop, and the energy-balance
 // stop, which names the part whose energy ran away.
+#include "model/solver/energy_balance.hpp"
 #include "tests/support/model_cases.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -42,6 +44,16 @@ TEST(RunPhases, PhaseSecondsAreNonNegativeAndAddUpToNoMoreThanTheWallTime) {
   EXPECT_GT(p.outputs, 0);
   EXPECT_LE(p.total(), st.wall_seconds);
   EXPECT_EQ(st.output_seconds, p.outputs);
+}
+
+// A model at rest has energies of rounding size (1e-24 J on the paper torso before the blow):
+// their ratio is not an energy error, and a run must not stop on it. A real gain is still one.
+TEST(RunPhases, RoundingSizedEnergiesAreNoEnergyError) {
+  EnergyReport initial, now;
+  now.kinetic = 4e-24; // grew from nothing, as a model at rest does
+  EXPECT_LT(std::abs(energy_error(now, initial)), 1e-9);
+  now.kinetic = 1e-3; // a millijoule from nothing: all error
+  EXPECT_NEAR(energy_error(now, initial), 1.0, 1e-12);
 }
 
 // threads = 0 without OMP_NUM_THREADS: one thread per 10,000 elements (this model has under 2,000),
