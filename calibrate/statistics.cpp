@@ -28,16 +28,31 @@ std::vector<double> ranks(std::span<const double> x) {
   return r;
 }
 
-double pearson(std::span<const double> x, std::span<const double> y) {
-  const double mx = mean(x), my = mean(y);
-  double sxy = 0, sxx = 0, syy = 0;
+namespace {
+
+// Means and centred sums of products of two samples: what correlation and the line fit share.
+struct CentredSums {
+  double mx = 0, my = 0, sxy = 0, sxx = 0, syy = 0;
+};
+
+CentredSums centred_sums(std::span<const double> x, std::span<const double> y) {
+  CentredSums s;
+  s.mx = mean(x);
+  s.my = mean(y);
   for (size_t i = 0; i < x.size(); ++i) {
-    sxy += (x[i] - mx) * (y[i] - my);
-    sxx += (x[i] - mx) * (x[i] - mx);
-    syy += (y[i] - my) * (y[i] - my);
+    s.sxy += (x[i] - s.mx) * (y[i] - s.my);
+    s.sxx += (x[i] - s.mx) * (x[i] - s.mx);
+    s.syy += (y[i] - s.my) * (y[i] - s.my);
   }
-  if (!(sxx > 0) || !(syy > 0)) return 0;
-  return sxy / std::sqrt(sxx * syy);
+  return s;
+}
+
+} // namespace
+
+double pearson(std::span<const double> x, std::span<const double> y) {
+  const CentredSums s = centred_sums(x, y);
+  if (!(s.sxx > 0) || !(s.syy > 0)) return 0;
+  return s.sxy / std::sqrt(s.sxx * s.syy);
 }
 
 double spearman(std::span<const double> x, std::span<const double> y) {
@@ -47,13 +62,7 @@ double spearman(std::span<const double> x, std::span<const double> y) {
 
 LineFit fit_line(std::span<const double> x, std::span<const double> y) {
   LineFit f;
-  const double mx = mean(x), my = mean(y);
-  double sxy = 0, sxx = 0, syy = 0;
-  for (size_t i = 0; i < x.size(); ++i) {
-    sxy += (x[i] - mx) * (y[i] - my);
-    sxx += (x[i] - mx) * (x[i] - mx);
-    syy += (y[i] - my) * (y[i] - my);
-  }
+  const auto [mx, my, sxy, sxx, syy] = centred_sums(x, y);
   f.slope = sxx > 0 ? sxy / sxx : 0;
   f.intercept = my - f.slope * mx;
   double ss_res = 0;

@@ -1,43 +1,31 @@
-// The Umale kidneys meshed from their template. Kidney 5 of the Umale set (seed 000 Table 2: 73 g
-// at 2.4 m/s) meshed from its template: the boundary cap sliver Gmsh leaves on it (altitude 0.195
-// mm under 3.8-6.1 mm edges, docs/kidney5_time_step.md) is gone, so the stable step is set by the
-// regular tets (423 ns before the 0.9 safety factor, measured on the frames) instead of the cap (73
-// ns).
+// The Umale kidneys meshed from their set's template. Kidney 5 (seed 000 Table 2: 73 g at
+// 2.4 m/s): the boundary cap sliver Gmsh leaves on it (altitude 0.195 mm under 3.8-6.1 mm edges,
+// docs/kidney5_time_step.md) is gone, so the stable step is set by the regular tets (423 ns
+// before the 0.9 safety factor, measured on the frames) instead of the cap (73 ns).
 #include "app/case_file.hpp"
+#include "app/validation_set.hpp"
 #include "model/build/build_model.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <gtest/gtest.h>
-#include <sstream>
 
 namespace blunt {
 namespace {
 
-std::string replaced(std::string text, const std::string& key, const std::string& value) {
-  for (size_t at = text.find(key); at != std::string::npos; at = text.find(key, at))
-    text.replace(at, key.size(), value);
-  return text;
-}
-
-// The Umale template for one kidney; `shape` replaces the template's neutral
-// `height_exponent = 0, reference_mass = "58.4 g"` of the kidney's surface entry.
-Case kidney_case(const std::string& mass, const std::string& shape = "") {
-  const std::string dir = std::string(BLUNT_SOURCE_DIR) + "/cases/validation";
-  std::ifstream file(dir + "/umale_kidney.case.toml");
-  std::stringstream text;
-  text << file.rdbuf();
-  std::string c = replaced(text.str(), "{{template_dir}}", dir);
-  c = replaced(c, "{{id}}", "5");
-  c = replaced(c, "{{mass}}", "\"" + mass + "\"");
-  c = replaced(c, "{{velocity}}", "\"-2.4 m/s\"");
+// Kidney 5's case as `blunt validate` expands it (the set's fifth row, 73 g); `shape` replaces
+// the template's neutral `height_exponent = 0, reference_mass = "58.4 g"` of the kidney's surface.
+Case kidney_case(const std::string& shape = "") {
+  const ValidationSet set =
+      read_validation_set(std::string(BLUNT_SOURCE_DIR) + "/cases/validation/umale_kidney.toml");
+  std::string c = expand_template(set, 4);
   if (!shape.empty()) {
     const std::string neutral = R"(height_exponent = 0, reference_mass = "58.4 g")";
-    if (c.find(neutral) == std::string::npos) throw std::runtime_error("template changed");
-    c = replaced(c, neutral, shape);
+    const size_t at = c.find(neutral);
+    if (at == std::string::npos) throw std::runtime_error("template changed");
+    c.replace(at, neutral.size(), shape);
   }
-  return parse_case_text(c, dir + "/kidney5.toml");
+  return parse_case_text(c, set.template_path);
 }
 
 const PartSummary& kidney_of(const ModelSummary& s) {
@@ -48,7 +36,7 @@ const PartSummary& kidney_of(const ModelSummary& s) {
 }
 
 TEST(KidneyMesh, KidneyFiveStepsAtItsRegularTetsNotAtACapSliver) {
-  const auto model = build_model(kidney_case("73 g"), nullptr);
+  const auto model = build_model(kidney_case(), nullptr);
   const ModelSummary& s = summarize(*model);
   EXPECT_GT(s.initial_dt, 0.8 * 0.9 * 423e-9) << "a sliver still sets the step";
   EXPECT_LT(s.initial_dt, 1.1 * 0.9 * 423e-9);
@@ -59,9 +47,9 @@ TEST(KidneyMesh, KidneyFiveStepsAtItsRegularTetsNotAtACapSliver) {
 // s = 2^-0.5 along z and 2^0.25 along x and y, its mass unchanged. The meshed boxes differ from
 // the surface's by the remeshing of the boundary only (well under 1 % at 5 mm elements).
 TEST(KidneyMesh, AHeightExponentMakesTheOrganFlatterAtTheSameMass) {
-  const auto plain = build_model(kidney_case("73 g"), nullptr);
-  const auto flat = build_model(
-      kidney_case("73 g", R"(height_exponent = -0.5, reference_mass = "36.5 g")"), nullptr);
+  const auto plain = build_model(kidney_case(), nullptr);
+  const auto flat =
+      build_model(kidney_case(R"(height_exponent = -0.5, reference_mass = "36.5 g")"), nullptr);
   const ModelSummary plain_summary = summarize(*plain), flat_summary = summarize(*flat);
   const PartSummary &a = kidney_of(plain_summary), &b = kidney_of(flat_summary);
   EXPECT_NEAR(b.mass, a.mass, 1e-9);
@@ -73,7 +61,7 @@ TEST(KidneyMesh, AHeightExponentMakesTheOrganFlatterAtTheSameMass) {
 
 TEST(KidneyMesh, AHeightExponentWithoutAReferenceMassIsRefusedWithTheKey) {
   try {
-    kidney_case("73 g", "height_exponent = -0.5");
+    kidney_case("height_exponent = -0.5");
     FAIL() << "accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().key, "part[1].surface.height_exponent");
