@@ -13,6 +13,7 @@ RunCase read_run_section(TableReader& t) {
   run.history_interval = t.number("history_interval");
   run.dt_safety = t.number("dt_safety");
   run.mass_scaling_dt = t.number("mass_scaling_dt");
+  run.assembled_step = t.flag("assembled_step");
   if (std::optional<TableReader> bv = t.table("bulk_viscosity")) {
     bv->bind(bulk_viscosity_keys());
     run.bulk_viscosity_quadratic = bv->number("quadratic");

@@ -41,6 +41,14 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
   check->add_option("case", check_path, "case file (TOML)")->required();
   std::vector<std::string> check_overrides;
   check->add_option("--set", check_overrides, "KEY=VALUE, as for run (repeatable)");
+  bool check_step = false;
+  check->add_flag("--step", check_step,
+                  "also compute the assembled model's critical step (Lanczos on the element "
+                  "pass) and where its fastest mode lives");
+  int check_lanczos = 40;
+  check
+      ->add_option("--lanczos", check_lanczos, "Lanczos steps of --step (more: a tighter estimate)")
+      ->check(CLI::Range(2, 1000));
 
   ValidateOptions validate_options;
   CLI::App* validate =
@@ -123,7 +131,8 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
     return run_command(run_options, out, err);
   }
   if (render->parsed()) return render_command(render_options, out, err);
-  if (check->parsed()) return check_command(check_path, check_overrides, out, err);
+  if (check->parsed())
+    return check_command(check_path, check_overrides, check_step ? check_lanczos : 0, out, err);
   if (sweep->parsed()) return sweep_command(sweep_options, out, err);
   if (validate->parsed()) return validate_command(validate_options, out, err);
   if (calibrate->parsed()) {

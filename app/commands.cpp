@@ -15,9 +15,11 @@
 #include "app/run_figures.hpp"
 #include "injury/injury_observer.hpp"
 #include "model/build/build_model.hpp"
+#include "model/solver/assembled_step.hpp"
 #include "model/solver/run.hpp"
 
 #include <filesystem>
+#include <iomanip>
 
 namespace blunt {
 namespace {
@@ -104,6 +106,46 @@ void print_summary(const fs::path& dir, const ModelSummary& model, const RunOutc
 
 } // namespace
 
+// check --step: the run's first step against the assembled critical step, and where the
+// fastest mode lives (model/solver/assembled_step.hpp).
+void print_assembled_step(const Model& model, int lanczos_steps, std::ostream& out) {
+  const real first_dt = model.summary.initial_dt;
+  const AssembledStep a = estimate_assembled_step(model, first_dt, lanczos_steps);
+  if (!(a.critical_dt > 0)) {
+    out << "assembled critical step: none (no deformable degree of freedom)\n";
+    return;
+  }
+  const real ratio = first_dt / a.critical_dt;
+  // As the run does it (explicit_solver.cpp): dt_safety times the smaller of the element
+  // estimate and the assembled critical step.
+  const real factor = std::min(1.0, model.run.dt_safety * a.critical_dt / first_dt);
+  out << "assembled critical step " << readable_time(a.critical_dt) << " (Lanczos, " << a.iterations
+      << " steps, Ritz residual " << std::setprecision(1) << std::scientific << a.ritz_residual
+      << std::defaultfloat << "): the first step by the elements, " << readable_time(first_dt)
+      << ", is " << std::setprecision(3) << ratio << " of it; ";
+  if (factor == 1)
+    out << "within dt_safety, kept";
+  else if (model.run.mass_scaling_dt > 0 && model.run.assembled_step)
+    out << "the run cuts every step by " << factor << " (dt_safety times the critical step)";
+  else if (ratio >= 1)
+    out << "UNSTABLE: lower dt_safety or, with mass scaling, turn [run] assembled_step on";
+  else
+    out << "stable, with less margin than dt_safety (contacts not counted)";
+  out << "\n  fastest mode, kinetic / strain energy:";
+  for (const auto& p : a.parts)
+    out << ' ' << p.part << ' ' << std::fixed << std::setprecision(1) << 100 * p.share << " / "
+        << 100 * p.strain_share << " %";
+  const Vec3 at = 1e3 * a.peak_position;
+  out << "; largest at node " << a.peak_node << " (" << std::setprecision(1) << at.x() << ", "
+      << at.y() << ", " << at.z() << ") mm; most strain in element " << a.peak_element << " ("
+      << model.summary
+             .parts[static_cast<size_t>(
+                 model.topology.tet_part[static_cast<size_t>(a.peak_element)])]
+             .name
+      << ", radius ratio " << std::setprecision(3) << a.peak_element_quality << ")\n"
+      << std::defaultfloat;
+}
+
 std::vector<CaseOverride> parsed_overrides(const std::vector<std::string>& texts) {
   std::vector<CaseOverride> overrides;
   for (const std::string& t : texts)
@@ -167,7 +209,7 @@ int run_command(const RunOptions& options, std::ostream& out, std::ostream& err)
 }
 
 int check_command(const std::string& case_path, const std::vector<std::string>& overrides,
-                  std::ostream& out, std::ostream& err) {
+                  int lanczos_steps, std::ostream& out, std::ostream& err) {
   try {
     const Case c = read_case_file(case_path, parsed_overrides(overrides));
     // A check does not settle: it builds the model on the unsettled geometry.
@@ -176,6 +218,7 @@ int check_command(const std::string& case_path, const std::vector<std::string>& 
     out << case_path << ": ok (" << c.materials.size() << " materials, " << c.parts.size()
         << " parts, " << s.nodes << " nodes, " << s.elements << " elements, initial dt "
         << readable_time(s.initial_dt) << ")\n";
+    if (lanczos_steps > 0) print_assembled_step(*model, lanczos_steps, out);
     return exit_code::ok;
   } catch (const InputError& e) {
     return report_input_error(e, err);

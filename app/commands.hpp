@@ -22,8 +22,9 @@ struct RunOptions {
 // report.html. Returns an exit_code.
 int run_command(const RunOptions& options, std::ostream& out, std::ostream& err);
 
-// Parses the case and builds the model, without running or writing. Returns an exit_code.
+// Parses the case and builds the model, without running or writing; with lanczos_steps > 0 also
+// prints the assembled critical step (model/solver/assembled_step.hpp). Returns an exit_code.
 int check_command(const std::string& case_path, const std::vector<std::string>& overrides,
-                  std::ostream& out, std::ostream& err);
+                  int lanczos_steps, std::ostream& out, std::ostream& err);
 
 } // namespace blunt

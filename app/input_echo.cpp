@@ -376,6 +376,7 @@ json run_echo(const RunCase& r) {
       .set("history_interval", r.history_interval)
       .set("dt_safety", r.dt_safety)
       .set("mass_scaling_dt", r.mass_scaling_dt)
+      .set("assembled_step", r.assembled_step)
       .nest("bulk_viscosity", bulk_viscosity)
       .set("end_on_rebound", text_or_null(r.end_on_rebound))
       .set("threads", r.threads)

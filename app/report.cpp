@@ -92,6 +92,28 @@ json contacts_json(const RunStatistics& s) {
   return pairs;
 }
 
+json assembled_step_json(const RunStatistics& s) {
+  if (!s.assembled_step) return nullptr;
+  const AssembledStep& a = *s.assembled_step;
+  json parts = json::array();
+  for (const auto& p : a.parts)
+    parts.push_back({{"part", p.part}, {"kinetic", p.share}, {"strain", p.strain_share}});
+  return {{"critical_dt", value_with_unit(a.critical_dt, dim::time)},
+          {"step_factor", s.step_factor},
+          {"lanczos_steps", a.iterations},
+          {"ritz_residual", a.ritz_residual},
+          {"seconds", s.assembled_step_seconds},
+          {"mode_parts", parts},
+          {"mode_peak_m", {a.peak_position.x(), a.peak_position.y(), a.peak_position.z()}},
+          {"mode_peak_element", a.peak_element},
+          {"mode_peak_element_quality", a.peak_element_quality},
+          {"description", "critical step 2/omega_max of the assembled model at t = 0 (Lanczos on "
+                          "the element pass; contacts not counted); every step is the element "
+                          "estimate times step_factor, so that the first is at most dt_safety "
+                          "times critical_dt; mode_parts: the shares of the fastest mode's kinetic "
+                          "(by node) and strain energy (by element) per part"}};
+}
+
 json run_statistics_json(const RunStatistics& s) {
   return {{"completed", s.completed},
           {"stop_reason", s.stop_reason},
@@ -105,6 +127,7 @@ json run_statistics_json(const RunStatistics& s) {
           {"energy_error", s.energy_error},
           {"threads", s.threads},
           {"wait_policy", s.wait_policy},
+          {"assembled_step", assembled_step_json(s)},
           {"phase_seconds",
            {{"elements", s.phases.elements},
             {"contact_search", s.phases.contact_search},

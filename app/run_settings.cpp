@@ -21,6 +21,9 @@ constexpr ParamSpec run_specs[] = {
            "factor on the stable time step of the smallest element"),
     number("mass_scaling_dt", dim::time, non_negative, d::mass_scaling_dt,
            "target time step for mass scaling (0: off); the added mass is reported"),
+    boolean("assembled_step", d::assembled_step,
+            "with mass scaling on: compute the assembled model's critical step at t = 0 and keep "
+            "the step at most dt_safety times it (docs/time_loop.md, 'The stable step')"),
     table("bulk_viscosity", "run.bulk_viscosity", "the LS-DYNA defaults",
           "bulk viscosity coefficients = { quadratic, linear }"),
     reference("end_on_rebound", "part", "off",

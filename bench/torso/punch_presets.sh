@@ -41,6 +41,16 @@ print(f"{preset} {attempt}: elements {elements} steps {run['steps']} process {fl
       f"run {run['wall_seconds']:.1f} s ns/elem-step {run['ns_per_element_step']:.1f} "
       f"energy error {run['energy_error']:.4f} threads {run['threads']} phases "
       + " ".join(f"{k}={v:.1f}" for k, v in run["phase_seconds"].items()))
+a = run.get("assembled_step")
+if a:
+    print(f"  assembled critical step {a['critical_dt']['value']:.4g} {a['critical_dt']['unit']}, "
+          f"step factor {a['step_factor']:.3f}, {a['seconds']:.1f} s")
+released = [(c["name"], c["released_nodes"], c["first_release_time"]) for c in run["contacts"]
+            if c["released_nodes"] > 0]
+print("  released nodes: " + (", ".join(f"{n} {k} from {t['value']:.4g} {t['unit']}"
+                                       for n, k, t in released) or "none"))
+if run["stop_reason"]:
+    print("  stopped: " + run["stop_reason"])
 PY
   done
 done

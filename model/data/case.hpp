@@ -31,6 +31,7 @@ inline constexpr real dt_safety = 0.9;
 inline constexpr real bulk_viscosity_quadratic = 1.5; // LS-DYNA Q1
 inline constexpr real bulk_viscosity_linear = 0.06;   // LS-DYNA Q2
 inline constexpr real mass_scaling_dt = 0;            // s; off
+inline constexpr bool assembled_step = true;          // with mass scaling: check the step (Lanczos)
 inline constexpr int threads = 0;                     // OpenMP default
 inline constexpr long max_elements = 4000000;         // refused above this estimate, before meshing
 inline constexpr real penalty_scale = 0.1;            // LS-DYNA SLSFAC
@@ -216,8 +217,11 @@ struct RunCase {
   real bulk_viscosity_quadratic = case_defaults::bulk_viscosity_quadratic;
   real bulk_viscosity_linear = case_defaults::bulk_viscosity_linear;
   real mass_scaling_dt = case_defaults::mass_scaling_dt; // s; 0: off
-  int threads = case_defaults::threads;                  // 0: OpenMP default
-  long max_elements = case_defaults::max_elements;       // a larger estimated model is refused
+  // With mass scaling: the step is at most dt_safety times the assembled model's critical step
+  // at t = 0 (model/solver/assembled_step.hpp), which the element estimate can exceed.
+  bool assembled_step = case_defaults::assembled_step;
+  int threads = case_defaults::threads;            // 0: OpenMP default
+  long max_elements = case_defaults::max_elements; // a larger estimated model is refused
   real mass_damping = 0; // 1/s: a force -mass_damping m v on every node (settling only)
   // The run ends early, as completed, once this rigid part moves against its initial velocity
   // (an impactor that has rebounded: its peak force is behind it). Empty: off.

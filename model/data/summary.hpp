@@ -73,6 +73,26 @@ struct ContactPairSummary {
   real first_release_time = -1; // s; -1: none
 };
 
+// The critical step of the assembled model at t = 0 and where its fastest mode lives
+// (model/solver/assembled_step.hpp computes it).
+struct AssembledStep {
+  real omega_max = 0;     // rad/s, the largest natural frequency found
+  real critical_dt = 0;   // s, 2 / omega_max (no safety factor, no damping)
+  int iterations = 0;     // Lanczos steps taken
+  real ritz_residual = 0; // |A y - lambda y| / lambda of the Ritz vector: < 1e-2 is converged
+  // Where the mode's kinetic energy (mass-weighted squared amplitude, summing to 1) lies.
+  index_t peak_node = -1;
+  Vec3 peak_position = Vec3::Zero(); // m, x0 of that node
+  index_t peak_element = -1;         // topology id of the element with the most strain energy
+  real peak_element_quality = 0;     // its radius ratio (1 regular, 0 flat)
+  struct PartShare {
+    std::string part;
+    real share = 0; // of the mode's kinetic energy, each node in the part giving it most mass
+    real strain_share = 0; // of its strain energy, by the part of each element
+  };
+  std::vector<PartShare> parts; // those over 1 % in either, largest sum first
+};
+
 struct RunStatistics {
   bool completed = false; // false: stopped early, `stop_reason` says why
   std::string stop_reason;
@@ -86,6 +106,12 @@ struct RunStatistics {
   int threads = 1;
   std::string wait_policy; // OpenMP wait policy of idle threads, from OMP_WAIT_POLICY
   PhaseSeconds phases;
+  // With mass scaling and [run] assembled_step: the assembled critical step at t = 0, the factor
+  // on every element step that keeps the first one within dt_safety of it (1: none needed), and
+  // the seconds the Lanczos iterations took (in wall_seconds, in no phase).
+  std::optional<AssembledStep> assembled_step;
+  real step_factor = 1;
+  double assembled_step_seconds = 0;
   std::vector<ContactPairSummary> contacts;
   std::vector<std::string> warnings; // things a user must read before trusting the result
 };

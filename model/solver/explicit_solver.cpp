@@ -6,6 +6,7 @@
 #include "model/contact/kinematic_contact.hpp"
 #include "model/contact/penalty_contact.hpp"
 #include "model/contact/tied_contact.hpp"
+#include "model/solver/assembled_step.hpp"
 #include "model/solver/contact_outcome.hpp"
 #include "model/solver/energy_balance.hpp"
 #include "model/solver/outputs.hpp"
@@ -77,6 +78,13 @@ public:
     stats_.threads = omp_get_max_threads();
     stats_.wait_policy = omp_wait_policy();
     stats_.min_dt = std::numeric_limits<real>::infinity();
+    if (m.run.mass_scaling_dt > 0 && m.run.assembled_step) {
+      // Mass scaling lifts many elements to the same step, where the element estimate's
+      // margin is thinnest: check it against the assembled model once (docs/time_loop.md).
+      const double start = wall_seconds();
+      stats_.assembled_step = estimate_assembled_step(m, m.summary.initial_dt);
+      stats_.assembled_step_seconds = wall_seconds() - start;
+    }
     clock_.skip(); // set-up is no phase
     observer_.on_start(m.topology, history_columns(m));
     clock_.lap(&PhaseSeconds::outputs);
@@ -98,7 +106,10 @@ public:
 
   // Phase 3: dt(n) from the element pass, cut to land on the end time.
   real next_step() {
-    const real dt_stable = m_.run.dt_safety * pass_.min_dt;
+    if (s_.step == 0 && stats_.assembled_step && stats_.assembled_step->critical_dt > 0)
+      stats_.step_factor = std::min(1.0, stats_.assembled_step->critical_dt /
+                                             pass_.min_dt); // dt_safety on both sides
+    const real dt_stable = m_.run.dt_safety * pass_.min_dt * stats_.step_factor;
     if (s_.step == 0) first_dt_ = dt_stable;
     // A step that has collapsed by six orders of magnitude would never reach the end time: some
     // element is being crushed (Laghos stops the same way when its step "crashes").
