@@ -62,6 +62,7 @@ ContactCase read_contact(TableReader& t, const Case& so_far) {
   c.penalty_scale = t.number("penalty_scale");
   c.soft = t.flag("soft");
   c.soft_scale = t.number("soft_scale");
+  c.separate = t.flag("separate");
   c.initial_penetration = t.choice("initial_penetration", "initial_penetration value") == "move"
                               ? ContactCase::InitialPenetration::move
                               : ContactCase::InitialPenetration::refuse;

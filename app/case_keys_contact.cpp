@@ -55,6 +55,9 @@ constexpr ParamSpec contact_specs[] = {
            "fraction of the face's element stiffness (LS-DYNA SLSFAC); raise it if penetration "
            "is visible, lower it if the contact rings"),
     boolean("soft", false, "at least the stiffness of nodal mass over dt^2 (LS-DYNA SOFT=1)"),
+    boolean("separate", true,
+            "penalty: false holds the nodes that start on the other surface onto it (they slide, "
+            "the spring pulls as it pushes: a no-separation interface, docs/contact.md)"),
     number("soft_scale", dim::none, open_closed(0, 1), case_defaults::soft_scale,
            "factor on that stiffness (LS-DYNA SOFSCL)"),
     choice("initial_penetration", penetration_choices, "refuse",

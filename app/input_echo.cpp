@@ -338,6 +338,7 @@ json contact_echo(const ContactCase& c) {
       .set("penalty_scale", c.penalty_scale)
       .set("soft", c.soft)
       .set("soft_scale", c.soft_scale)
+      .set("separate", c.separate)
       .set("initial_penetration",
            c.initial_penetration == ContactCase::InitialPenetration::move ? "move" : "refuse")
       .set("released_nodes", c.stop_on_release ? "stop" : "warn")

@@ -117,6 +117,7 @@ void build_contacts(const Case& c, const std::map<std::string, int, std::less<>>
     pair.penalty_scale = cc.penalty_scale;
     pair.soft = cc.soft;
     pair.soft_scale = cc.soft_scale;
+    pair.separate = cc.separate;
     pair.method = cc.method == ContactCase::Method::kinematic ? ContactMethod::kinematic
                   : cc.method == ContactCase::Method::tied    ? ContactMethod::tied
                                                               : ContactMethod::penalty;
@@ -142,6 +143,14 @@ void build_contacts(const Case& c, const std::map<std::string, int, std::less<>>
                            (a.rigid ? cc.part_a : cc.part_b) + "' is rigid",
                        "tied contact binds two deformable parts; for a part fixed to a rigid "
                        "one, use a [[fix]] or a prescribed velocity on its nodes");
+    if (!pair.separate && pair.method != ContactMethod::penalty)
+      throw InputError(
+          InputLocation{cc.where.file, cc.where.line,
+                        cc.where.key.empty() ? "separate" : cc.where.key + ".separate"},
+          "contact '" + cc.name +
+              "' has separate = false, which only a penalty pair "
+              "takes",
+          "remove separate, or use method = \"penalty\"");
     if (!(in_settle_stage(cc.part_a) && in_settle_stage(cc.part_b)))
       check_initial_penetration(cc, a, b, m);
     m.contacts.push_back(pair);

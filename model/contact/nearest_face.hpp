@@ -18,11 +18,17 @@ struct NearestFace {
   real depth() const { return -projection.signed_distance; } // > 0: behind the face
 };
 
+struct AnyFace {
+  bool operator()(const TriangleProjection&) const { return true; }
+};
+
 // Node `node` at position p, slot k of the slave surface, against the faces of `master` at
-// positions x. Faces that contain the node itself (bonded parts share nodes) are skipped.
-inline NearestFace nearest_face(const Vec3& p, index_t node, index_t k,
-                                const CandidateLists& candidates, const ContactSurface& master,
-                                const std::vector<Vec3>& x) {
+// positions x. Faces that contain the node itself (bonded parts share nodes) are skipped, and
+// those whose projection `accept` refuses.
+template <class Accept = AnyFace>
+NearestFace nearest_face(const Vec3& p, index_t node, index_t k, const CandidateLists& candidates,
+                         const ContactSurface& master, const std::vector<Vec3>& x,
+                         Accept accept = {}) {
   NearestFace best;
   real nearest = std::numeric_limits<real>::infinity();
   for (index_t c = candidates.offsets[k]; c < candidates.offsets[k + 1]; ++c) {
@@ -35,6 +41,7 @@ inline NearestFace nearest_face(const Vec3& p, index_t node, index_t k,
     if (distance > nearest && !tie) continue;
     const TriangleProjection t = project_onto_triangle(p, xa, xb, xc);
     if (tie && t.signed_distance <= best.projection.signed_distance) continue;
+    if (!accept(t)) continue;
     nearest = std::min(nearest, distance);
     best.projection = t;
     best.face = f;

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <omp.h>
 
 namespace blunt {
@@ -43,6 +44,47 @@ real contact_stiffness(const ContactPair& pair, const ContactSurface& slave, rea
   return std::min(k, 0.25 * mass_over_dt2);
 }
 
+// A node that starts this close to the other surface (a hundredth of the face's size, as the
+// tied contact) is bonded to it in a no-separation pair.
+constexpr real bond_tolerance = 1e-2;
+
+// The bonded slots of one side of a no-separation pair, from the positions at its first pass.
+void mark_bonded(const ContactSurface& slave, const ContactSurface& master, const SolverState& s,
+                 ContactSide& side) {
+  side.bonded.assign(slave.nodes.size(), 0);
+  std::vector<index_t>& offsets = side.node_face_offsets;
+  offsets.assign(slave.nodes.size() + 1, 0);
+  for (const auto& slots : slave.face_slots)
+    for (const index_t slot : slots)
+      ++offsets[slot + 1];
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  side.node_faces.assign(static_cast<size_t>(offsets.back()), 0);
+  std::vector<index_t> fill(offsets.begin(), offsets.end() - 1);
+  for (size_t f = 0; f < slave.face_slots.size(); ++f)
+    for (const index_t slot : slave.face_slots[f])
+      side.node_faces[fill[slot]++] = static_cast<index_t>(f);
+  for (size_t k = 0; k < slave.nodes.size(); ++k) {
+    const index_t n = slave.nodes[k];
+    const NearestFace nf =
+        nearest_face(s.x[n], n, static_cast<index_t>(k), side.candidates, master, s.x);
+    if (nf.face >= 0 && over_face(nf.projection) &&
+        std::abs(nf.depth()) <= bond_tolerance * master.face_size[nf.face])
+      side.bonded[k] = 1;
+  }
+}
+
+// Whether one of the slave surface's faces at slot k faces the master face of unit normal n
+// (their normals more than 120 degrees apart, current x).
+bool faces_it(const ContactSurface& slave, const ContactSide& side, index_t k, const Vec3& n,
+              const std::vector<Vec3>& x) {
+  for (index_t i = side.node_face_offsets[k]; i < side.node_face_offsets[k + 1]; ++i) {
+    const auto& f = slave.faces[side.node_faces[i]];
+    const Vec3 normal = (x[f[1]] - x[f[0]]).cross(x[f[2]] - x[f[0]]);
+    if (normal.dot(n) < -0.5 * normal.norm()) return true;
+  }
+  return false;
+}
+
 struct PairSides { // one direction of a pair: slave nodes against master faces
   const ContactSurface& slave;
   const ContactSurface& master;
@@ -62,11 +104,35 @@ void detect_node(const ContactPair& pair, const PairSides& ps, const SolverState
   hit = ContactHit{};
   if (!slave.rigid && !(s.mass[n] > 0)) return; // an orphan node left by erosion
   NearestFace nearest = nearest_face(s.x[n], n, k, side.candidates, master, s.x);
+  const bool bonded = !side.bonded.empty() && side.bonded[k];
+  // A bonded node in front of (or on) its nearest face takes the nearest face that one of its
+  // own faces faces (normals more than 120 degrees apart): at an edge, where the end and the side
+  // face are equally near, the end face; and a node that has slid past an edge is not dragged
+  // towards the side face beyond it.
+  if (bonded && nearest.face >= 0 && nearest.depth() <= 0)
+    nearest =
+        nearest_face(s.x[n], n, k, side.candidates, master, s.x, [&](const TriangleProjection& t) {
+          return t.signed_distance >= 0 && faces_it(slave, side, k, t.normal, s.x);
+        });
   if (nearest.face >= 0 && !over_face(nearest.projection)) nearest.face = -1; // beside it
   const real best = nearest.depth();
   hit.face = nearest.face;
   hit.released = is_released(held, s.x[n], nearest.face, best, master, s.x);
-  if (hit.face >= 0 && (best <= 0 || best > master.face_depth_limit[hit.face])) hit.face = -1;
+  // No-separation pairs: a bonded node (one that started on the surface, or has been in contact
+  // since) that was held at the last step is held within the depth limit on either side of its
+  // nearest face, pulled back when in front of it. Only onto a face that one of its own faces
+  // faces (normals more than 120 degrees apart): a node that has slid past an edge is not
+  // dragged towards the side face beyond it. A node that lost its face is bonded again only
+  // when it comes back behind one, so the pull always starts from zero (no snap).
+  const bool pulled = !side.bonded.empty() && side.bonded[k] && best <= 0 && nearest.face >= 0 &&
+                      (held >= 0 || s.step == 0) &&
+                      faces_it(slave, side, k, nearest.projection.normal, s.x);
+  const bool beyond =
+      hit.face >= 0 && (pulled ? -best > master.face_depth_limit[hit.face]
+                               : best <= 0 || best > master.face_depth_limit[hit.face]);
+  if (beyond && pulled) hit.released = true; // pulled off: the interface parted
+  if (beyond) hit.face = -1;
+  if (!side.bonded.empty()) side.bonded[k] = hit.face >= 0 ? 1 : 0;
   if (hit.face < 0) {
     side.tangential_force[k] = Vec3::Zero();
     return;
@@ -83,7 +149,7 @@ void detect_node(const ContactPair& pair, const PairSides& ps, const SolverState
     face_velocity += hit.weights[a] * s.v[face[a]];
   const FrictionUpdate friction =
       coulomb_update(pair.friction, side.tangential_force[k], best_projection.normal,
-                     s.v[n] - face_velocity, dt, stiffness, normal_force);
+                     s.v[n] - face_velocity, dt, stiffness, std::max(normal_force, 0.0));
   side.tangential_force[k] = friction.force;
   hit.force = normal_force * best_projection.normal + friction.force;
   hit.slip_work = friction.slip_work;
@@ -109,6 +175,10 @@ void detect_all(const Model& m, SolverState& s, real dt) {
           cs.surfaces[side == 0 ? m.contacts[p].surface_a : m.contacts[p].surface_b];
       ContactSide& cside = cs.pairs[p].sides[side];
       if (cside.hits.size() != slave.nodes.size()) select_active_slots(cside, slave.nodes.size());
+      if (!m.contacts[p].separate && cside.bonded.size() != slave.nodes.size())
+        mark_bonded(slave,
+                    cs.surfaces[side == 0 ? m.contacts[p].surface_b : m.contacts[p].surface_a], s,
+                    cside);
       total += static_cast<index_t>(cside.active.size());
     }
   const real dt0 = m.summary.initial_dt;

@@ -203,6 +203,7 @@ struct ContactCase {
   real penalty_scale = case_defaults::penalty_scale; // fraction of the face's element stiffness
   bool soft = false; // LS-DYNA SOFT=1: at least the stiffness of nodal mass over dt^2
   real soft_scale = case_defaults::soft_scale;
+  bool separate = true; // false: nodes starting on the other surface stay on it (they slide)
   enum class InitialPenetration { refuse, move } initial_penetration = InitialPenetration::refuse;
   enum class Method { penalty, kinematic, tied } method = Method::penalty;
   bool stop_on_release = false; // released_nodes = "stop"

@@ -23,6 +23,9 @@ struct ContactPair {
   real penalty_scale = 0.1;
   bool soft = false;
   real soft_scale = 0.1;
+  // false: nodes that start on the other surface cannot leave it; they slide on it, the spring
+  // acting in tension as in compression (a no-separation interface: organs in a closed cavity).
+  bool separate = true;
   real margin = 0; // broad-phase search margin, m
   InputLocation where;
 };

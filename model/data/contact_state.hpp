@@ -36,6 +36,10 @@ struct ContactSide { // the nodes of one surface against the faces of the other
   // and those in contact then. The others hold a default hit and no friction force, so a large
   // surface far from the other part (the skin against the liver) costs nothing per step.
   std::vector<index_t> active;
+  // Pairs with separate = false: 1 for the slots that started on the other surface (bonded: the
+  // spring holds them in tension too); made at the first pass.
+  std::vector<unsigned char> bonded;
+  std::vector<index_t> node_face_offsets, node_faces; // CSR: the slave faces at each slot
 };
 
 struct ContactPairState {

@@ -139,6 +139,7 @@ friction = { static = 0.5, dynamic = 0.4, decay = "1 s/m" }
 penalty_scale = 0.2
 soft = true
 soft_scale = 0.2
+separate = false
 initial_penetration = "move"
 
 [settle]
