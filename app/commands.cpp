@@ -101,6 +101,11 @@ void print_summary(const fs::path& dir, const ModelSummary& model, const RunOutc
       << "results: " << dir.string() << "/ (report.json, histories.csv, " << r.files.frame_count
       << " frames in frames/frames.pvd"
       << (fs::is_regular_file(dir / "report.html") ? ", figures/, report.html" : "") << ")\n";
+  if (r.stats.assembled_step && r.stats.step_factor < 1)
+    out << "step: " << std::setprecision(3) << r.stats.step_factor
+        << " of the element estimate, to stay within dt_safety of the assembled critical step "
+        << readable_time(r.stats.assembled_step->critical_dt) << " (docs/time_loop.md)\n"
+        << std::defaultfloat;
   if (r.injury) out << "injury: " << r.injury->summary << '\n';
 }
 
