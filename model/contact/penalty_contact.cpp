@@ -101,9 +101,11 @@ void detect_node(const ContactPair& pair, const PairSides& ps, const SolverState
   const index_t n = slave.nodes[k];
   ContactHit& hit = side.hits[k];
   const index_t held = hit.face; // the face that held the node at the last step
+  const index_t hint = hit.nearest;
   hit = ContactHit{};
   if (!slave.rigid && !(s.mass[n] > 0)) return; // an orphan node left by erosion
-  NearestFace nearest = nearest_face(s.x[n], n, k, side.candidates, master, s.x);
+  NearestFace nearest = nearest_face(s.x[n], n, k, side.candidates, master, s.x, AnyFace{}, hint);
+  hit.nearest = nearest.face;
   const bool bonded = !side.bonded.empty() && side.bonded[k];
   // A bonded node in front of (or on) its nearest face takes the nearest face that one of its
   // own faces faces (normals more than 120 degrees apart): at an edge, where the end and the side

@@ -26,6 +26,7 @@ struct ContactHit {  // one slave node in contact with one master face, this ste
   real penetration = 0;      // m
   real slip_work = 0;        // friction dissipation of this step, J
   bool released = false;     // behind its nearest face deeper than the face's depth limit
+  index_t nearest = -1; // the nearest candidate face, in contact or not (the next search's hint)
 };
 
 struct ContactSide { // the nodes of one surface against the faces of the other
