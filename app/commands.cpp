@@ -123,7 +123,7 @@ void print_assembled_step(const Model& model, int lanczos_steps, std::ostream& o
   const real ratio = first_dt / a.critical_dt;
   // As the run does it (explicit_solver.cpp): dt_safety times the smaller of the element
   // estimate and the assembled critical step.
-  const real factor = std::min(1.0, model.run.dt_safety * a.critical_dt / first_dt);
+  const real factor = assembled_step_factor(a.critical_dt, first_dt / model.run.dt_safety);
   out << "assembled critical step " << readable_time(a.critical_dt) << " (Lanczos, " << a.iterations
       << " steps, Ritz residual " << std::setprecision(1) << std::scientific << a.ritz_residual
       << std::defaultfloat << "): the first step by the elements, " << readable_time(first_dt)

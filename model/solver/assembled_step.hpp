@@ -17,11 +17,19 @@
 #include "model/data/model.hpp"
 #include "model/data/summary.hpp"
 
+#include <algorithm>
+
 namespace blunt {
 
 // Lanczos with `iterations` steps (two passes: the second rebuilds the Ritz vector), each a
 // single element pass at the step `dt` (the rate-dependent laws see that step). Deterministic:
 // the start vector is a fixed pseudo-random one.
+// The factor on every element step that keeps the run within dt_safety of the critical step:
+// dt_safety min(element_dt, critical_dt) = dt_safety element_dt * factor.
+inline real assembled_step_factor(real critical_dt, real element_dt) {
+  return critical_dt > 0 && element_dt > 0 ? std::min(1.0, critical_dt / element_dt) : 1.0;
+}
+
 AssembledStep estimate_assembled_step(const Model& m, real dt, int iterations = 40);
 
 } // namespace blunt

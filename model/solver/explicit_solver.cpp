@@ -106,9 +106,8 @@ public:
 
   // Phase 3: dt(n) from the element pass, cut to land on the end time.
   real next_step() {
-    if (s_.step == 0 && stats_.assembled_step && stats_.assembled_step->critical_dt > 0)
-      stats_.step_factor = std::min(1.0, stats_.assembled_step->critical_dt /
-                                             pass_.min_dt); // dt_safety on both sides
+    if (s_.step == 0 && stats_.assembled_step)
+      stats_.step_factor = assembled_step_factor(stats_.assembled_step->critical_dt, pass_.min_dt);
     const real dt_stable = m_.run.dt_safety * pass_.min_dt * stats_.step_factor;
     if (s_.step == 0) first_dt_ = dt_stable;
     // A step that has collapsed by six orders of magnitude would never reach the end time: some

@@ -6,6 +6,8 @@
 #include "model/data/model.hpp"
 #include "model/solver/run.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <gtest/gtest.h>
 #include <map>
 #include <string>
@@ -157,6 +159,23 @@ public:
   std::vector<std::vector<real>> rows;
   std::vector<Frame> frames;
 };
+
+// The largest magnitude of a history series.
+inline real max_abs(const std::vector<real>& v) {
+  real m = 0;
+  for (const real x : v)
+    m = std::max(m, std::abs(x));
+  return m;
+}
+
+// Runs a case that must complete, and keeps what it reported (statistics into *stats if given).
+inline RecordingObserver run_to_end(const Case& c, RunStatistics* stats = nullptr) {
+  RecordingObserver rec;
+  const RunStatistics s = run_model(*build_model(c), rec);
+  EXPECT_TRUE(s.completed) << s.stop_reason;
+  if (stats) *stats = s;
+  return rec;
+}
 
 // The momentum of two parts, from their `<part>.v<axis>` history columns, stays that of the first
 // row within `tolerance` (N s) at every row and along every axis: a free impact between them.

@@ -21,13 +21,6 @@ PartCase ground(const std::string& material) {
       block_part("ground", material, Vec3(-0.1, -0.1, -0.02), Vec3(0.2, 0.2, 0.02), {4, 4, 1}));
 }
 
-real max_abs(const std::vector<real>& v) {
-  real m = 0;
-  for (const real x : v)
-    m = std::max(m, std::abs(x));
-  return m;
-}
-
 // A soft block flies into a free rigid plate: no external force acts on the two, so their total
 // momentum must stay what it was, which holds only if the contact forces on the two sides are
 // equal and opposite. The impact is elastic: the energy balance closes within 2 % throughout.

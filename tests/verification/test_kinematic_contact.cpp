@@ -16,13 +16,6 @@ namespace {
 
 using namespace blunt::testing;
 
-real max_abs(const std::vector<real>& v) {
-  real m = 0;
-  for (const real x : v)
-    m = std::max(m, std::abs(x));
-  return m;
-}
-
 ContactCase kinematic(const std::string& a, const std::string& b, real mu = 0) {
   ContactCase c = contact(a, b, mu);
   c.method = ContactCase::Method::kinematic;

@@ -14,13 +14,6 @@ namespace {
 
 using namespace blunt::testing;
 
-real max_abs(const std::vector<real>& v) {
-  real m = 0;
-  for (const real x : v)
-    m = std::max(m, std::abs(x));
-  return m;
-}
-
 // The left half clamped at x = 0; the right half (or the right half of the whole bar) moving
 // at `v0`, but for its nodes on the cut unless `whole_right_part`. The cut pair is soft (nodal mass
 // over dt^2), so its stiffness does not depend on the rubber's modulus.
@@ -57,9 +50,8 @@ Case bar(bool cut, bool separate, Vec3 v0, bool whole_right_part = false) {
 }
 
 RecordingObserver run(const Case& c) {
-  RecordingObserver rec;
-  const RunStatistics stats = run_model(*build_model(c), rec);
-  EXPECT_TRUE(stats.completed) << stats.stop_reason;
+  RunStatistics stats;
+  RecordingObserver rec = run_to_end(c, &stats);
   for (const ContactPairSummary& p : stats.contacts)
     EXPECT_EQ(p.released_nodes, 0) << p.name;
   return rec;

@@ -43,17 +43,7 @@ Case bar(bool cut, int second_divisions = 2) {
 }
 
 RecordingObserver run(const Case& c) {
-  RecordingObserver rec;
-  const RunStatistics stats = run_model(*build_model(c), rec);
-  EXPECT_TRUE(stats.completed) << stats.stop_reason;
-  return rec;
-}
-
-real max_abs(const std::vector<real>& v) {
-  real m = 0;
-  for (const real x : v)
-    m = std::max(m, std::abs(x));
-  return m;
+  return run_to_end(c);
 }
 
 TEST(TiedContact, BarOfTwoTiedBlocksMovesLikeOneBlock) {
