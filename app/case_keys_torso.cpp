@@ -8,6 +8,7 @@ namespace {
 using namespace key_builders;
 
 constexpr std::string_view resolution_choices[] = {"coarse", "default", "paper"};
+constexpr std::string_view liver_contact_choices[] = {"penalty", "kinematic", "tied"};
 
 constexpr ParamSpec torso_specs[] = {
     choice("resolution", resolution_choices, "coarse",
@@ -19,6 +20,10 @@ constexpr ParamSpec torso_specs[] = {
     text("cache", "$BLUNT_CACHE, else $XDG_CACHE_HOME/blunt, else ~/.cache/blunt",
          "folder of generated meshes, keyed by the SHA-256 of their inputs, relative to the case "
          "file"),
+    choice("liver_contact", liver_contact_choices, "kinematic",
+           "method of the liver's frictionless pairs with its neighbours (docs/torso.md, "
+           "\"The liver's contacts\"): penalty (element stiffness), kinematic (impulses, no "
+           "stiffness, sliding), tied (bonded, no sliding)"),
 };
 
 } // namespace

@@ -39,6 +39,7 @@ void read_torso(TableReader& t, Case& c, const std::filesystem::path& case_dir) 
   TorsoCase torso;
   torso.where = t.where();
   torso.resolution = t.string("resolution").value_or("coarse");
+  torso.liver_contact = t.choice("liver_contact", "liver contact method");
   const std::optional<std::string> data = t.string("data");
   if (data) {
     torso.data = resolved(*data, case_dir);

@@ -363,6 +363,7 @@ json torso_echo(const std::optional<TorsoCase>& t) {
       .set("resolution", t->resolution)
       .set("data", t->data)
       .set("cache", t->cache)
+      .set("liver_contact", t->liver_contact)
       .done();
 }
 

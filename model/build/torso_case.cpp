@@ -128,6 +128,13 @@ TorsoCacheEntry add_torso(const TorsoCase& t, Case& c) {
     k.name = "liver_" + other;
     k.part_a = "liver";
     k.part_b = other;
+    k.method = t.liver_contact == "kinematic" ? ContactCase::Method::kinematic
+               : t.liver_contact == "tied"    ? ContactCase::Method::tied
+                                              : ContactCase::Method::penalty;
+    // A kinematic pair holds its first part's nodes on the second's faces: the neighbour's on
+    // the liver's, the convex and stiffer surface (the liver's nodes on the faces of the cavity
+    // around it met the cavity's concave vertices and were thrown off; docs/torso.md).
+    if (k.method == ContactCase::Method::kinematic) std::swap(k.part_a, k.part_b);
     k.where = t.where;
     c.contacts.push_back(k);
   }

@@ -1,11 +1,10 @@
 #include "model/contact/kinematic_contact.hpp"
 
-#include "model/contact/closest_point.hpp"
 #include "model/contact/coulomb_friction.hpp"
-#include "model/contact/nearest_face.hpp"
+#include "model/contact/kinematic_deformable.hpp"
+#include "model/contact/kinematic_predictor.hpp"
 #include "model/contact/penalty_contact.hpp"
 #include "model/contact/release_count.hpp"
-#include "model/core/parallel.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -125,27 +124,7 @@ void apply_pair(const Model& m, SolverState& s, size_t p, real dt_before, real d
   xp.resize(s.x.size());
   for (const index_t n : master.nodes)
     xp[n] = s.x[n] + dt * bp.velocity_at(s.x[n]);
-  std::vector<Vec3> v_free(na); // by active index
-  for (index_t i = 0; i < na; ++i) {
-    const index_t n = slave.nodes[slots[i]];
-    v_free[i] = s.mass[n] > 0 ? Vec3(s.v[n] + dt_v * (s.f_int[n] + s.f_contact[n]) / s.mass[n] +
-                                     dt_v * m.gravity_fraction(n) * m.gravity)
-                              : s.v[n];
-    xp[n] = s.x[n] + dt * v_free[i];
-  }
-#pragma omp parallel for schedule(dynamic, 64) if (na >= parallel_threshold / 4)
-  for (index_t i = 0; i < na; ++i) {
-    const index_t k = slots[i], n = slave.nodes[k];
-    if (!(s.mass[n] > 0)) continue; // an orphan node left by erosion
-    const NearestFace nf = nearest_face(xp[n], n, k, cside.candidates, master, xp);
-    ContactHit& hit = cside.hits[k];
-    hit.released = is_released(held[i], xp[n], nf.face, nf.depth(), master, xp);
-    if (nf.face < 0 || !(nf.depth() > 0) || hit.released) continue;
-    hit.face = nf.face;
-    hit.weights = clipped_weights(nf.projection.weights);
-    hit.penetration = nf.depth();
-    hit.force = nf.projection.normal; // the normal, until the impulse is known
-  }
+  const std::vector<Vec3> v_free = predict_slave_hits(m, s, slave, master, cside, held, dt_v, dt);
 
   std::vector<Constraint> active;
   for (index_t i = 0; i < na; ++i) {
@@ -221,7 +200,13 @@ void apply_pair(const Model& m, SolverState& s, size_t p, real dt_before, real d
 void apply_kinematic_contacts(const Model& m, SolverState& s, real dt_before, real dt_after) {
   if (!(dt_after > 0)) return;
   for (size_t p = 0; p < m.contacts.size(); ++p)
-    if (m.contacts[p].method == ContactMethod::kinematic) apply_pair(m, s, p, dt_before, dt_after);
+    if (m.contacts[p].method == ContactMethod::kinematic &&
+        (s.contact.surfaces[m.contacts[p].surface_a].rigid ||
+         s.contact.surfaces[m.contacts[p].surface_b].rigid))
+      apply_pair(m, s, p, dt_before, dt_after);
+  // Then those between two deformable parts, together, with the rigid pairs' corrections in
+  // their predictor.
+  apply_deformable_kinematic_pairs(m, s, dt_before, dt_after);
 }
 
 } // namespace blunt

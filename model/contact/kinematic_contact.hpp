@@ -23,8 +23,9 @@
 
 namespace blunt {
 
-// Every pair with method = kinematic, in pair order. dt_before + dt_after: half the last step
-// and half the coming one (as update_velocities); nothing happens when dt_after = 0.
+// Every pair with method = kinematic: those against a rigid part in pair order, then those
+// between two deformable parts in one system (kinematic_deformable.hpp). dt_before + dt_after: half
+// the last step and half the coming one (as update_velocities); nothing happens when dt_after = 0.
 void apply_kinematic_contacts(const Model& m, SolverState& s, real dt_before, real dt_after);
 
 } // namespace blunt

@@ -225,9 +225,16 @@ void search_if_due(const ContactPair& pair, const ContactState& cs, ContactPairS
   const bool parallel =
       omp_get_max_threads() > 1 &&
       surface[0]->nodes.size() + surface[1]->nodes.size() >= size_t(contact_parallel_threshold);
+  // A kinematic pair looks at one side only: the deformable nodes on the rigid faces, or between
+  // two deformable parts the first part's nodes on the second's faces.
+  const int kinematic_side = surface[1]->rigid ? 0 : surface[0]->rigid ? 1 : 0;
 #pragma omp parallel for schedule(static, 1) num_threads(2) if (parallel)
   for (int side = 0; side < 2; ++side) {
     CandidateLists& candidates = ps.sides[side].candidates;
+    if (pair.method == ContactMethod::kinematic && side != kinematic_side) {
+      candidates = CandidateLists{};
+      continue;
+    }
     candidates = find_candidates(*surface[side], *surface[1 - side], x, pair.margin);
     if (pair.method == ContactMethod::penalty)
       keep_possible_nearest(candidates, *surface[side], *surface[1 - side], x, pair.margin);

@@ -194,8 +194,9 @@ struct FrictionCase {
 };
 
 // Contact between the surfaces of two parts: penalty, node-to-face in both directions (LS-DYNA
-// *CONTACT_AUTOMATIC_SURFACE_TO_SURFACE), or kinematic, the deformable part's nodes held on a
-// rigid part's faces.
+// *CONTACT_AUTOMATIC_SURFACE_TO_SURFACE); kinematic, a deformable part's nodes held on a rigid
+// part's faces, or between two deformable parts (frictionless) the first part's nodes on the
+// second's faces; or tied.
 struct ContactCase {
   std::string name; // column prefix of the pair's force in histories.csv
   std::string part_a, part_b;
@@ -251,6 +252,8 @@ struct TorsoCase {
   std::string resolution = "coarse"; // "coarse", "default" or "paper"
   std::string data;                  // folder holding bp3d4/ and the release-3.0 liver
   std::string cache;                 // folder of generated meshes
+  // Method of the liver's pairs with its neighbours: "penalty", "kinematic" or "tied".
+  std::string liver_contact = "kinematic";
   InputLocation where;
 };
 

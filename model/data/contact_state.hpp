@@ -66,7 +66,8 @@ struct CurrentStiffness {
 struct ContactState {
   std::vector<ContactSurface> surfaces;    // as Model::contact_surfaces, updated after erosion
   std::vector<CurrentStiffness> stiffness; // per surface, updated every step
-  std::vector<Vec3> x_predicted; // kinematic contact scratch: positions at t_{n+1} (by node)
+  std::vector<Vec3> x_predicted;     // kinematic contact scratch: positions at t_{n+1} (by node)
+  std::vector<Vec3> velocity_change; // kinematic contact scratch (by node), kept zero between uses
   std::vector<ContactPairState> pairs;
   std::vector<index_t> nodes; // every node that is or was on a contact surface, ascending
   real work = 0;              // energy taken by contact forces so far (stored + friction), J

@@ -121,9 +121,12 @@ TEST(Torso, CoarseTorsoBuildsWithValidElementsPlausiblePartMassesAndNoOverlapsBe
                           std::back_inserter(shared));
     EXPECT_TRUE(shared.empty()) << c.parts[p].name;
   }
+  // Kinematic pairs hold each neighbour's nodes on the liver's faces (the liver second).
   EXPECT_GE(c.contacts.size(), 2u);
-  for (const ContactCase& k : c.contacts)
-    EXPECT_EQ(k.part_a, "liver");
+  for (const ContactCase& k : c.contacts) {
+    EXPECT_EQ(k.method, ContactCase::Method::kinematic) << k.name;
+    EXPECT_EQ(k.part_b, "liver") << k.name;
+  }
 }
 
 TEST(Torso, TheSecondBuildFindsTheMeshInTheCacheAndDoesNotMeshAgain) {
@@ -221,7 +224,11 @@ TEST(Torso, ACoarseLateralPunchAt8MetresPerSecondRunsTo10MsBalancedAndGivesAnOut
   EXPECT_TRUE(summary.find("fracture") != std::string::npos) << summary;
   const double peak_strain = r["injury"]["organ"]["peak_strain"].get<double>();
   EXPECT_GT(peak_strain, 0.01); // the blow strains the liver...
-  EXPECT_LT(peak_strain, 2.0);  // ...without tearing the mesh apart
+  EXPECT_LT(peak_strain, 1.0);  // ...without tearing the mesh apart (seed 001: 0.70)
+  // No node passes through another part in the whole run (the kinematic liver pairs), so every
+  // figure of the run is a result, not only those before a first release.
+  for (const auto& pair : r["run"]["contacts"])
+    EXPECT_EQ(pair["released_nodes"].get<int>(), 0) << pair["name"];
   // The fist (0.489 kg at 8 m/s: 3.9 N s) is stopped within the run, so its mean force over
   // the 10 ms is at least 391 N and the filtered peak above that.
   const double momentum = r["punch"]["momentum_kg_m_s"].get<double>();

@@ -299,6 +299,11 @@ std::vector<BadCase> bad_cases() {
        "part[1].formulation",
        {"use one of tet4, tet4_anp"},
        "formulation ="},
+      {"UnknownLiverContactMethod",
+       run_block + "\n[torso]\ndata = \"nowhere\"\nliver_contact = \"glue\"\n",
+       "torso.liver_contact",
+       {"use one of penalty, kinematic, tied"},
+       "liver_contact ="},
   };
 }
 

@@ -126,22 +126,6 @@ TEST(KinematicContact, FreeImpactConservesMomentumToRoundOff) {
   EXPECT_LT(max_abs(rec.series("energy_error")), 0.02);
 }
 
-TEST(KinematicContact, BetweenTwoDeformablePartsIsRefused) {
-  Case c = ball_on_block(2, kinematic("block", "lid"));
-  c.parts.pop_back(); // the ball
-  c.contacts.front().part_b = "lid";
-  c.parts.push_back(
-      block_part("lid", "tissue", Vec3(-0.03, -0.03, 0.031), Vec3(0.06, 0.06, 0.01), {2, 2, 1}));
-  c.run.end_on_rebound.clear();
-  c.histories.clear();
-  try {
-    build_model(c);
-    FAIL() << "a kinematic pair of two deformable parts was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("neither"), std::string::npos) << e.what();
-  }
-}
-
 // A gel block flies at 30 m/s into a fixed 10 mm rigid plate with a weak penalty: its nodes sink
 // past the plate's depth limit (half its thickness, a few steps of travel), are released and fly
 // on through. That is counted (histories, run statistics), warned about, and stops the run when

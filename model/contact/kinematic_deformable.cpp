@@ -1,0 +1,176 @@
+#include "model/contact/kinematic_deformable.hpp"
+
+#include "model/contact/kinematic_predictor.hpp"
+#include "model/contact/penalty_contact.hpp"
+#include "model/contact/release_count.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace blunt {
+
+namespace {
+
+struct Constraint {              // a slave node behind a master face at t_{n+1}
+  size_t pair = 0;               // index into Model::contacts
+  index_t slot = 0;              // in the pair's slave surface
+  index_t node = 0;              // the slave node
+  std::array<index_t, 3> face{}; // the face's nodes
+  std::array<real, 3> weights{};
+  Vec3 normal = Vec3::Zero();
+  real closing = 0;  // the normal velocity change that closes the gap, m/s
+  real diagonal = 0; // 1/m_i + sum_a w_a^2 / m_a
+  real lambda = 0;   // normal impulse, N s
+};
+
+constexpr int max_sweeps = 500;
+constexpr real relative_residual = 1e-6;
+// A penetration a node already had at t_n (one that came in where no face held it, at a concave
+// edge or between searches) is taken out by at most this fraction of the face's size per step,
+// as a penalty would; pushed out at once, a 0.2 mm one threw a node of the coarse torso's
+// abdominal lump off the liver at 180 m/s.
+constexpr real recovery_per_step = 1e-3;
+
+real inverse_mass(const SolverState& s, index_t n) {
+  return s.mass[n] > 0 ? 1 / s.mass[n] : 0; // an orphan node left by erosion does not move
+}
+
+// Projected Gauss-Seidel on the normal impulses, in constraint order; dv (by node) holds the
+// velocity changes. Returns the sweeps made.
+int solve_normal_impulses(std::vector<Constraint>& cs, const SolverState& s,
+                          std::vector<Vec3>& dv) {
+  real scale = 0;
+  for (const Constraint& c : cs)
+    scale = std::max(scale, c.closing);
+  const real tolerance = relative_residual * scale;
+  for (int sweep = 1; sweep <= max_sweeps; ++sweep) {
+    real worst = 0;
+    for (Constraint& c : cs) {
+      Vec3 relative = dv[c.node];
+      for (int a = 0; a < 3; ++a)
+        relative -= c.weights[a] * dv[c.face[a]];
+      const real residual = c.closing - relative.dot(c.normal);
+      const real lambda = std::max(0.0, c.lambda + residual / c.diagonal);
+      const real change = lambda - c.lambda;
+      if (c.lambda > 0 || residual > 0) worst = std::max(worst, std::abs(residual));
+      if (change == 0) continue;
+      c.lambda = lambda;
+      dv[c.node] += change * inverse_mass(s, c.node) * c.normal;
+      for (int a = 0; a < 3; ++a)
+        dv[c.face[a]] -= change * c.weights[a] * inverse_mass(s, c.face[a]) * c.normal;
+    }
+    if (worst <= tolerance) return sweep;
+  }
+  return max_sweeps;
+}
+
+bool is_deformable_kinematic(const Model& m, const SolverState& s, size_t p) {
+  const ContactPair& pair = m.contacts[p];
+  return pair.method == ContactMethod::kinematic && !s.contact.surfaces[pair.surface_a].rigid &&
+         !s.contact.surfaces[pair.surface_b].rigid;
+}
+
+} // namespace
+
+void apply_deformable_kinematic_pairs(const Model& m, SolverState& s, real dt_before,
+                                      real dt_after) {
+  if (!(dt_after > 0)) return;
+  ContactState& cs = s.contact;
+  std::vector<size_t> pairs;
+  for (size_t p = 0; p < m.contacts.size(); ++p)
+    if (is_deformable_kinematic(m, s, p)) pairs.push_back(p);
+  if (pairs.empty()) return;
+  const real dt_v = dt_before + dt_after, dt = 2 * dt_after;
+
+  // The predictor: every master node of every pair, all before any correction, then each pair's
+  // slave nodes and their hits at t_{n+1}.
+  std::vector<Vec3>& xp = cs.x_predicted;
+  xp.resize(s.x.size());
+  for (const size_t p : pairs)
+    for (const index_t n : cs.surfaces[m.contacts[p].surface_b].nodes)
+      xp[n] = s.x[n] + dt * free_velocity(m, s, n, dt_v);
+  std::vector<Constraint> constraints;
+  for (const size_t p : pairs) {
+    const ContactPair& pair = m.contacts[p];
+    ContactPairState& ps = cs.pairs[p];
+    const ContactSurface& slave = cs.surfaces[pair.surface_a];
+    const ContactSurface& master = cs.surfaces[pair.surface_b];
+    ContactSide& side = ps.sides[0];
+    ps.force_on_a = Vec3::Zero();
+    ps.max_penetration = 0;
+    ps.active_nodes = 0;
+    ps.released_nodes = 0;
+    if (ps.search_due || side.hits.size() != slave.nodes.size()) search_contact_pair(m, s, p);
+    const std::vector<index_t>& slots = side.active;
+    const auto na = static_cast<index_t>(slots.size());
+    std::vector<index_t> held(na);
+    for (index_t i = 0; i < na; ++i) {
+      held[i] = side.hits[slots[i]].face;
+      side.hits[slots[i]] = ContactHit{};
+    }
+    if (na == 0 || master.nodes.empty()) continue;
+    // Frictionless: the slave's free velocities only feed its predicted positions.
+    predict_slave_hits(m, s, slave, master, side, held, dt_v, dt, /*closest_point_gap=*/true);
+    for (index_t i = 0; i < na; ++i) {
+      const index_t k = slots[i];
+      const ContactHit& hit = side.hits[k];
+      if (hit.released) count_release(ps, slave.nodes[k], s.time);
+      if (hit.face < 0) continue;
+      Constraint c;
+      c.pair = p;
+      c.slot = k;
+      c.node = slave.nodes[k];
+      c.face = master.faces[hit.face];
+      c.weights = hit.weights;
+      c.normal = hit.force;
+      // The gap this step's motion opens is closed in full, one the node had at t_n gradually.
+      Vec3 face_motion = Vec3::Zero();
+      for (int a = 0; a < 3; ++a)
+        face_motion += c.weights[a] * (xp[c.face[a]] - s.x[c.face[a]]);
+      const real approach = std::max(0.0, -(xp[c.node] - s.x[c.node] - face_motion).dot(c.normal));
+      c.closing =
+          std::min(hit.penetration, approach + recovery_per_step * master.face_size[hit.face]) / dt;
+      c.diagonal = inverse_mass(s, c.node);
+      for (int a = 0; a < 3; ++a)
+        c.diagonal += c.weights[a] * c.weights[a] * inverse_mass(s, c.face[a]);
+      constraints.push_back(c);
+    }
+    ps.released_peak = std::max(ps.released_peak, ps.released_nodes);
+  }
+
+  // One system for every pair: a node held by two pairs (where two neighbours meet on the
+  // other surface) takes both constraints at once, not one correction after the other.
+  std::vector<Vec3>& dv = cs.velocity_change;
+  dv.resize(s.x.size(), Vec3::Zero());
+  solve_normal_impulses(constraints, s, dv);
+  for (const Constraint& c : constraints) {
+    dv[c.node] = Vec3::Zero(); // left zero for the next step
+    for (const index_t n : c.face)
+      dv[n] = Vec3::Zero();
+  }
+
+  // Impulses as forces at t_n (lambda / dt_v), scattered in constraint order, with the work of
+  // the half step before t_n (the trapezoid of the penalty phase books the half step after).
+  real power = 0;
+  for (const Constraint& c : constraints) {
+    ContactPairState& ps = cs.pairs[c.pair];
+    ContactHit& hit = ps.sides[0].hits[c.slot];
+    if (!(c.lambda > 0)) {
+      hit.face = -1;
+      continue;
+    }
+    hit.force = c.lambda / dt_v * c.normal;
+    s.f_contact[c.node] += hit.force;
+    power += hit.force.dot(s.v[c.node]);
+    for (int a = 0; a < 3; ++a) {
+      s.f_contact[c.face[a]] -= hit.weights[a] * hit.force;
+      power -= hit.weights[a] * hit.force.dot(s.v[c.face[a]]);
+    }
+    ps.force_on_a += hit.force;
+    ps.max_penetration = std::max(ps.max_penetration, hit.penetration);
+    ++ps.active_nodes;
+  }
+  cs.work -= dt_before * power;
+}
+
+} // namespace blunt

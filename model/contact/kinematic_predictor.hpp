@@ -1,0 +1,36 @@
+// The predictor and detection shared by the kinematic pairs (kinematic_contact.cpp against a
+// rigid part, kinematic_deformable.cpp between two deformable ones): every slave node a pair can
+// touch is moved to t_{n+1} with all the other forces, and those that would then lie behind
+// their nearest master face (at the master's predicted positions) are the pair's constraints.
+#pragma once
+
+#include "model/data/state.hpp"
+
+#include <vector>
+
+namespace blunt {
+
+// v(n+1/2) of a deformable node under every force applied so far (elements, gravity, penalty
+// pairs, kinematic pairs earlier in pair order), without this pair's correction.
+Vec3 free_velocity(const Model& m, const SolverState& s, index_t n, real dt_v);
+
+// For each active slot of `side` (ContactSide::active): its predicted position into
+// s.contact.x_predicted, and its hit at t_{n+1} - the nearest master face at the predicted
+// positions (which must already hold the master's nodes), the clipped foot-point weights, the
+// depth behind it (> 0, within the face's depth limit) and its normal in hit.force - or
+// hit.face = -1; hit.released for a node past the limit of its nearest face or of `held[i]`, the
+// face that held it at the last step. Returns the free velocities, by active index.
+//
+// closest_point_gap: where the foot point falls off the face (near an edge or a vertex), the
+// gap is the distance to the face's closest point and the normal points from the node to it,
+// rather than the plane's. Against a concave master (a cavity around an organ) a node near a
+// vertex can be a few micrometres from the nearest face but tens behind its plane, and the
+// nearest face of the vertex's fan changes from step to step: closing the plane's gap in one
+// step then throws the node sideways (the coarse torso's liver in its lumps: tangential
+// velocities growing 0.5 -> 9 -> 42 m/s over three steps, then the run blew up).
+std::vector<Vec3> predict_slave_hits(const Model& m, SolverState& s, const ContactSurface& slave,
+                                     const ContactSurface& master, ContactSide& side,
+                                     const std::vector<index_t>& held, real dt_v, real dt,
+                                     bool closest_point_gap = false);
+
+} // namespace blunt
