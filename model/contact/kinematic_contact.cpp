@@ -109,11 +109,7 @@ void apply_pair(const Model& m, SolverState& s, size_t p, real dt_before, real d
   // Only the active slots (ContactSide::active) can touch the body before the next search.
   const std::vector<index_t>& slots = cside.active;
   const auto na = static_cast<index_t>(slots.size());
-  std::vector<index_t> held(na);
-  for (index_t i = 0; i < na; ++i) {
-    held[i] = cside.hits[slots[i]].face;
-    cside.hits[slots[i]] = ContactHit{};
-  }
+  const LastHits last = take_last_hits(cside);
   if (ns == 0 || master.nodes.empty()) return;
   const real dt_v = dt_before + dt_after, dt = 2 * dt_after;
   const int body = m.node_rigid_body[master.nodes[0]];
@@ -124,7 +120,7 @@ void apply_pair(const Model& m, SolverState& s, size_t p, real dt_before, real d
   xp.resize(s.x.size());
   for (const index_t n : master.nodes)
     xp[n] = s.x[n] + dt * bp.velocity_at(s.x[n]);
-  const std::vector<Vec3> v_free = predict_slave_hits(m, s, slave, master, cside, held, dt_v, dt);
+  const std::vector<Vec3> v_free = predict_slave_hits(m, s, slave, master, cside, last, dt_v, dt);
 
   std::vector<Constraint> active;
   for (index_t i = 0; i < na; ++i) {

@@ -103,14 +103,10 @@ void apply_deformable_kinematic_pairs(const Model& m, SolverState& s, real dt_be
     if (ps.search_due || side.hits.size() != slave.nodes.size()) search_contact_pair(m, s, p);
     const std::vector<index_t>& slots = side.active;
     const auto na = static_cast<index_t>(slots.size());
-    std::vector<index_t> held(na);
-    for (index_t i = 0; i < na; ++i) {
-      held[i] = side.hits[slots[i]].face;
-      side.hits[slots[i]] = ContactHit{};
-    }
+    const LastHits last = take_last_hits(side);
     if (na == 0 || master.nodes.empty()) continue;
     // Frictionless: the slave's free velocities only feed its predicted positions.
-    predict_slave_hits(m, s, slave, master, side, held, dt_v, dt, /*closest_point_gap=*/true);
+    predict_slave_hits(m, s, slave, master, side, last, dt_v, dt, /*closest_point_gap=*/true);
     for (index_t i = 0; i < na; ++i) {
       const index_t k = slots[i];
       const ContactHit& hit = side.hits[k];

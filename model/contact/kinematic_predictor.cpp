@@ -6,6 +6,16 @@
 
 namespace blunt {
 
+LastHits take_last_hits(ContactSide& side) {
+  LastHits last;
+  for (const index_t k : side.active) {
+    last.face.push_back(side.hits[k].face);
+    last.nearest.push_back(side.hits[k].nearest);
+    side.hits[k] = ContactHit{};
+  }
+  return last;
+}
+
 Vec3 free_velocity(const Model& m, const SolverState& s, index_t n, real dt_v) {
   if (!(s.mass[n] > 0)) return s.v[n];
   return s.v[n] + dt_v * (s.f_int[n] + s.f_contact[n]) / s.mass[n] +
@@ -14,7 +24,7 @@ Vec3 free_velocity(const Model& m, const SolverState& s, index_t n, real dt_v) {
 
 std::vector<Vec3> predict_slave_hits(const Model& m, SolverState& s, const ContactSurface& slave,
                                      const ContactSurface& master, ContactSide& side,
-                                     const std::vector<index_t>& held, real dt_v, real dt,
+                                     const LastHits& last, real dt_v, real dt,
                                      bool closest_point_gap) {
   const std::vector<index_t>& slots = side.active;
   const auto na = static_cast<index_t>(slots.size());
@@ -31,11 +41,13 @@ std::vector<Vec3> predict_slave_hits(const Model& m, SolverState& s, const Conta
     const index_t k = slots[i], n = slave.nodes[k];
     ContactHit& hit = side.hits[k];
     if (!(s.mass[n] > 0)) continue; // an orphan node left by erosion
-    const NearestFace nf = nearest_face(xp[n], n, k, side.candidates, master, xp);
+    const NearestFace nf =
+        nearest_face(xp[n], n, k, side.candidates, master, xp, AnyFace{}, last.nearest[i]);
+    hit.nearest = nf.face;
     // With closest-point gaps, a node whose foot falls beside the face (off its edges by more
     // than face_reach) is not behind it, whatever its depth behind the plane (as the penalty).
     if (closest_point_gap && nf.face >= 0 && !over_face(nf.projection)) continue;
-    hit.released = is_released(held[i], xp[n], nf.face, nf.depth(), master, xp);
+    hit.released = is_released(last.face[i], xp[n], nf.face, nf.depth(), master, xp);
     if (nf.face < 0 || !(nf.depth() > 0) || hit.released) continue;
     hit.face = nf.face;
     hit.weights = clipped_weights(nf.projection.weights);

@@ -10,6 +10,13 @@
 
 namespace blunt {
 
+// What the active slots of a side held at the last step (by active index): the face in contact
+// (-1: none) and the nearest candidate face (the search's hint). The slots' hits are reset.
+struct LastHits {
+  std::vector<index_t> face, nearest;
+};
+LastHits take_last_hits(ContactSide& side);
+
 // v(n+1/2) of a deformable node under every force applied so far (elements, gravity, penalty
 // pairs, kinematic pairs earlier in pair order), without this pair's correction.
 Vec3 free_velocity(const Model& m, const SolverState& s, index_t n, real dt_v);
@@ -18,8 +25,9 @@ Vec3 free_velocity(const Model& m, const SolverState& s, index_t n, real dt_v);
 // s.contact.x_predicted, and its hit at t_{n+1} - the nearest master face at the predicted
 // positions (which must already hold the master's nodes), the clipped foot-point weights, the
 // depth behind it (> 0, within the face's depth limit) and its normal in hit.force - or
-// hit.face = -1; hit.released for a node past the limit of its nearest face or of `held[i]`, the
-// face that held it at the last step. Returns the free velocities, by active index.
+// hit.face = -1; hit.released for a node past the limit of its nearest face or of
+// `last.face[i]`, the face that held it at the last step; `last.nearest[i]` bounds the search
+// (the face found is the same). Returns the free velocities, by active index.
 //
 // closest_point_gap: where the foot point falls off the face (near an edge or a vertex), the
 // gap is the distance to the face's closest point and the normal points from the node to it,
@@ -30,7 +38,7 @@ Vec3 free_velocity(const Model& m, const SolverState& s, index_t n, real dt_v);
 // velocities growing 0.5 -> 9 -> 42 m/s over three steps, then the run blew up).
 std::vector<Vec3> predict_slave_hits(const Model& m, SolverState& s, const ContactSurface& slave,
                                      const ContactSurface& master, ContactSide& side,
-                                     const std::vector<index_t>& held, real dt_v, real dt,
+                                     const LastHits& last, real dt_v, real dt,
                                      bool closest_point_gap = false);
 
 } // namespace blunt
