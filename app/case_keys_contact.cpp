@@ -46,8 +46,9 @@ constexpr ParamSpec contact_specs[] = {
     references("parts", "part", {}, "the two parts in contact"),
     choice("method", method_choices, "penalty",
            "penalty: springs node to face both ways; kinematic: the deformable part's nodes are "
-           "held on the rigid part's faces by impulses shared with the rigid body (no stiffness; "
-           "one part must be rigid, the other deformable); tied: the first part's nodes that "
+           "held on the rigid part's faces by impulses shared with the rigid body (no stiffness), "
+           "or between two deformable parts the first part's nodes on the second's faces "
+           "(frictionless; put the stiffer, convex part second); tied: the first part's nodes that "
            "start on the second part's faces stay bound to them (bonded parts, both deformable)"),
     table("friction", "contact.friction", "frictionless",
           "Coulomb friction: { static, dynamic, decay } (LS-DYNA FS, FD, DC)"),
