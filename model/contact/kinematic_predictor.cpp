@@ -1,6 +1,7 @@
 #include "model/contact/kinematic_predictor.hpp"
 
 #include "model/contact/nearest_face.hpp"
+#include "model/contact/pseudo_normal.hpp"
 #include "model/contact/release_count.hpp"
 #include "model/core/parallel.hpp"
 
@@ -35,6 +36,7 @@ std::vector<Vec3> predict_slave_hits(const Model& m, SolverState& s, const Conta
     v_free[i] = free_velocity(m, s, n, dt_v);
     xp[n] = s.x[n] + dt * v_free[i];
   }
+  const SurfaceFans fans = closest_point_gap ? surface_fans(master) : SurfaceFans{};
   // Each slot writes only its own hit: the result does not depend on the thread count.
 #pragma omp parallel for schedule(dynamic, 64) if (na >= parallel_threshold / 4)
   for (index_t i = 0; i < na; ++i) {
@@ -44,26 +46,28 @@ std::vector<Vec3> predict_slave_hits(const Model& m, SolverState& s, const Conta
     const NearestFace nf =
         nearest_face(xp[n], n, k, side.candidates, master, xp, AnyFace{}, last.nearest[i]);
     hit.nearest = nf.face;
-    // With closest-point gaps, a node whose foot falls beside the face (off its edges by more
-    // than face_reach) is not behind it, whatever its depth behind the plane (as the penalty).
-    if (closest_point_gap && nf.face >= 0 && !over_face(nf.projection)) continue;
+    if (closest_point_gap) {
+      // Inside by the pseudo-normal at the closest point, the gap to that point.
+      if (nf.face < 0) continue;
+      const SurfacePoint sp = closest_surface_point(xp[n], nf.face, master, fans, xp);
+      const Vec3 to_surface = sp.point - xp[n];
+      const real gap = to_surface.norm();
+      if (!sp.inside(xp[n]) || !(gap > 0)) continue;
+      hit.released = gap > master.face_depth_limit[nf.face] ||
+                     is_released(last.face[i], xp[n], -1, 0, master, xp);
+      if (hit.released) continue;
+      hit.face = nf.face;
+      hit.weights = sp.weights;
+      hit.penetration = gap;
+      hit.force = to_surface / gap;
+      continue;
+    }
     hit.released = is_released(last.face[i], xp[n], nf.face, nf.depth(), master, xp);
     if (nf.face < 0 || !(nf.depth() > 0) || hit.released) continue;
     hit.face = nf.face;
     hit.weights = clipped_weights(nf.projection.weights);
     hit.penetration = nf.depth();
     hit.force = nf.projection.normal; // the normal, until the impulse is known
-    if (closest_point_gap && nf.projection.min_weight() < 0) {
-      const auto& f = master.faces[nf.face];
-      const Vec3 to_face = closest_point_on_triangle(xp[n], xp[f[0]], xp[f[1]], xp[f[2]]) - xp[n];
-      const real gap = to_face.norm();
-      if (!(gap > 0)) {
-        hit.face = -1;
-        continue;
-      }
-      hit.penetration = gap;
-      hit.force = to_face / gap;
-    }
   }
   return v_free;
 }

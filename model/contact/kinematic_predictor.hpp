@@ -29,13 +29,14 @@ Vec3 free_velocity(const Model& m, const SolverState& s, index_t n, real dt_v);
 // `last.face[i]`, the face that held it at the last step; `last.nearest[i]` bounds the search
 // (the face found is the same). Returns the free velocities, by active index.
 //
-// closest_point_gap: where the foot point falls off the face (near an edge or a vertex), the
-// gap is the distance to the face's closest point and the normal points from the node to it,
-// rather than the plane's. Against a concave master (a cavity around an organ) a node near a
-// vertex can be a few micrometres from the nearest face but tens behind its plane, and the
-// nearest face of the vertex's fan changes from step to step: closing the plane's gap in one
-// step then throws the node sideways (the coarse torso's liver in its lumps: tangential
-// velocities growing 0.5 -> 9 -> 42 m/s over three steps, then the run blew up).
+// closest_point_gap: a node is behind the master surface when the pseudo-normal at its closest
+// point says so (pseudo_normal.hpp: right at concave edges and vertices too, where the nearest
+// face's own normal is not), and its gap is the distance to that point, along the direction from
+// the node to it, rather than the depth behind the face's plane. Near a vertex a node can be a
+// few micrometres from the surface but tens behind a face's plane, and the nearest face of the
+// vertex's fan changes from step to step: closing the plane's gap in one step then throws the
+// node sideways (the coarse torso's liver in its lumps: tangential velocities growing 0.5 -> 9
+// -> 42 m/s over three steps, then the run blew up).
 std::vector<Vec3> predict_slave_hits(const Model& m, SolverState& s, const ContactSurface& slave,
                                      const ContactSurface& master, ContactSide& side,
                                      const LastHits& last, real dt_v, real dt,
