@@ -5,13 +5,13 @@
 #include "model/contact/contact_surface.hpp"
 #include "model/contact/coulomb_friction.hpp"
 #include "model/contact/nearest_face.hpp"
+#include "model/contact/pseudo_normal.hpp"
 #include "model/contact/release_count.hpp"
 #include "model/core/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <omp.h>
 
 namespace blunt {
@@ -52,17 +52,9 @@ constexpr real bond_tolerance = 1e-2;
 void mark_bonded(const ContactSurface& slave, const ContactSurface& master, const SolverState& s,
                  ContactSide& side) {
   side.bonded.assign(slave.nodes.size(), 0);
-  std::vector<index_t>& offsets = side.node_face_offsets;
-  offsets.assign(slave.nodes.size() + 1, 0);
-  for (const auto& slots : slave.face_slots)
-    for (const index_t slot : slots)
-      ++offsets[slot + 1];
-  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
-  side.node_faces.assign(static_cast<size_t>(offsets.back()), 0);
-  std::vector<index_t> fill(offsets.begin(), offsets.end() - 1);
-  for (size_t f = 0; f < slave.face_slots.size(); ++f)
-    for (const index_t slot : slave.face_slots[f])
-      side.node_faces[fill[slot]++] = static_cast<index_t>(f);
+  SurfaceFans fans = surface_fans(slave);
+  side.node_face_offsets = std::move(fans.offsets);
+  side.node_faces = std::move(fans.faces);
   for (size_t k = 0; k < slave.nodes.size(); ++k) {
     const index_t n = slave.nodes[k];
     const NearestFace nf =
