@@ -36,9 +36,11 @@ blunt_layer(solver PUBLIC blunt_contact)
 # The batch element kernels compute each lane as the scalar kernel computes that element; g++
 # contracts a * b + c into a fused multiply-add wherever the target has one (AVX-512F implies
 # FMA; so does BLUNT_ARCH=x86-64-v3), which rounds once instead of twice. Kept off in both
-# kernels, so that every instruction set gives the same bits (tests/verification/
+# kernels and in the scalar update of plastic_kinematic (its lanes share its code), so that every
+# instruction set gives the same bits (tests/verification/
 # test_batch_kernel.cpp).
-set_source_files_properties(solver/element_forces.cpp solver/element_batch_sse2.cpp
+set_source_files_properties(solver/element_forces.cpp materials/plastic_kinematic.cpp
+  solver/element_batch_sse2.cpp
   solver/element_batch_avx2.cpp solver/element_batch_avx512.cpp
   PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 blunt_layer(build PUBLIC blunt_solver blunt_mesh blunt_anatomy)

@@ -180,13 +180,30 @@ lanes_scaled_deviator_plus_pressure(const LaneSym6<W>& a, Lanes<W> s, Lanes<W> p
           s * a[5]};
 }
 
-// What a lane law returns: the Cauchy stress (Sym6), the wave speed and the dissipation
-// increment per reference volume. The batch kernel runs only laws without plastic strain and
-// materials without failure (which needs the stored energy), so nothing else is returned.
+// What a lane law returns: the Cauchy stress (Sym6), the wave speed, the dissipation increment
+// per reference volume, and for a law with plastic strain that strain and the stored energy
+// (which erosion books; the batch kernel runs failure by plastic strain only).
 template <int W> struct LaneLawOutput {
-  LaneSym6<W> cauchy;
-  Lanes<W> wave_speed;
-  Lanes<W> dissipation;
+  LaneSym6<W> cauchy{};
+  Lanes<W> wave_speed{};
+  Lanes<W> dissipation{};
+  Lanes<W> plastic_strain{};
+  Lanes<W> stored_energy{};
+};
+
+// The number type of a law step written once for one element and for lanes
+// (model/materials/scalar_ops.hpp has the scalar one): W elements, one per lane.
+template <int W> struct LaneOps {
+  using Real = Lanes<W>;
+  using Mask = typename LaneTypes<W>::mask_lanes;
+  [[gnu::always_inline]] static Real sqrt(Real a) { return lanes_sqrt<W>(a); }
+  [[gnu::always_inline]] static Real abs(Real a) { return lanes_abs<W>(a); }
+  [[gnu::always_inline]] static Real max(Real a, Real b) { return lanes_max<W>(a, b); }
+  [[gnu::always_inline]] static Real select(Mask m, Real a, Real b) { return m ? a : b; }
+  [[gnu::always_inline]] static bool any(Mask m) { return blunt::any<W>(m); }
+  template <class F> [[gnu::always_inline]] static Real each(Real a, F f) {
+    return make_lanes<W>([&](int l) { return f(a[l]); });
+  }
 };
 
 } // namespace

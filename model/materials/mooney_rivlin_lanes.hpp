@@ -1,8 +1,8 @@
 // MooneyRivlinLaw::update for W elements at once (lanes.hpp): the same arithmetic in the same
 // order, so each lane gives the bits of the scalar update (the equations are in
 // mooney_rivlin.hpp). Only what the batch kernel needs: the Cauchy stress and the wave speed
-// (no state, no dissipation; the stored energy is for failure, which the batch kernel leaves to
-// the scalar one). Internal linkage, see lanes.hpp.
+// (no state, no dissipation; the stored energy serves erosion, and a material of this law with a
+// failure criterion runs on the scalar kernel). Internal linkage, see lanes.hpp.
 #pragma once
 
 #include "model/materials/lanes.hpp"

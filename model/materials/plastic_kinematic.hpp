@@ -28,10 +28,9 @@
 //   reference speed sqrt((K + 4/3 G) / rho0) at the reference state.
 #pragma once
 
-#include "model/materials/hencky_kinematics.hpp"
 #include "model/materials/law.hpp"
 #include "model/materials/param_builders.hpp"
-#include "model/materials/tensor_ops.hpp"
+#include "model/materials/plastic_kinematic_state.hpp"
 
 #include <cmath>
 
@@ -67,68 +66,28 @@ public:
     real C = 0;       // Cowper-Symonds rate constant, 1/s (0: no rate effect)
     real P = 1;       // Cowper-Symonds exponent
   };
-  struct State {
-    Mat3 eps_p = Mat3::Zero();
-    Mat3 alpha = Mat3::Zero();
-    Mat3 eps_prev = Mat3::Zero();
-    real epbar = 0;
-  };
+  // eps_p, alpha, eps_prev (symmetric, six components: xx, yy, zz, yz, xz, xy) and epbar.
+  using State = PlasticKinematicValues<real>;
 
   explicit PlasticKinematicLaw(const Params& p); // checks the parameters, throws invalid_argument
 
-  void update(const LawInput& in, State& s, LawOutput& out) const {
-    const HenckyKinematics k = hencky_kinematics(in.F);
-    const Mat3 eps_dev = deviator(k.log_U);
+  // The step of plastic_kinematic_step.hpp for one element (plastic_kinematic.cpp).
+  void update(const LawInput& in, State& s, LawOutput& out) const;
 
-    real phi = 1; // Cowper-Symonds factor
-    if (params_.C > 0) {
-      const Mat3 deps_dev = eps_dev - deviator(s.eps_prev);
-      const real rate = std::sqrt(2.0 / 3.0 * ddot(deps_dev, deps_dev)) / in.dt;
-      if (rate > 0) phi = 1 + std::pow(rate / params_.C, inv_P_);
-    }
-    s.eps_prev = k.log_U;
-
-    Mat3 e_dev = eps_dev - s.eps_p; // elastic deviatoric strain, trial
-    const Mat3 xi = 2 * G_ * e_dev - s.alpha;
-    const real xi_norm = std::sqrt(ddot(xi, xi));
-    const real q = std::sqrt(1.5) * xi_norm;
-    const real sigma_Y = phi * (params_.sigma_y + H_iso_ * s.epbar);
-    out.dissipation_increment = 0;
-    if (q > sigma_Y) {
-      const real d_epbar = (q - sigma_Y) / (3 * G_ + H_kin_ + phi * H_iso_);
-      const Mat3 d_eps_p = (std::sqrt(1.5) * d_epbar / xi_norm) * xi;
-      s.eps_p += d_eps_p;
-      s.alpha += (2.0 / 3.0) * H_kin_ * d_eps_p;
-      s.epbar += d_epbar;
-      e_dev -= d_eps_p;
-      out.dissipation_increment = 2 * G_ * ddot(e_dev, d_eps_p);
-    }
-
-    const real J = in.F.determinant();
-    const real ln_J = std::log(in.J_vol);
-    out.cauchy = (2 * G_ / J) * (k.R * e_dev * k.R.transpose());
-    out.cauchy.diagonal().array() += K_ * ln_J / in.J_vol; // pressure(J_vol)
-    out.stored_energy = 0.5 * K_ * ln_J * ln_J + G_ * ddot(e_dev, e_dev);
-    out.plastic_strain = s.epbar;
-    // rho0 c^2 = K + 4/3 G + max(0, -K ln J_vol) + |dev tau| bounds the elastic acoustic tensor
-    // of the Hencky law (its stress terms add less than |compression| + |dev tau| to the moduli)
-    const real dev_tau = 2 * G_ * std::sqrt(ddot(e_dev, e_dev));
-    out.wave_speed =
-        std::sqrt((K_ + 4.0 / 3.0 * G_ + std::max(real(0), -K_ * ln_J) + dev_tau) * inv_density_);
-  }
-
-  real pressure(real J) const { return K_ * std::log(J) / J; }
+  real pressure(real J) const { return constants_.K * std::log(J) / J; }
   real reference_wave_speed() const { return c_ref_; }
 
   const Params& params() const { return params_; }
+  const PlasticKinematicConstants& constants() const { return constants_; }
   real density() const { return params_.density; }
-  real shear_modulus() const { return G_; }
-  real bulk_modulus() const { return K_; }
+  real shear_modulus() const { return constants_.G; }
+  real bulk_modulus() const { return constants_.K; }
   real plastic_modulus() const { return E_p_; } // E_p = E E_t / (E - E_t)
 
 private:
   Params params_;
-  real G_ = 0, K_ = 0, E_p_ = 0, H_iso_ = 0, H_kin_ = 0, inv_P_ = 1, inv_density_ = 0, c_ref_ = 0;
+  PlasticKinematicConstants constants_;
+  real E_p_ = 0, c_ref_ = 0;
 };
 
 } // namespace blunt

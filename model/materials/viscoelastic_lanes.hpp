@@ -4,7 +4,8 @@
 // W elements' states (dev E of the last step, one history per term) are read from and written
 // back to their own State structs. The step factors exp(-beta dt) and g depend on the term and
 // dt only, so they are computed once per batch. The stored energy is left out (it serves only
-// failure, which the batch kernel leaves to the scalar one). Internal linkage, see lanes.hpp.
+// erosion, and a material of this law with a failure criterion runs on the scalar kernel). Internal
+// linkage, see lanes.hpp.
 #pragma once
 
 #include "model/materials/lanes.hpp"

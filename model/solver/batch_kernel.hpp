@@ -6,8 +6,9 @@
 //
 // A batch with an eroded element or an inverted one (J <= 0, found before anything is written)
 // is left whole to the scalar kernel, which diagnoses it (DeferredRanges), as is the tail of a
-// chunk shorter than W. Materials with failure never come here, nor laws without a lane-wise
-// update (model/materials/*_lanes.hpp).
+// chunk shorter than W. Failure by plastic strain is checked lane by lane, as the scalar kernel
+// checks it (a failed lane is eroded, its stored energy booked, its forces zero); other failure
+// criteria never come here, nor laws without a lane-wise update (model/materials/*_lanes.hpp).
 //
 // Internal linkage (see lanes.hpp): included only by element_batch_<isa>.cpp, after their
 // `#pragma GCC target`.
@@ -15,6 +16,7 @@
 
 #include "model/materials/elastic_lanes.hpp"
 #include "model/materials/mooney_rivlin_lanes.hpp"
+#include "model/materials/plastic_kinematic_lanes.hpp"
 #include "model/materials/viscoelastic_lanes.hpp"
 #include "model/solver/element_batch.hpp"
 
@@ -43,6 +45,7 @@ ElementPassResult batch_kernel(const Law& law, typename Law::State* states, cons
   const real q1_sq = c.q1_sq, q2 = c.q2;
   V min_dt = broadcast<W>(std::numeric_limits<real>::infinity());
   Mask<W> non_finite{};
+  long failed_count = 0;
   index_t e0 = c.first;
   for (; e0 + W <= c.last; e0 += W) {
     bool all_alive = true;
@@ -147,13 +150,22 @@ ElementPassResult batch_kernel(const Law& law, typename Law::State* states, cons
     const V dissipated = load<W>(c.dissipated + e0);
     store<W>(c.dissipated + e0,
              out.dissipation != 0 ? dissipated + out.dissipation * V0 : dissipated);
+    const Mask<W> failed = out.plastic_strain >= c.failure_plastic_strain;
+    if (any<W>(failed))
+      for (int l = 0; l < W; ++l)
+        if (failed[l]) {
+          c.alive[e0 + l] = 0;
+          c.failed_now[e0 + l] = 1;
+          c.eroded_energy[e0 + l] = out.stored_energy[l] * V0[l];
+          ++failed_count;
+        }
 
     // f_a = -v sigma grad_x N_a, sigma = Cauchy stress - q I; f_0 = -(f_1 + f_2 + f_3).
     LaneSym6<W> sigma = out.cauchy;
     for (int k = 0; k < 3; ++k)
       sigma[k] -= q;
-    for (int k = 0; k < 6; ++k)
-      non_finite |= !(sigma[k] - sigma[k] == 0); // inf - inf and NaN - NaN are NaN
+    for (int k = 0; k < 6; ++k) // inf - inf and NaN - NaN are NaN; a failed lane is not checked
+      non_finite |= ~failed & !(sigma[k] - sigma[k] == 0);
     const V minus_volume = -volume;
     LaneMat3<W> A;
     A[0] = minus_volume * sigma[0], A[4] = minus_volume * sigma[1];
@@ -171,15 +183,16 @@ ElementPassResult batch_kernel(const Law& law, typename Law::State* states, cons
       real* slot = c.corner_force + 12 * static_cast<size_t>(e0 + l);
       for (int a = 0; a < 4; ++a)
         for (int d = 0; d < 3; ++d)
-          slot[3 * a + d] = cf[a][d][l];
+          slot[3 * a + d] = failed[l] ? 0.0 : cf[a][d][l];
     }
 
     if (c.store_outputs) // Cauchy stress (xx, yy, zz, xy, yz, xz), without the viscous q
       for (int l = 0; l < W; ++l) {
+        if (failed[l]) continue;
         real* out6 = c.cauchy + 6 * static_cast<size_t>(e0 + l);
         out6[0] = out.cauchy[0][l], out6[1] = out.cauchy[1][l], out6[2] = out.cauchy[2][l];
         out6[3] = out.cauchy[5][l], out6[4] = out.cauchy[3][l], out6[5] = out.cauchy[4][l];
-        c.plastic_strain[e0 + l] = 0;
+        c.plastic_strain[e0 + l] = out.plastic_strain[l];
       }
   }
   if (e0 < c.last) deferred.add(e0, c.last);
@@ -188,6 +201,7 @@ ElementPassResult batch_kernel(const Law& law, typename Law::State* states, cons
   for (int l = 0; l < W; ++l)
     r.min_dt = std::min(r.min_dt, min_dt[l]);
   r.non_finite = any<W>(non_finite);
+  r.failed = failed_count;
   return r;
 }
 

@@ -11,6 +11,7 @@
 
 #include "model/materials/elastic.hpp"
 #include "model/materials/mooney_rivlin.hpp"
+#include "model/materials/plastic_kinematic.hpp"
 #include "model/materials/tensor_ops.hpp"
 #include "model/materials/viscoelastic.hpp"
 #include "model/solver/element_forces.hpp"
@@ -33,7 +34,9 @@ struct BatchChunk {
   const real* grad_N0 = nullptr;                       // 9 per element: dN1/dX, dN2/dX, dN3/dX
   const real* volume0 = nullptr;                       // reference volume
   const real* density_scale = nullptr;                 // mass-scaling factor; nullptr: none
-  const unsigned char* alive = nullptr;                // 0 once eroded
+  unsigned char* alive = nullptr;                      // 0 once eroded; set 0 on failure
+  unsigned char* failed_now = nullptr;                 // set 1 on failure
+  real* eroded_energy = nullptr;                       // stored energy at failure, J
   const real* nodal_J = nullptr;                       // per block node (averaged pressure)
   const real* x = nullptr;                             // node positions
   const real* v = nullptr;                             // node velocities
@@ -46,6 +49,8 @@ struct BatchChunk {
   real* plastic_strain = nullptr;                      // written (0) if store_outputs
   real density = 0, q1_sq = 0, q2 = 0;                 // rho0; LS-DYNA Q1^2 and Q2
   real dt = 0;                                         // the step, for rate-dependent laws
+  // Effective plastic strain at which an element fails (+inf: no failure criterion).
+  real failure_plastic_strain = std::numeric_limits<real>::infinity();
   bool averaged_pressure = false, store_outputs = false;
 };
 
@@ -61,7 +66,8 @@ enum class BatchIsa { sse2, avx2, avx512 };
 
 // The batch kernel over one chunk, per instruction set: 2 lanes (SSE2), 4 (AVX2), 8 (AVX-512F).
 // `states` are the block's law states (element 0 first). The caller checks that the processor
-// has the instructions (element_forces.cpp) and that the material has no failure criterion.
+// has the instructions (element_forces.cpp) and that the material has no failure criterion
+// other than by plastic strain (which only plastic_kinematic's lanes return).
 // Defined in element_batch_<isa>.cpp.
 ElementPassResult batch_chunk_forces_sse2(const MooneyRivlinLaw& law,
                                           MooneyRivlinLaw::State* states, const BatchChunk& chunk,
@@ -74,6 +80,9 @@ ElementPassResult batch_chunk_forces_sse2(const Viscoelastic<MooneyRivlinLaw>& l
 ElementPassResult batch_chunk_forces_sse2(const Viscoelastic<ElasticLaw>& law,
                                           Viscoelastic<ElasticLaw>::State* states,
                                           const BatchChunk& chunk, DeferredRanges& deferred);
+ElementPassResult batch_chunk_forces_sse2(const PlasticKinematicLaw& law,
+                                          PlasticKinematicLaw::State* states,
+                                          const BatchChunk& chunk, DeferredRanges& deferred);
 ElementPassResult batch_chunk_forces_avx2(const MooneyRivlinLaw& law,
                                           MooneyRivlinLaw::State* states, const BatchChunk& chunk,
                                           DeferredRanges& deferred);
@@ -84,6 +93,9 @@ ElementPassResult batch_chunk_forces_avx2(const Viscoelastic<MooneyRivlinLaw>& l
                                           const BatchChunk& chunk, DeferredRanges& deferred);
 ElementPassResult batch_chunk_forces_avx2(const Viscoelastic<ElasticLaw>& law,
                                           Viscoelastic<ElasticLaw>::State* states,
+                                          const BatchChunk& chunk, DeferredRanges& deferred);
+ElementPassResult batch_chunk_forces_avx2(const PlasticKinematicLaw& law,
+                                          PlasticKinematicLaw::State* states,
                                           const BatchChunk& chunk, DeferredRanges& deferred);
 ElementPassResult batch_chunk_forces_avx512(const MooneyRivlinLaw& law,
                                             MooneyRivlinLaw::State* states, const BatchChunk& chunk,
@@ -97,6 +109,9 @@ ElementPassResult batch_chunk_forces_avx512(const Viscoelastic<ElasticLaw>& law,
                                             Viscoelastic<ElasticLaw>::State* states,
                                             const BatchChunk& chunk, DeferredRanges& deferred);
 
+ElementPassResult batch_chunk_forces_avx512(const PlasticKinematicLaw& law,
+                                            PlasticKinematicLaw::State* states,
+                                            const BatchChunk& chunk, DeferredRanges& deferred);
 // The current volume of the chunk's elements (0 once eroded) into volume[first, last), as
 // compute_chunk_volumes computes it (it reads nodes, alive and x of the chunk).
 void batch_chunk_volumes_sse2(const BatchChunk& chunk, real* volume);

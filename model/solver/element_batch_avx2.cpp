@@ -51,6 +51,12 @@ ElementPassResult batch_chunk_forces_avx2(const Viscoelastic<ElasticLaw>& law,
   return kernel_avx2(law, states, chunk, deferred);
 }
 
+ElementPassResult batch_chunk_forces_avx2(const PlasticKinematicLaw& law,
+                                          PlasticKinematicLaw::State* states,
+                                          const BatchChunk& chunk, DeferredRanges& deferred) {
+  return kernel_avx2(law, states, chunk, deferred);
+}
+
 void batch_chunk_volumes_avx2(const BatchChunk& chunk, real* volume) {
   volumes_avx2(chunk, volume);
 }

@@ -51,6 +51,12 @@ ElementPassResult batch_chunk_forces_avx512(const Viscoelastic<ElasticLaw>& law,
   return kernel_avx512(law, states, chunk, deferred);
 }
 
+ElementPassResult batch_chunk_forces_avx512(const PlasticKinematicLaw& law,
+                                            PlasticKinematicLaw::State* states,
+                                            const BatchChunk& chunk, DeferredRanges& deferred) {
+  return kernel_avx512(law, states, chunk, deferred);
+}
+
 void batch_chunk_volumes_avx512(const BatchChunk& chunk, real* volume) {
   volumes_avx512(chunk, volume);
 }

@@ -51,6 +51,12 @@ ElementPassResult batch_chunk_forces_sse2(const Viscoelastic<ElasticLaw>& law,
   return kernel_sse2(law, states, chunk, deferred);
 }
 
+ElementPassResult batch_chunk_forces_sse2(const PlasticKinematicLaw& law,
+                                          PlasticKinematicLaw::State* states,
+                                          const BatchChunk& chunk, DeferredRanges& deferred) {
+  return kernel_sse2(law, states, chunk, deferred);
+}
+
 void batch_chunk_volumes_sse2(const BatchChunk& chunk, real* volume) {
   volumes_sse2(chunk, volume);
 }

@@ -34,6 +34,8 @@ void compute_chunk_volumes(const TetBlock& b, const BlockRange& chunk, const std
     c.last = chunk.last;
     c.nodes = b.nodes.data();
     c.alive = s.alive.data();
+    c.failed_now = s.failed_now.data();
+    c.eroded_energy = s.eroded_energy.data();
     c.x = x.front().data();
     switch (batch_isa_for(kernel)) {
     case BatchIsa::avx512:
@@ -218,7 +220,14 @@ template <class Law>
 constexpr bool has_batch_kernel =
     std::is_same_v<Law, MooneyRivlinLaw> || std::is_same_v<Law, ElasticLaw> ||
     std::is_same_v<Law, Viscoelastic<MooneyRivlinLaw>> ||
-    std::is_same_v<Law, Viscoelastic<ElasticLaw>>;
+    std::is_same_v<Law, Viscoelastic<ElasticLaw>> || std::is_same_v<Law, PlasticKinematicLaw>;
+
+// Whether the batch kernel runs a material's failure criterion: none, or failure by plastic
+// strain for the law whose lanes return it (the scalar kernel takes the rest).
+template <class Law> bool batch_runs_failure(const FailureCriterion& failure) {
+  return !failure.active() || (failure.kind == FailureCriterion::Kind::plastic_strain &&
+                               std::is_same_v<Law, PlasticKinematicLaw>);
+}
 
 template <class Law>
 ElementPassResult run_batch(BatchIsa isa, const Law& law, typename Law::State* states,
@@ -255,6 +264,8 @@ ElementPassResult batch_chunk(const Law& law, std::vector<typename Law::State>& 
   c.volume0 = b.volume0.data();
   c.density_scale = b.density_scale.empty() ? nullptr : b.density_scale.data();
   c.alive = s.alive.data();
+  c.failed_now = s.failed_now.data();
+  c.eroded_energy = s.eroded_energy.data();
   c.nodal_J = averaged ? s.nodal_J.data() : nullptr;
   c.x = kin.x.front().data();
   c.v = kin.v.front().data();
@@ -269,6 +280,8 @@ ElementPassResult batch_chunk(const Law& law, std::vector<typename Law::State>& 
   c.q1_sq = set.bulk_quadratic * set.bulk_quadratic;
   c.q2 = set.bulk_linear;
   c.dt = set.dt;
+  if (mat.failure.kind == FailureCriterion::Kind::plastic_strain)
+    c.failure_plastic_strain = mat.failure.threshold;
   c.averaged_pressure = averaged;
   c.store_outputs = set.store_outputs;
   DeferredRanges deferred;
@@ -292,13 +305,14 @@ ElementPassResult compute_chunk_forces(const Model& model, const BlockRange& chu
   const TetBlock& b = model.blocks[chunk.block];
   const Material& mat = model.materials[b.material];
   const bool averaged = b.formulation == Formulation::tet4_anp;
-  const bool batch = settings.kernel != ElementKernel::scalar && !mat.failure.active();
+  const bool batch = settings.kernel != ElementKernel::scalar;
   ElementPassResult r = std::visit(
       [&](const auto& law) {
         using Law = std::decay_t<decltype(law)>;
         auto& states = std::get<std::vector<typename Law::State>>(s.law_states);
         if constexpr (has_batch_kernel<Law>)
-          if (batch) return batch_chunk(law, states, b, chunk, mat, kin, settings, s, corner_force);
+          if (batch && batch_runs_failure<Law>(mat.failure))
+            return batch_chunk(law, states, b, chunk, mat, kin, settings, s, corner_force);
         return averaged ? chunk_kernel<Law, true>(law, states, b, chunk, mat, kin, settings, s,
                                                   corner_force)
                         : chunk_kernel<Law, false>(law, states, b, chunk, mat, kin, settings, s,

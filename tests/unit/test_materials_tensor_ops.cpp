@@ -1,6 +1,6 @@
 // The small tensor helpers the laws are built on: the fast inverse cube root, the invariant
-// eigenvalue bound, the symmetric (Sym6) products and the Hencky polar decomposition.
-#include "model/materials/hencky_kinematics.hpp"
+// eigenvalue bound, and the symmetric (Sym6) products (the Hencky polar decomposition:
+// test_symmetric_eigen3.cpp).
 #include "model/materials/tensor_ops.hpp"
 #include "tests/unit/test_materials_support.hpp"
 
@@ -53,18 +53,6 @@ TEST(MaterialsTensorOps, Sym6ProductsMatchFullMatrices) {
   Mat3 out;
   assign_scaled_deviator_plus_pressure(to_sym6(b), 2.5, -3.0, out);
   EXPECT_LT(test::max_abs(out - (2.5 * deviator(b) - 3.0 * Mat3::Identity())), 1e-14);
-}
-
-TEST(MaterialsTensorOps, HenckyKinematicsOfARotatedStretch) {
-  const Mat3 Q = test::rotation(Vec3(1, -2, 0.5), 0.9), P = test::rotation(Vec3(0, 1, 1), 0.4);
-  for (const Vec3& l : {Vec3(1.3, 0.8, 1.05), Vec3(1.2, 0.9, 0.9), Vec3(1, 1, 1)}) {
-    const Mat3 U = P * l.asDiagonal() * P.transpose();
-    const HenckyKinematics k = hencky_kinematics(Q * U);
-    const Mat3 log_U = P * Vec3(l.array().log()).asDiagonal() * P.transpose();
-    // a repeated stretch is resolved to ~1e-8 of the strain by the closed-form eigen solve
-    EXPECT_LT(test::max_abs(k.log_U - log_U), 1e-7 * std::max(real(1e-3), test::max_abs(log_U)));
-    EXPECT_LT(test::max_abs(k.R - Q), 1e-9);
-  }
 }
 
 } // namespace

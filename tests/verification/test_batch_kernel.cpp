@@ -27,6 +27,7 @@ struct BatchCase {
   ParamValues params;
   Formulation formulation;
   std::vector<PronyTerm> prony = {};
+  FailureCriterion failure = {};
 };
 
 struct KernelCase {
@@ -52,6 +53,7 @@ Model distorted_model(const BatchCase& bc, std::array<int, 3> cells = {5, 4, 3})
   c.run.end_time = 1;
   c.materials.push_back(material("m", bc.law, 1000, bc.params));
   c.materials.back().prony = bc.prony;
+  c.materials.back().failure = bc.failure;
   const Vec3 size = 0.01 * Vec3(cells[0], cells[1], cells[2]);
   c.parts.push_back(block_part("block", "m", Vec3::Zero(), size, cells, bc.formulation));
   Model m = *build_model(c);
@@ -118,6 +120,13 @@ TEST_P(BatchKernelTest, AgreesWithTheScalarKernelOnADistortedErodedMesh) {
     EXPECT_EQ(rb.inverted, rs.inverted);
     EXPECT_FALSE(rb.non_finite);
     EXPECT_EQ(rb.min_dt, rs.min_dt);
+    EXPECT_EQ(rb.failed, rs.failed);
+    if (kc.law.failure.active()) { // some elements fail in the first pass, not all
+      if (pass == 0) {
+        EXPECT_GT(rs.failed, 5);
+      }
+      EXPECT_LT(rs.failed, m.blocks[0].size() / 2);
+    }
 
     const BlockState &a = scalar.blocks[0], &b = batch.blocks[0];
     real J_min = 10, J_max = 0, f_scale = 0, sigma_scale = 0, q_scale = 0, w_scale = 0;
@@ -144,7 +153,7 @@ TEST_P(BatchKernelTest, AgreesWithTheScalarKernelOnADistortedErodedMesh) {
     ASSERT_GT(sigma_scale, 0);
     if (pass == 1) {
       ASSERT_GT(w_scale, 0);
-      if (!kc.law.prony.empty()) {
+      if (!kc.law.prony.empty() || kc.law.law == "plastic_kinematic") {
         ASSERT_GT(d_scale, 0);
       }
     }
@@ -153,6 +162,10 @@ TEST_P(BatchKernelTest, AgreesWithTheScalarKernelOnADistortedErodedMesh) {
       EXPECT_EQ(b.bulk_q[e], a.bulk_q[e]) << "element " << e;
       EXPECT_EQ(b.bulk_viscous_work[e], a.bulk_viscous_work[e]);
       EXPECT_EQ(b.dissipated[e], a.dissipated[e]);
+      EXPECT_EQ(b.alive[e], a.alive[e]) << "element " << e;
+      EXPECT_EQ(b.failed_now[e], a.failed_now[e]) << "element " << e;
+      EXPECT_EQ(b.eroded_energy[e], a.eroded_energy[e]) << "element " << e;
+      EXPECT_EQ(b.plastic_strain[e], a.plastic_strain[e]) << "element " << e;
       for (int k = 0; k < 6; ++k)
         EXPECT_EQ(b.cauchy[e][k], a.cauchy[e][k]) << "element " << e;
     }
@@ -182,14 +195,30 @@ TEST_P(BatchKernelTest, NamesTheSameInvertedElementAsTheScalarKernel) {
 const std::vector<PronyTerm> prony{{4000, 631}, {2500, 3000}, {1500, 0.3}};
 const ParamValues mooney{{"nu", 0.49},  {"C10", 6206}, {"C01", 1200},
                          {"C20", 3492}, {"C02", -800}, {"C11", 500}};
-const std::array<BatchCase, 6> laws{
+// A plastic_kinematic material that yields in part of the deformed block, with and without the
+// Cowper-Symonds rate factor, and one that fails at an effective plastic strain of 0.12 (some
+// elements in each pass).
+const ParamValues plastic{{"E", 1e7},    {"nu", 0.3}, {"sigma_y", 4e5}, {"E_t", 1e6},
+                          {"beta", 0.5}, {"C", 0},    {"P", 1}};
+const ParamValues plastic_rate{{"E", 1e7},    {"nu", 0.3}, {"sigma_y", 4e5}, {"E_t", 1e6},
+                               {"beta", 0.2}, {"C", 2e4},  {"P", 4}};
+const FailureCriterion plastic_failure{FailureCriterion::Kind::plastic_strain, 0.12};
+const std::array<BatchCase, 9> laws{
     BatchCase{"elastic_tet4", "elastic", {{"E", 1e6}, {"nu", 0.3}}, Formulation::tet4},
     BatchCase{"elastic_anp", "elastic", {{"E", 1e6}, {"nu", 0.49}}, Formulation::tet4_anp},
     BatchCase{"mooney_rivlin_tet4", "mooney_rivlin", seed_liver_mooney_rivlin(), Formulation::tet4},
     BatchCase{"mooney_rivlin_anp", "mooney_rivlin", mooney, Formulation::tet4_anp},
     BatchCase{
         "elastic_prony_tet4", "elastic", {{"E", 1e6}, {"nu", 0.45}}, Formulation::tet4, prony},
-    BatchCase{"mooney_rivlin_prony_anp", "mooney_rivlin", mooney, Formulation::tet4_anp, prony}};
+    BatchCase{"mooney_rivlin_prony_anp", "mooney_rivlin", mooney, Formulation::tet4_anp, prony},
+    BatchCase{"plastic_tet4", "plastic_kinematic", plastic, Formulation::tet4},
+    BatchCase{"plastic_rate_anp", "plastic_kinematic", plastic_rate, Formulation::tet4_anp},
+    BatchCase{"plastic_failure_tet4",
+              "plastic_kinematic",
+              plastic,
+              Formulation::tet4,
+              {},
+              plastic_failure}};
 
 std::vector<KernelCase> kernel_cases() {
   std::vector<KernelCase> cases;
