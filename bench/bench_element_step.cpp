@@ -37,10 +37,6 @@ void BM_plastic_kinematic_tet4(benchmark::State& st) {
 void scalar_and_batch(benchmark::internal::Benchmark* b) {
   b->ArgsProduct({{1, 2}, {1, 0}})->Unit(benchmark::kMillisecond)->UseRealTime();
 }
-// Laws without a lane-wise update: the default setting (batch) runs the scalar kernel.
-void default_kernel(benchmark::internal::Benchmark* b) {
-  b->ArgsProduct({{1, 2}, {0}})->Unit(benchmark::kMillisecond)->UseRealTime();
-}
 
 } // namespace
 
@@ -55,6 +51,6 @@ BENCHMARK(BM_mooney_rivlin_anp_in_cache)
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 BENCHMARK(BM_mooney_rivlin_prony_anp)->Apply(scalar_and_batch);
-BENCHMARK(BM_plastic_kinematic_tet4)->Apply(default_kernel);
+BENCHMARK(BM_plastic_kinematic_tet4)->Apply(scalar_and_batch);
 
 BENCHMARK_MAIN();

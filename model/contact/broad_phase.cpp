@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 
 namespace blunt {
 
@@ -99,17 +100,19 @@ CandidateLists find_candidates(const ContactSurface& slave, const ContactSurface
   return out;
 }
 
-void keep_possible_nearest(CandidateLists& candidates, const ContactSurface& slave,
-                           const ContactSurface& master, const std::vector<Vec3>& x, real margin) {
+CandidateLists faces_near_nearest(const CandidateLists& candidates,
+                                  const std::vector<index_t>& slots, const ContactSurface& slave,
+                                  const ContactSurface& master, const std::vector<Vec3>& x,
+                                  real extra) {
   CandidateLists kept;
-  kept.offsets.reserve(candidates.offsets.size());
-  kept.faces.reserve(candidates.faces.size());
+  kept.offsets.reserve(slots.size() + 1); // offsets starts at {0}
   std::vector<real> distance;
-  const auto ns = static_cast<index_t>(slave.nodes.size());
-  for (index_t k = 0; k < ns && k + 1 < static_cast<index_t>(candidates.offsets.size()); ++k) {
+  for (const index_t k : slots) {
     const index_t node = slave.nodes[k];
     const Vec3& p = x[node];
-    const index_t first = candidates.offsets[k], last = candidates.offsets[k + 1];
+    const bool listed = k + 1 < static_cast<index_t>(candidates.offsets.size());
+    const index_t first = listed ? candidates.offsets[k] : 0;
+    const index_t last = listed ? candidates.offsets[k + 1] : 0;
     distance.assign(last - first, std::numeric_limits<real>::infinity());
     real nearest = std::numeric_limits<real>::infinity();
     for (index_t c = first; c < last; ++c) {
@@ -120,14 +123,20 @@ void keep_possible_nearest(CandidateLists& candidates, const ContactSurface& sla
       nearest = std::min(nearest, distance[c - first]);
     }
     // The factor covers nearest_face's tie tolerance (1e-9 relative) and rounding.
-    const real reach = (nearest + 2 * margin) * (1 + 1e-6);
+    const real reach = (nearest + extra) * (1 + 1e-6);
     for (index_t c = first; c < last; ++c)
       if (distance[c - first] <= reach) kept.faces.push_back(candidates.faces[c]);
     kept.offsets.push_back(static_cast<index_t>(kept.faces.size()));
   }
-  while (kept.offsets.size() < candidates.offsets.size())
-    kept.offsets.push_back(static_cast<index_t>(kept.faces.size()));
-  candidates = std::move(kept);
+  return kept;
+}
+
+void keep_possible_nearest(CandidateLists& candidates, const ContactSurface& slave,
+                           const ContactSurface& master, const std::vector<Vec3>& x, real margin) {
+  std::vector<index_t> every(slave.nodes.size());
+  std::iota(every.begin(), every.end(), 0);
+  // A face farther than the nearest by more than twice the margin stays farther.
+  candidates = faces_near_nearest(candidates, every, slave, master, x, 2 * margin);
 }
 
 } // namespace blunt

@@ -25,4 +25,13 @@ CandidateLists find_candidates(const ContactSurface& slave, const ContactSurface
 void keep_possible_nearest(CandidateLists& candidates, const ContactSurface& slave,
                            const ContactSurface& master, const std::vector<Vec3>& x, real margin);
 
+// For the slave slots `slots` (in that order: the result is indexed by position in `slots`),
+// the faces of their candidate lists no farther from the node than its nearest face plus
+// `extra`, at positions x; faces holding the node are dropped. While the node and the faces
+// then move, together, by at most extra / 2, the nearest face among these is the nearest of all.
+CandidateLists faces_near_nearest(const CandidateLists& candidates,
+                                  const std::vector<index_t>& slots, const ContactSurface& slave,
+                                  const ContactSurface& master, const std::vector<Vec3>& x,
+                                  real extra);
+
 } // namespace blunt

@@ -1,5 +1,6 @@
 #include "model/contact/kinematic_predictor.hpp"
 
+#include "model/contact/broad_phase.hpp"
 #include "model/contact/nearest_face.hpp"
 #include "model/contact/pseudo_normal.hpp"
 #include "model/contact/release_count.hpp"
@@ -23,6 +24,41 @@ Vec3 free_velocity(const Model& m, const SolverState& s, index_t n, real dt_v) {
          dt_v * m.gravity_fraction(n) * m.gravity;
 }
 
+namespace {
+
+// Remakes the side's nearest_candidates at the predicted positions xp where they are missing or
+// the active slave nodes and the master's nodes have drifted, together, more than half the
+// reach from where the lists were made: until then the nearest face among them is the nearest
+// of all the candidates (faces_near_nearest), so the hits are those of the full lists, bit for
+// bit, at a fraction of the distance tests.
+void refresh_nearest_candidates(ContactSide& side, const ContactSurface& slave,
+                                const ContactSurface& master, const std::vector<Vec3>& xp) {
+  const std::vector<index_t>& slots = side.active;
+  bool remake = side.nearest_candidates.offsets.size() != slots.size() + 1 ||
+                side.nearest_master_x.size() != master.nodes.size();
+  if (!remake) {
+    real slave_drift = 0, master_drift = 0;
+    for (size_t i = 0; i < slots.size(); ++i)
+      slave_drift = std::max(slave_drift,
+                             (xp[slave.nodes[slots[i]]] - side.nearest_slave_x[i]).squaredNorm());
+    for (size_t j = 0; j < master.nodes.size(); ++j)
+      master_drift =
+          std::max(master_drift, (xp[master.nodes[j]] - side.nearest_master_x[j]).squaredNorm());
+    remake = std::sqrt(slave_drift) + std::sqrt(master_drift) > 0.5 * side.nearest_reach;
+  }
+  if (!remake) return;
+  side.nearest_candidates =
+      faces_near_nearest(side.candidates, slots, slave, master, xp, side.nearest_reach);
+  side.nearest_slave_x.clear();
+  for (const index_t k : slots)
+    side.nearest_slave_x.push_back(xp[slave.nodes[k]]);
+  side.nearest_master_x.clear();
+  for (const index_t n : master.nodes)
+    side.nearest_master_x.push_back(xp[n]);
+}
+
+} // namespace
+
 std::vector<Vec3> predict_slave_hits(const Model& m, SolverState& s, const ContactSurface& slave,
                                      const ContactSurface& master, ContactSide& side,
                                      const LastHits& last, real dt_v, real dt,
@@ -37,6 +73,8 @@ std::vector<Vec3> predict_slave_hits(const Model& m, SolverState& s, const Conta
     xp[n] = s.x[n] + dt * v_free[i];
   }
   const SurfaceFans fans = closest_point_gap ? surface_fans(master) : SurfaceFans{};
+  refresh_nearest_candidates(side, slave, master, xp);
+  const CandidateLists& nearest_lists = side.nearest_candidates;
   // Each slot writes only its own hit: the result does not depend on the thread count.
 #pragma omp parallel for schedule(dynamic, 64) if (na >= parallel_threshold / 4)
   for (index_t i = 0; i < na; ++i) {
@@ -44,7 +82,7 @@ std::vector<Vec3> predict_slave_hits(const Model& m, SolverState& s, const Conta
     ContactHit& hit = side.hits[k];
     if (!(s.mass[n] > 0)) continue; // an orphan node left by erosion
     const NearestFace nf =
-        nearest_face(xp[n], n, k, side.candidates, master, xp, AnyFace{}, last.nearest[i]);
+        nearest_face(xp[n], n, i, nearest_lists, master, xp, AnyFace{}, last.nearest[i]);
     hit.nearest = nf.face;
     if (closest_point_gap) {
       // Inside by the pseudo-normal at the closest point, the gap to that point.

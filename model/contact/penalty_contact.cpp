@@ -230,6 +230,10 @@ void search_if_due(const ContactPair& pair, const ContactState& cs, ContactPairS
     candidates = find_candidates(*surface[side], *surface[1 - side], x, pair.margin);
     if (pair.method == ContactMethod::penalty)
       keep_possible_nearest(candidates, *surface[side], *surface[1 - side], x, pair.margin);
+    // The kinematic predictor's shorter lists, remade from these at its next step. A tenth of
+    // the margin: a step moves a node micrometres, so they last tens of steps.
+    ps.sides[side].nearest_candidates = CandidateLists{};
+    ps.sides[side].nearest_reach = 0.1 * pair.margin;
   }
   if (pair.method != ContactMethod::tied) // tied pairs keep the hits made at their first step
     for (int side = 0; side < 2; ++side)

@@ -29,8 +29,15 @@ struct ContactHit {  // one slave node in contact with one master face, this ste
   index_t nearest = -1; // the nearest candidate face, in contact or not (the next search's hint)
 };
 
-struct ContactSide { // the nodes of one surface against the faces of the other
-  CandidateLists candidates;
+struct ContactSide {         // the nodes of one surface against the faces of the other
+  CandidateLists candidates; // the faces each slave node could touch before the next search
+  // Kinematic pairs: by active index, the candidates that can still be the slot's nearest face
+  // while its node and the master's nodes stay, together, within nearest_reach of where they
+  // were predicted when the lists were made (nearest_slave_x, nearest_master_x); remade when
+  // they drift farther, and after each search (contact/kinematic_predictor.cpp).
+  CandidateLists nearest_candidates;
+  std::vector<Vec3> nearest_slave_x, nearest_master_x;
+  real nearest_reach = 0;             // m
   std::vector<Vec3> tangential_force; // per slave node slot, carried from step to step
   std::vector<ContactHit> hits;       // per slave node slot
   // The slots the narrow phase visits, ascending: those with candidate faces at the last search
