@@ -59,6 +59,28 @@ void refresh_nearest_candidates(ContactSide& side, const ContactSurface& slave,
 
 } // namespace
 
+ClosestPointHit judge_closest_point(const Vec3& p, index_t nearest, index_t held,
+                                    const ContactSurface& master, const SurfaceFans& fans,
+                                    const std::vector<Vec3>& x) {
+  ClosestPointHit hit;
+  if (nearest < 0) return hit;
+  const SurfacePoint sp = closest_surface_point(p, nearest, master, fans, x);
+  const real gap = (sp.point - p).norm();
+  if (!sp.inside(p) || !(gap > 0)) return hit;
+  if (gap > master.face_depth_limit[nearest]) {
+    if (held >= 0) hit.verdict = ClosestPointVerdict::released;
+    return hit;
+  }
+  if (is_released(held, p, -1, 0, master, x)) {
+    hit.verdict = ClosestPointVerdict::released;
+    return hit;
+  }
+  hit.verdict = ClosestPointVerdict::contact;
+  hit.point = sp;
+  hit.gap = gap;
+  return hit;
+}
+
 std::vector<Vec3> predict_slave_hits(const Model& m, SolverState& s, const ContactSurface& slave,
                                      const ContactSurface& master, ContactSide& side,
                                      const LastHits& last, real dt_v, real dt,
@@ -86,18 +108,13 @@ std::vector<Vec3> predict_slave_hits(const Model& m, SolverState& s, const Conta
     hit.nearest = nf.face;
     if (closest_point_gap) {
       // Inside by the pseudo-normal at the closest point, the gap to that point.
-      if (nf.face < 0) continue;
-      const SurfacePoint sp = closest_surface_point(xp[n], nf.face, master, fans, xp);
-      const Vec3 to_surface = sp.point - xp[n];
-      const real gap = to_surface.norm();
-      if (!sp.inside(xp[n]) || !(gap > 0)) continue;
-      hit.released = gap > master.face_depth_limit[nf.face] ||
-                     is_released(last.face[i], xp[n], -1, 0, master, xp);
-      if (hit.released) continue;
+      const ClosestPointHit c = judge_closest_point(xp[n], nf.face, last.face[i], master, fans, xp);
+      hit.released = c.verdict == ClosestPointVerdict::released;
+      if (c.verdict != ClosestPointVerdict::contact) continue;
       hit.face = nf.face;
-      hit.weights = sp.weights;
-      hit.penetration = gap;
-      hit.force = to_surface / gap;
+      hit.weights = c.point.weights;
+      hit.penetration = c.gap;
+      hit.force = (c.point.point - xp[n]) / c.gap;
       continue;
     }
     hit.released = is_released(last.face[i], xp[n], nf.face, nf.depth(), master, xp);

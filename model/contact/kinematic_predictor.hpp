@@ -4,6 +4,7 @@
 // their nearest master face (at the master's predicted positions) are the pair's constraints.
 #pragma once
 
+#include "model/contact/pseudo_normal.hpp"
 #include "model/data/state.hpp"
 
 #include <vector>
@@ -37,6 +38,28 @@ Vec3 free_velocity(const Model& m, const SolverState& s, index_t n, real dt_v);
 // vertex's fan changes from step to step: closing the plane's gap in one step then throws the
 // node sideways (the coarse torso's liver in its lumps: tangential velocities growing 0.5 -> 9
 // -> 42 m/s over three steps, then the run blew up).
+// The closest-point judgement of one slave node at p whose nearest candidate face is `nearest`
+// (-1: none), held by face `held` at the last step (-1: none): a contact (inside by the
+// pseudo-normal, gap within the face's depth limit), a release, or nothing.
+//
+// Deeper than the depth limit, a node the pair held at the last step has gone through: a step
+// moves a node micrometres, the limit is a fraction of a face. One it did not hold cannot have
+// got there in a step, and is beyond the reach of its candidate list instead: the broad phase
+// lists every face within a depth limit of a node, not necessarily its nearest, and the
+// pseudo-normal test holds only at the nearest point of the whole surface. Such a node is
+// nothing. (Found on the default torso at 5.89 ms: a lump node 6.1 mm outside the liver, judged
+// inside face 2905 at 7.8 mm because the nearer faces of that face's fan were not its
+// candidates, was reported released.)
+enum class ClosestPointVerdict { none, contact, released };
+struct ClosestPointHit {
+  ClosestPointVerdict verdict = ClosestPointVerdict::none;
+  SurfacePoint point; // set for a contact
+  real gap = 0;       // m, for a contact
+};
+ClosestPointHit judge_closest_point(const Vec3& p, index_t nearest, index_t held,
+                                    const ContactSurface& master, const SurfaceFans& fans,
+                                    const std::vector<Vec3>& x);
+
 std::vector<Vec3> predict_slave_hits(const Model& m, SolverState& s, const ContactSurface& slave,
                                      const ContactSurface& master, ContactSide& side,
                                      const LastHits& last, real dt_v, real dt,

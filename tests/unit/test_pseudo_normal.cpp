@@ -3,6 +3,7 @@
 // dimpled pyramid). Inside is known exactly: -1 + s <= z <= -0.5 + s / 2 with s = |x| + |y| <= 1.
 // For points near the dimple (its four concave edges and its concave vertex), the test agrees
 // with that everywhere, and the closest point is the surface's.
+#include "model/contact/kinematic_predictor.hpp"
 #include "model/contact/nearest_face.hpp"
 #include "model/contact/pseudo_normal.hpp"
 
@@ -71,6 +72,40 @@ TEST(PseudoNormal, TellsInsideFromOutsideAtConcaveEdgesAndVertices) {
   EXPECT_GT(points, 2000);
   EXPECT_GT(inside, points / 4); // both sides are sampled
   EXPECT_LT(inside, 3 * points / 4);
+}
+
+} // namespace
+} // namespace blunt
+
+namespace blunt {
+namespace {
+
+// judge_closest_point (contact/kinematic_predictor.hpp) on the dimpled octahedron with a depth
+// limit of 0.2: a node far outside, judged by a face that is not its nearest (as a candidate
+// list that does not reach its nearest face gives), is neither a contact nor a release unless
+// the pair held it at the last step; a node just inside, by its nearest face, is a contact.
+TEST(ClosestPointVerdict, AFarNodeJudgedByAFaceNotItsNearestIsNoContactAndNoRelease) {
+  Dimple d = dimpled_octahedron();
+  d.surface.face_depth_limit.assign(d.surface.faces.size(), 0.2);
+  const SurfaceFans fans = surface_fans(d.surface);
+  const Vec3 below(0, 0, -3); // 2 below the bottom vertex
+  ASSERT_FALSE(inside_exactly(below));
+  // Dimple face 0's closest point is the concave top vertex, whose pseudo-normal points up:
+  // "inside", 2.5 deep - the premise.
+  const SurfacePoint wrong = closest_surface_point(below, 0, d.surface, fans, d.x);
+  ASSERT_TRUE(wrong.inside(below));
+  EXPECT_EQ(judge_closest_point(below, 0, -1, d.surface, fans, d.x).verdict,
+            ClosestPointVerdict::none);
+  EXPECT_EQ(judge_closest_point(below, 0, 0, d.surface, fans, d.x).verdict,
+            ClosestPointVerdict::released);
+  // Under the dimple, 0.03 below it: a contact at its nearest face, with the normal gap.
+  const Vec3 just_inside(0.2, 0.2, -0.33);
+  ASSERT_TRUE(inside_exactly(just_inside));
+  const NearestFace nf = nearest_face(just_inside, -1, 0, d.all_faces, d.surface, d.x);
+  const ClosestPointHit hit = judge_closest_point(just_inside, nf.face, -1, d.surface, fans, d.x);
+  EXPECT_EQ(hit.verdict, ClosestPointVerdict::contact);
+  // The dimple over x, y > 0 is the plane z = -0.5 + (x + y) / 2: normal (1, 1, -2) / sqrt(6).
+  EXPECT_NEAR(hit.gap, 0.03 * 2 / std::sqrt(6.0), 1e-12);
 }
 
 } // namespace
