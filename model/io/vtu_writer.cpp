@@ -55,33 +55,51 @@ std::string to_text(double v) {
   return std::string(buf, end);
 }
 
+// Base64 of a byte stream, written in blocks: a frame of the coarse torso is 11 MB, and an
+// ostream::write per 4 characters made writing it most of a punch's output time.
 class Base64Stream {
 public:
-  explicit Base64Stream(std::ostream& out) : out_(out) {}
+  explicit Base64Stream(std::ostream& out) : out_(out) { buffer_.reserve(kBlock + 4); }
   void put(const void* data, std::size_t n) {
     const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) {
+    std::size_t i = 0;
+    for (; filled_ != 0 && i < n; ++i) { // complete a triple begun by the last call
       triple_[filled_++] = bytes[i];
       if (filled_ == 3) emit(3);
     }
+    for (; i + 3 <= n; i += 3) {
+      triple_[0] = bytes[i], triple_[1] = bytes[i + 1], triple_[2] = bytes[i + 2];
+      emit(3);
+    }
+    for (; i < n; ++i)
+      triple_[filled_++] = bytes[i];
   }
   void finish() {
     if (filled_ > 0) emit(filled_);
+    flush();
   }
 
 private:
+  static constexpr std::size_t kBlock = 1 << 16; // characters
   void emit(int n) {
     static constexpr char kAlphabet[] =
         "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     for (int k = n; k < 3; ++k)
       triple_[k] = 0;
     const unsigned v = (triple_[0] << 16) | (triple_[1] << 8) | triple_[2];
-    char quad[4] = {kAlphabet[(v >> 18) & 63], kAlphabet[(v >> 12) & 63],
-                    n > 1 ? kAlphabet[(v >> 6) & 63] : '=', n > 2 ? kAlphabet[v & 63] : '='};
-    out_.write(quad, 4);
+    buffer_.push_back(kAlphabet[(v >> 18) & 63]);
+    buffer_.push_back(kAlphabet[(v >> 12) & 63]);
+    buffer_.push_back(n > 1 ? kAlphabet[(v >> 6) & 63] : '=');
+    buffer_.push_back(n > 2 ? kAlphabet[v & 63] : '=');
     filled_ = 0;
+    if (buffer_.size() >= kBlock) flush();
+  }
+  void flush() {
+    out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+    buffer_.clear();
   }
   std::ostream& out_;
+  std::string buffer_;
   unsigned char triple_[3] = {0, 0, 0};
   int filled_ = 0;
 };
