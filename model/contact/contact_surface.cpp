@@ -60,6 +60,26 @@ void extract_boundary(ContactSurface& s, const std::vector<unsigned char>& tet_a
   }
   std::sort(s.nodes.begin(), s.nodes.end());
   s.nodes.erase(std::unique(s.nodes.begin(), s.nodes.end()), s.nodes.end());
+  index_surface_topology(s);
+}
+
+void index_surface_topology(ContactSurface& s) {
+  s.face_slots.assign(s.faces.size(), {0, 0, 0});
+  for (size_t f = 0; f < s.faces.size(); ++f)
+    for (int i = 0; i < 3; ++i)
+      s.face_slots[f][i] = static_cast<index_t>(
+          std::lower_bound(s.nodes.begin(), s.nodes.end(), s.faces[f][i]) - s.nodes.begin());
+  s.fan_offsets.assign(s.nodes.size() + 1, 0);
+  for (const auto& slots : s.face_slots)
+    for (const index_t k : slots)
+      ++s.fan_offsets[static_cast<size_t>(k) + 1];
+  for (size_t k = 0; k < s.nodes.size(); ++k)
+    s.fan_offsets[k + 1] += s.fan_offsets[k];
+  s.fan_faces.resize(static_cast<size_t>(s.fan_offsets.back()));
+  std::vector<index_t> fill(s.fan_offsets.begin(), s.fan_offsets.end() - 1);
+  for (size_t f = 0; f < s.face_slots.size(); ++f)
+    for (const index_t k : s.face_slots[f])
+      s.fan_faces[static_cast<size_t>(fill[static_cast<size_t>(k)]++)] = static_cast<index_t>(f);
 }
 
 void compute_penalty_data(ContactSurface& s, const std::vector<Vec3>& x,
@@ -70,7 +90,6 @@ void compute_penalty_data(ContactSurface& s, const std::vector<Vec3>& x,
   s.face_size.assign(nf, 0);
   s.face_area.assign(nf, 0);
   s.node_area.assign(s.nodes.size(), 0);
-  s.face_slots.assign(nf, {0, 0, 0});
   std::vector<real>& node_area = s.node_area;
   std::vector<real> node_volume(s.nodes.size(), 0);
   // A rigid part does not deform, so a node inside it is always nearest to the face it came in
@@ -108,10 +127,8 @@ void compute_penalty_data(ContactSurface& s, const std::vector<Vec3>& x,
     s.face_depth_limit[f] =
         s.rigid ? rigid_depth_limit
                 : 0.5 * std::max(tet4::min_altitude(X, volume), 0.5 * s.face_size[f]);
-    for (int i = 0; i < 3; ++i) {
-      s.face_slots[f][i] = static_cast<index_t>(slot(face[i]));
-      node_area[slot(face[i])] += area / 3;
-    }
+    for (const index_t k : s.face_slots[f])
+      node_area[static_cast<size_t>(k)] += area / 3;
   }
   for (size_t t = 0; t < s.tets.size(); ++t) {
     if (!tet_alive.empty() && !tet_alive[t]) continue;

@@ -14,6 +14,10 @@ namespace blunt {
 // their sorted node triples.
 void extract_boundary(ContactSurface& s, const std::vector<unsigned char>& tet_alive);
 
+// face_slots and the fans (fan_offsets, fan_faces: each slot's faces, ascending) from faces and
+// nodes; extract_boundary ends with it.
+void index_surface_topology(ContactSurface& s);
+
 // Fills the penalty data from positions x (reference or current).
 void compute_penalty_data(ContactSurface& s, const std::vector<Vec3>& x,
                           const std::vector<unsigned char>& tet_alive);

@@ -60,11 +60,10 @@ void refresh_nearest_candidates(ContactSide& side, const ContactSurface& slave,
 } // namespace
 
 ClosestPointHit judge_closest_point(const Vec3& p, index_t nearest, index_t held,
-                                    const ContactSurface& master, const SurfaceFans& fans,
-                                    const std::vector<Vec3>& x) {
+                                    const ContactSurface& master, const std::vector<Vec3>& x) {
   ClosestPointHit hit;
   if (nearest < 0) return hit;
-  const SurfacePoint sp = closest_surface_point(p, nearest, master, fans, x);
+  const SurfacePoint sp = closest_surface_point(p, nearest, master, x);
   const real gap = (sp.point - p).norm();
   if (!sp.inside(p) || !(gap > 0)) return hit;
   if (gap > master.face_depth_limit[nearest]) {
@@ -94,7 +93,6 @@ std::vector<Vec3> predict_slave_hits(const Model& m, SolverState& s, const Conta
     v_free[i] = free_velocity(m, s, n, dt_v);
     xp[n] = s.x[n] + dt * v_free[i];
   }
-  const SurfaceFans fans = closest_point_gap ? surface_fans(master) : SurfaceFans{};
   refresh_nearest_candidates(side, slave, master, xp);
   const CandidateLists& nearest_lists = side.nearest_candidates;
   // Each slot writes only its own hit: the result does not depend on the thread count.
@@ -108,7 +106,7 @@ std::vector<Vec3> predict_slave_hits(const Model& m, SolverState& s, const Conta
     hit.nearest = nf.face;
     if (closest_point_gap) {
       // Inside by the pseudo-normal at the closest point, the gap to that point.
-      const ClosestPointHit c = judge_closest_point(xp[n], nf.face, last.face[i], master, fans, xp);
+      const ClosestPointHit c = judge_closest_point(xp[n], nf.face, last.face[i], master, xp);
       hit.released = c.verdict == ClosestPointVerdict::released;
       if (c.verdict != ClosestPointVerdict::contact) continue;
       hit.face = nf.face;

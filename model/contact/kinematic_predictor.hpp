@@ -57,8 +57,7 @@ struct ClosestPointHit {
   real gap = 0;       // m, for a contact
 };
 ClosestPointHit judge_closest_point(const Vec3& p, index_t nearest, index_t held,
-                                    const ContactSurface& master, const SurfaceFans& fans,
-                                    const std::vector<Vec3>& x);
+                                    const ContactSurface& master, const std::vector<Vec3>& x);
 
 std::vector<Vec3> predict_slave_hits(const Model& m, SolverState& s, const ContactSurface& slave,
                                      const ContactSurface& master, ContactSide& side,

@@ -52,9 +52,6 @@ constexpr real bond_tolerance = 1e-2;
 void mark_bonded(const ContactSurface& slave, const ContactSurface& master, const SolverState& s,
                  ContactSide& side) {
   side.bonded.assign(slave.nodes.size(), 0);
-  SurfaceFans fans = surface_fans(slave);
-  side.node_face_offsets = std::move(fans.offsets);
-  side.node_faces = std::move(fans.faces);
   for (size_t k = 0; k < slave.nodes.size(); ++k) {
     const index_t n = slave.nodes[k];
     const NearestFace nf =
@@ -67,10 +64,9 @@ void mark_bonded(const ContactSurface& slave, const ContactSurface& master, cons
 
 // Whether one of the slave surface's faces at slot k faces the master face of unit normal n
 // (their normals more than 120 degrees apart, current x).
-bool faces_it(const ContactSurface& slave, const ContactSide& side, index_t k, const Vec3& n,
-              const std::vector<Vec3>& x) {
-  for (index_t i = side.node_face_offsets[k]; i < side.node_face_offsets[k + 1]; ++i) {
-    const auto& f = slave.faces[side.node_faces[i]];
+bool faces_it(const ContactSurface& slave, index_t k, const Vec3& n, const std::vector<Vec3>& x) {
+  for (index_t i = slave.fan_offsets[k]; i < slave.fan_offsets[k + 1]; ++i) {
+    const auto& f = slave.faces[slave.fan_faces[i]];
     const Vec3 normal = (x[f[1]] - x[f[0]]).cross(x[f[2]] - x[f[0]]);
     if (normal.dot(n) < -0.5 * normal.norm()) return true;
   }
@@ -106,7 +102,7 @@ void detect_node(const ContactPair& pair, const PairSides& ps, const SolverState
   if (bonded && nearest.face >= 0 && nearest.depth() <= 0)
     nearest =
         nearest_face(s.x[n], n, k, side.candidates, master, s.x, [&](const TriangleProjection& t) {
-          return t.signed_distance >= 0 && faces_it(slave, side, k, t.normal, s.x);
+          return t.signed_distance >= 0 && faces_it(slave, k, t.normal, s.x);
         });
   if (nearest.face >= 0 && !over_face(nearest.projection)) nearest.face = -1; // beside it
   const real best = nearest.depth();
@@ -120,7 +116,7 @@ void detect_node(const ContactPair& pair, const PairSides& ps, const SolverState
   // when it comes back behind one, so the pull always starts from zero (no snap).
   const bool pulled = !side.bonded.empty() && side.bonded[k] && best <= 0 && nearest.face >= 0 &&
                       (held >= 0 || s.step == 0) &&
-                      faces_it(slave, side, k, nearest.projection.normal, s.x);
+                      faces_it(slave, k, nearest.projection.normal, s.x);
   const bool beyond =
       hit.face >= 0 && (pulled ? -best > master.face_depth_limit[hit.face]
                                : best <= 0 || best > master.face_depth_limit[hit.face]);

@@ -28,24 +28,8 @@ real corner_angle(const ContactSurface& s, index_t f, int a, const std::vector<V
 
 } // namespace
 
-SurfaceFans surface_fans(const ContactSurface& surface) {
-  SurfaceFans fans;
-  fans.offsets.assign(surface.nodes.size() + 1, 0);
-  for (const auto& slots : surface.face_slots)
-    for (const index_t k : slots)
-      ++fans.offsets[k + 1];
-  for (size_t k = 0; k < surface.nodes.size(); ++k)
-    fans.offsets[k + 1] += fans.offsets[k];
-  fans.faces.resize(static_cast<size_t>(fans.offsets.back()));
-  std::vector<index_t> fill(fans.offsets.begin(), fans.offsets.end() - 1);
-  for (size_t f = 0; f < surface.face_slots.size(); ++f)
-    for (const index_t k : surface.face_slots[f])
-      fans.faces[fill[k]++] = static_cast<index_t>(f);
-  return fans;
-}
-
 SurfacePoint closest_surface_point(const Vec3& p, index_t face, const ContactSurface& surface,
-                                   const SurfaceFans& fans, const std::vector<Vec3>& x) {
+                                   const std::vector<Vec3>& x) {
   const auto& n = surface.faces[face];
   SurfacePoint sp;
   sp.point = closest_point_on_triangle(p, x[n[0]], x[n[1]], x[n[2]]);
@@ -64,15 +48,15 @@ SurfacePoint closest_surface_point(const Vec3& p, index_t face, const ContactSur
     sp.pseudo_normal = unit_normal(surface, face, x);
   } else if (zeros == 1) { // on the edge opposite corner `opposite`: the faces that share it
     const index_t a = slots[(opposite + 1) % 3], b = slots[(opposite + 2) % 3];
-    for (index_t i = fans.offsets[a]; i < fans.offsets[a + 1]; ++i) {
-      const auto& other = surface.face_slots[fans.faces[i]];
+    for (index_t i = surface.fan_offsets[a]; i < surface.fan_offsets[a + 1]; ++i) {
+      const auto& other = surface.face_slots[surface.fan_faces[i]];
       if (std::find(other.begin(), other.end(), b) != other.end())
-        sp.pseudo_normal += unit_normal(surface, fans.faces[i], x);
+        sp.pseudo_normal += unit_normal(surface, surface.fan_faces[i], x);
     }
   } else { // on corner `vertex`: every face around it, by its angle there
     const index_t k = slots[vertex];
-    for (index_t i = fans.offsets[k]; i < fans.offsets[k + 1]; ++i) {
-      const index_t f = fans.faces[i];
+    for (index_t i = surface.fan_offsets[k]; i < surface.fan_offsets[k + 1]; ++i) {
+      const index_t f = surface.fan_faces[i];
       const auto& fs = surface.face_slots[f];
       const int corner = static_cast<int>(std::find(fs.begin(), fs.end(), k) - fs.begin());
       sp.pseudo_normal += corner_angle(surface, f, corner, x) * unit_normal(surface, f, x);

@@ -14,11 +14,6 @@
 
 namespace blunt {
 
-struct SurfaceFans { // the faces around each node of a surface (CSR over its slots)
-  std::vector<index_t> offsets, faces;
-};
-SurfaceFans surface_fans(const ContactSurface& surface);
-
 struct SurfacePoint {
   Vec3 point = Vec3::Zero();     // the closest point of the face
   std::array<real, 3> weights{}; // its barycentric coordinates on the face
@@ -27,8 +22,8 @@ struct SurfacePoint {
 };
 
 // The closest point to p of face `face` (the surface's nearest face to p) and its pseudo-normal,
-// at positions x.
+// at positions x (the surface's fans, index_surface_topology, give the faces around a vertex).
 SurfacePoint closest_surface_point(const Vec3& p, index_t face, const ContactSurface& surface,
-                                   const SurfaceFans& fans, const std::vector<Vec3>& x);
+                                   const std::vector<Vec3>& x);
 
 } // namespace blunt

@@ -47,7 +47,6 @@ struct ContactSide {         // the nodes of one surface against the faces of th
   // Pairs with separate = false: 1 for the slots that started on the other surface (bonded: the
   // spring holds them in tension too); made at the first pass.
   std::vector<unsigned char> bonded;
-  std::vector<index_t> node_face_offsets, node_faces; // CSR: the slave faces at each slot
 };
 
 struct ContactPairState {

@@ -30,6 +30,7 @@ struct ContactSurface {
   std::vector<real> face_area;        // reference area, m^2
   std::vector<real> node_area;        // reference tributary area (a third of each face), m^2
   std::vector<std::array<index_t, 3>> face_slots; // the faces' nodes as slots in `nodes`
+  std::vector<index_t> fan_offsets, fan_faces;    // CSR over the slots: the faces around each
 };
 
 } // namespace blunt

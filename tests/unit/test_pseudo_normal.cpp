@@ -3,6 +3,7 @@
 // dimpled pyramid). Inside is known exactly: -1 + s <= z <= -0.5 + s / 2 with s = |x| + |y| <= 1.
 // For points near the dimple (its four concave edges and its concave vertex), the test agrees
 // with that everywhere, and the closest point is the surface's.
+#include "model/contact/contact_surface.hpp"
 #include "model/contact/kinematic_predictor.hpp"
 #include "model/contact/nearest_face.hpp"
 #include "model/contact/pseudo_normal.hpp"
@@ -33,7 +34,7 @@ Dimple dimpled_octahedron() {
   }
   for (index_t n = 0; n < 6; ++n)
     d.surface.nodes.push_back(n);
-  d.surface.face_slots = d.surface.faces; // node n is slot n
+  index_surface_topology(d.surface); // node n is slot n
   d.all_faces.offsets = {0, static_cast<index_t>(d.surface.faces.size())};
   for (index_t f = 0; f < static_cast<index_t>(d.surface.faces.size()); ++f)
     d.all_faces.faces.push_back(f);
@@ -47,7 +48,6 @@ bool inside_exactly(const Vec3& p) {
 
 TEST(PseudoNormal, TellsInsideFromOutsideAtConcaveEdgesAndVertices) {
   const Dimple d = dimpled_octahedron();
-  const SurfaceFans fans = surface_fans(d.surface);
 
   std::mt19937 rng(7);
   std::uniform_real_distribution<real> xy(-0.6, 0.6), dz(-0.08, 0.08);
@@ -59,7 +59,7 @@ TEST(PseudoNormal, TellsInsideFromOutsideAtConcaveEdgesAndVertices) {
     if (std::abs(x) + std::abs(y) > 0.9) continue;
     const NearestFace nf = nearest_face(p, -1, 0, d.all_faces, d.surface, d.x);
     ASSERT_GE(nf.face, 0);
-    const SurfacePoint sp = closest_surface_point(p, nf.face, d.surface, fans, d.x);
+    const SurfacePoint sp = closest_surface_point(p, nf.face, d.surface, d.x);
     EXPECT_EQ(sp.inside(p), inside_exactly(p)) << p.transpose();
     real nearest = 1e9; // over every face
     for (const auto& f : d.surface.faces)
@@ -87,22 +87,20 @@ namespace {
 TEST(ClosestPointVerdict, AFarNodeJudgedByAFaceNotItsNearestIsNoContactAndNoRelease) {
   Dimple d = dimpled_octahedron();
   d.surface.face_depth_limit.assign(d.surface.faces.size(), 0.2);
-  const SurfaceFans fans = surface_fans(d.surface);
   const Vec3 below(0, 0, -3); // 2 below the bottom vertex
   ASSERT_FALSE(inside_exactly(below));
   // Dimple face 0's closest point is the concave top vertex, whose pseudo-normal points up:
   // "inside", 2.5 deep - the premise.
-  const SurfacePoint wrong = closest_surface_point(below, 0, d.surface, fans, d.x);
+  const SurfacePoint wrong = closest_surface_point(below, 0, d.surface, d.x);
   ASSERT_TRUE(wrong.inside(below));
-  EXPECT_EQ(judge_closest_point(below, 0, -1, d.surface, fans, d.x).verdict,
-            ClosestPointVerdict::none);
-  EXPECT_EQ(judge_closest_point(below, 0, 0, d.surface, fans, d.x).verdict,
+  EXPECT_EQ(judge_closest_point(below, 0, -1, d.surface, d.x).verdict, ClosestPointVerdict::none);
+  EXPECT_EQ(judge_closest_point(below, 0, 0, d.surface, d.x).verdict,
             ClosestPointVerdict::released);
   // Under the dimple, 0.03 below it: a contact at its nearest face, with the normal gap.
   const Vec3 just_inside(0.2, 0.2, -0.33);
   ASSERT_TRUE(inside_exactly(just_inside));
   const NearestFace nf = nearest_face(just_inside, -1, 0, d.all_faces, d.surface, d.x);
-  const ClosestPointHit hit = judge_closest_point(just_inside, nf.face, -1, d.surface, fans, d.x);
+  const ClosestPointHit hit = judge_closest_point(just_inside, nf.face, -1, d.surface, d.x);
   EXPECT_EQ(hit.verdict, ClosestPointVerdict::contact);
   // The dimple over x, y > 0 is the plane z = -0.5 + (x + y) / 2: normal (1, 1, -2) / sqrt(6).
   EXPECT_NEAR(hit.gap, 0.03 * 2 / std::sqrt(6.0), 1e-12);
