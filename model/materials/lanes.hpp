@@ -137,21 +137,6 @@ template <int W>
   return {col(0, 0), col(1, 1), col(2, 2), col(1, 2), col(0, 2), col(0, 1)};
 }
 
-// F S F^T, as push_forward.
-template <int W>
-[[gnu::always_inline]] inline LaneSym6<W> lanes_push_forward(const LaneMat3<W>& F,
-                                                             const LaneSym6<W>& S) {
-  const LaneMat3<W> Sm{S[0], S[5], S[4], S[5], S[1], S[3], S[4], S[3], S[2]};
-  LaneMat3<W> T; // F S
-  for (int i = 0; i < 3; ++i)
-    for (int q = 0; q < 3; ++q)
-      T[3 * i + q] = F[3 * i] * Sm[q] + F[3 * i + 1] * Sm[3 + q] + F[3 * i + 2] * Sm[6 + q];
-  const auto entry = [&](int i, int j) {
-    return T[3 * i] * F[3 * j] + T[3 * i + 1] * F[3 * j + 1] + T[3 * i + 2] * F[3 * j + 2];
-  };
-  return {entry(0, 0), entry(1, 1), entry(2, 2), entry(1, 2), entry(0, 2), entry(0, 1)};
-}
-
 template <int W> [[gnu::always_inline]] inline LaneSym6<W> lanes_square(const LaneSym6<W>& a) {
   const Lanes<W> xx = a[0], yy = a[1], zz = a[2], yz = a[3], xz = a[4], xy = a[5];
   return {xx * xx + xy * xy + xz * xz, xy * xy + yy * yy + yz * yz, xz * xz + yz * yz + zz * zz,

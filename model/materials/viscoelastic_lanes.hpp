@@ -9,6 +9,7 @@
 #pragma once
 
 #include "model/materials/lanes.hpp"
+#include "model/materials/symmetric_eigen3.hpp"
 #include "model/materials/viscoelastic.hpp"
 
 #include <type_traits>
@@ -55,7 +56,7 @@ update_lanes(const Viscoelastic<Base>& law, const LaneMat3<W>& F, Lanes<W> J_vol
       states[l].dev_E_prev[k] = e[k][l];
 
   const V J = lanes_determinant<W>(F);
-  const LaneSym6<W> P = lanes_push_forward<W>(F, S);
+  const LaneSym6<W> P = sym6_congruence(F, S); // F S F^T, as push_forward
   const V inv_J = 1 / J;
   for (int k = 0; k < 6; ++k)
     out.cauchy[k] += P[k] * inv_J;
