@@ -78,6 +78,7 @@ SurfaceSource read_surface(TableReader& s, const std::filesystem::path& case_dir
                      "\"-30 deg\"] (plain numbers are radians)");
   }
   surface.bottom_center = s.optional_vec("bottom_center");
+  surface.height_scale = s.number("height_scale");
   surface.height_exponent = s.number("height_exponent");
   surface.reference_mass = s.optional_number("reference_mass");
   if (surface.height_exponent != 0 && !(surface.mass && surface.reference_mass))

@@ -73,6 +73,10 @@ constexpr ParamSpec surface_specs[] = {
            "angles about x, then y, then z (world axes), about the centroid"),
     vector("bottom_center", dim::length, any, std::nullopt,
            "where the bottom-face centre of the bounding box goes", "not moved"),
+    number("height_scale", dim::none, closed(0.2, 5), 1.0,
+           "laid height: stretch z by this factor and x, y by its inverse square root (volume "
+           "kept), after the rotation, e.g. 0.6 for an excised organ slumped on a plate; 1: the "
+           "file's shape"),
     number("height_exponent", dim::none, closed(-1, 1), 0.0,
            "allometric height: stretch z by (mass / reference_mass)^height_exponent and x, y by "
            "its inverse square root (volume kept), after the rotation; 0: the file's shape"),

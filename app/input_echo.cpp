@@ -191,6 +191,7 @@ json surface_echo(const SurfaceSource& s) {
       .set("mass", s.mass ? json(*s.mass) : json(nullptr))
       .set("rotate", vec(s.rotate))
       .set("bottom_center", optional_vec(s.bottom_center))
+      .set("height_scale", s.height_scale)
       .set("height_exponent", s.height_exponent)
       .set("reference_mass", s.reference_mass ? json(*s.reference_mass) : json(nullptr))
       .done();

@@ -55,11 +55,14 @@ Simulated evaluate(const Comparison& c, const CsvTable& histories, const nlohman
     s.note = "never in contact";
     return s;
   }
-  if (c.kind == Comparison::Kind::peak_strain) {
+  if (c.kind == Comparison::Kind::peak_strain || c.kind == Comparison::Kind::at_peak_compression) {
     double largest = 0;
-    for (size_t i = first; i < value.size(); ++i)
-      largest = std::max(largest, std::abs(travel[i] - travel[first]) / *height);
-    s.value = largest;
+    size_t at = first;
+    for (size_t i = first; i < value.size(); ++i) {
+      const double strain = std::abs(travel[i] - travel[first]) / *height;
+      if (strain > largest) largest = strain, at = i; // the first row of the largest
+    }
+    s.value = c.kind == Comparison::Kind::peak_strain ? largest : c.sign * value[at];
     s.note = "initial height " + std::to_string(*height * 1e3) + " mm";
     return s;
   }

@@ -47,21 +47,23 @@ Comparison read_comparison(TableReader& t, const CsvTable& data) {
     c.kind = Comparison::Kind::peak;
   } else if (kind == "at_strain") {
     c.kind = Comparison::Kind::at_strain;
-    c.travel = t.required_string("travel", "plate_node.uz");
+    c.travel = t.required_string("travel", "plate.uz");
     c.strain_column = t.required_string("strain", "peak_strain_pct");
     c.height_part = t.required_string("height_part", "liver");
     c.strain_scale = t.quantity("strain_scale", dim::none).value_or(1.0);
     if (data.column(c.strain_column) < 0)
       t.fail("strain", "the data table has no column '" + c.strain_column + "'",
              "use a column of " + data.file);
-  } else if (kind == "peak_strain") {
-    c.kind = Comparison::Kind::peak_strain;
-    c.travel = t.required_string("travel", "plate_node.uz");
+  } else if (kind == "peak_strain" || kind == "at_peak_compression") {
+    c.kind = kind == "peak_strain" ? Comparison::Kind::peak_strain
+                                   : Comparison::Kind::at_peak_compression;
+    c.travel = t.required_string("travel", "plate.uz");
     c.height_part = t.required_string("height_part", "liver");
   } else {
     t.fail("kind", "unknown comparison kind '" + kind + "'",
            "use \"peak\" (largest value over the run), \"at_strain\" (value at the measured "
-           "strain) or \"peak_strain\" (the largest compression)");
+           "strain), \"peak_strain\" (the largest compression) or \"at_peak_compression\" "
+           "(value at the largest compression)");
   }
   t.check_unknown_keys();
   return c;

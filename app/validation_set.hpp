@@ -16,9 +16,13 @@ struct TemplateParameter { // {{name}} <- the row's `column` times scale, as "<v
 
 struct Comparison {
   enum class Kind {
-    peak,       // the largest value of `value` (times sign) over the run
-    at_strain,  // `value` when the compression reaches the row's measured strain
-    peak_strain // the largest compression |travel - travel at first contact| / height
+    peak,        // the largest value of `value` (times sign) over the run
+    at_strain,   // `value` when the compression reaches the row's measured strain
+    peak_strain, // the largest compression |travel - travel at first contact| / height
+    // `value` at the time of the largest compression: Sparks et al. 2007 define the peak
+    // force so ("at the time of maximum liver compression", seed 000), which is below the
+    // largest force where a rate-dependent force has fallen by the time the impactor stops
+    at_peak_compression
   } kind = Kind::peak;
   std::string name;
   std::string measured_column; // measured value in the data table
@@ -26,8 +30,8 @@ struct Comparison {
   std::string seed_column;     // the seed study's own simulated value (optional)
   std::string value;           // histories.csv column
   double sign = 1;
-  // at_strain and peak_strain (whose `value` is the contact force that marks first contact):
-  // compression = |travel - travel at first contact| over the initial height of
+  // at_strain, peak_strain and at_peak_compression (whose `value` is the contact force that marks
+  // first contact): compression = |travel - travel at first contact| over the initial height of
   // `height_part` (its bounding box along z, from report.json); the row's strain is
   // strain_column times strain_scale (0.01 for a column in per cent).
   std::string travel, strain_column, height_part;

@@ -42,8 +42,10 @@ TriangleSurface load_surface_part(const PartCase& part, real density) {
     require_closed_manifold(surface, src.file); // before its enclosed volume means anything
     if (src.mass) scale_to_mass(surface, density, *src.mass, src.file);
     if (src.rotate != Vec3::Zero()) rotate_about_centroid(surface, src.rotate);
-    if (src.height_exponent != 0) { // both masses are there (checked when the case was read)
-      const real s = std::pow(*src.mass / *src.reference_mass, src.height_exponent);
+    if (src.height_scale != 1 || src.height_exponent != 0) {
+      real s = src.height_scale; // with an exponent, both masses are there (checked on reading)
+      if (src.height_exponent != 0)
+        s *= std::pow(*src.mass / *src.reference_mass, src.height_exponent);
       stretch_about_centroid(surface, Vec3(1 / std::sqrt(s), 1 / std::sqrt(s), s));
     }
     const BoundingBox box = bounding_box(surface.vertices);

@@ -101,10 +101,13 @@ struct SurfaceSource {
   std::optional<real> mass;          // kg, with the part material's density
   Vec3 rotate = Vec3::Zero();        // rad about x, then y, then z (world axes), about the centroid
   std::optional<Vec3> bottom_center; // m: where the bottom-face centre of the bounding box goes
-  // Allometric height (after the rotation): the surface is stretched along z by
-  // s = (mass / reference_mass)^height_exponent and by 1 / sqrt(s) along x and y, keeping its
-  // volume, so that organs of one shape but another mass can be made flatter or taller in
-  // proportion (height ~ mass^(1/3 + height_exponent)). 0: the shape of the file.
+  // Laid height (after the rotation): the surface is stretched along z by
+  // s = height_scale (mass / reference_mass)^height_exponent and by 1 / sqrt(s) along x and y,
+  // keeping its volume. height_scale makes every organ of the file's shape flatter or taller
+  // (an excised organ that slumps on a plate is flatter than the in-situ shape of the file);
+  // height_exponent does it in proportion to the mass (height ~ mass^(1/3 + height_exponent)).
+  // 1 and 0: the shape of the file.
+  real height_scale = 1;
   real height_exponent = 0;
   std::optional<real> reference_mass; // kg; required with a non-zero height_exponent
   InputLocation where;                // the file key of the surface = { ... } entry

@@ -46,6 +46,7 @@ std::vector<std::string> history_columns(const Model& model) {
       break;
     case HistoryChannel::Kind::part:
       cols.push_back(h.name + ".kinetic_energy");
+      append_vec(cols, h.name + ".u"); // the displacement of its centre of mass
       append_vec(cols, h.name + ".v");
       append_vec(cols, h.name + ".f");
       break;
@@ -90,12 +91,13 @@ std::vector<real> history_row(const Model& model, const SolverState& s, real dt,
     case HistoryChannel::Kind::part: {
       const Part& part = model.parts[h.part];
       real ke = 0, m = 0;
-      Vec3 p = Vec3::Zero(), f = Vec3::Zero();
+      Vec3 mu = Vec3::Zero(), p = Vec3::Zero(), f = Vec3::Zero(); // mu: sum of m u
       if (part.rigid_body >= 0) {
         const RigidBody& body = model.rigid_bodies[part.rigid_body];
         const RigidBodyState& rs = s.rigid[part.rigid_body];
         ke = rigid_kinetic_energy(body, rs);
         m = body.mass;
+        mu = body.mass * (rs.center - body.center0);
         p = body.mass * rs.velocity_full_step;
         f = rs.force;
       } else {
@@ -105,12 +107,14 @@ std::vector<real> history_row(const Model& model, const SolverState& s, real dt,
             const Vec3 v = full_step_velocity(model, s, n);
             ke += 0.5 * s.mass[n] * v.squaredNorm();
             m += s.mass[n];
+            mu += s.mass[n] * (s.x[n] - model.x0[n]);
             p += s.mass[n] * v;
             f += s.f_int[n];
           }
         }
       }
       row.push_back(ke);
+      push(m > 0 ? Vec3(mu / m) : Vec3::Zero());
       push(m > 0 ? Vec3(p / m) : Vec3::Zero());
       push(f);
       break;

@@ -59,6 +59,39 @@ TEST(KidneyMesh, AHeightExponentMakesTheOrganFlatterAtTheSameMass) {
   EXPECT_NEAR(eb.y() / ea.y(), std::pow(2.0, 0.25), 0.01);
 }
 
+// height_scale: the same stretch for every mass (an excised organ slumped on its plate). Scale
+// 0.5 with exponent 0.5 at twice the reference mass gives s = 0.5 * 2^0.5 along z, 1/sqrt(s)
+// along x and y, the mass unchanged.
+TEST(KidneyMesh, AHeightScaleFlattensTheOrganAtTheSameMassAndComposesWithTheExponent) {
+  const auto plain = build_model(kidney_case(), nullptr);
+  const auto flat = build_model(kidney_case(R"(height_scale = 0.5)"), nullptr);
+  const auto both = build_model(
+      kidney_case(R"(height_scale = 0.5, height_exponent = 0.5, reference_mass = "36.5 g")"),
+      nullptr);
+  const ModelSummary plain_summary = summarize(*plain), flat_summary = summarize(*flat),
+                     both_summary = summarize(*both);
+  const PartSummary &a = kidney_of(plain_summary), &b = kidney_of(flat_summary),
+                    &c = kidney_of(both_summary);
+  EXPECT_NEAR(b.mass, a.mass, 1e-9);
+  EXPECT_NEAR(c.mass, a.mass, 1e-9);
+  const Vec3 ea = a.box_max - a.box_min, eb = b.box_max - b.box_min, ec = c.box_max - c.box_min;
+  EXPECT_NEAR(eb.z() / ea.z(), 0.5, 0.01);
+  EXPECT_NEAR(eb.x() / ea.x(), std::sqrt(2.0), 0.015);
+  EXPECT_NEAR(eb.y() / ea.y(), std::sqrt(2.0), 0.015);
+  const double s = 0.5 * std::sqrt(2.0);
+  EXPECT_NEAR(ec.z() / ea.z(), s, 0.01);
+  EXPECT_NEAR(ec.x() / ea.x(), 1 / std::sqrt(s), 0.01);
+}
+
+TEST(KidneyMesh, AHeightScaleOutsideItsBoundsIsRefusedWithTheKey) {
+  try {
+    kidney_case("height_scale = 0.1");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, "part[1].surface.height_scale");
+  }
+}
+
 TEST(KidneyMesh, AHeightExponentWithoutAReferenceMassIsRefusedWithTheKey) {
   try {
     kidney_case("height_exponent = -0.5");

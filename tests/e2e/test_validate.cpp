@@ -123,6 +123,12 @@ TEST(ValidationMetrics, ValueAtStrainIsInterpolatedFromFirstContact) {
   EXPECT_NE(too_far.note.find("not reached"), std::string::npos) << too_far.note;
   c.kind = Comparison::Kind::peak;
   EXPECT_NEAR(*evaluate(c, h, report, 0).value, 50, 1e-12);
+  // The largest compression is at the last row, (0.03 - 0.001) / 0.1 = 0.29, where the force
+  // has fallen from its peak of 50 to 40: Sparks's definition of the peak force takes the 40.
+  c.kind = Comparison::Kind::peak_strain;
+  EXPECT_NEAR(*evaluate(c, h, report, 0).value, 0.29, 1e-12);
+  c.kind = Comparison::Kind::at_peak_compression;
+  EXPECT_NEAR(*evaluate(c, h, report, 0).value, 40, 1e-12);
 }
 
 } // namespace

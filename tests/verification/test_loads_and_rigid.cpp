@@ -17,6 +17,7 @@ TEST(Gravity, UnsupportedBlockFallsFreelyAndGravityWorkBecomesKineticEnergy) {
   c.parts.push_back(block_part("block", "gel", Vec3::Zero(), Vec3(0.02, 0.02, 0.02), {2, 2, 2}));
   c.gravity = Vec3(0, 0, -9.81);
   c.histories.push_back(node_history("corner", Vec3(0, 0, 0)));
+  c.histories.push_back(target_history(HistoryCase::Kind::part, "block"));
   RecordingObserver rec;
   ASSERT_TRUE(run_model(*build_model(c), rec).completed);
   const auto& last = rec.rows.back();
@@ -25,6 +26,8 @@ TEST(Gravity, UnsupportedBlockFallsFreelyAndGravityWorkBecomesKineticEnergy) {
   // A uniform body force on a free body: no deformation, exact free fall.
   EXPECT_NEAR(last[rec.column("corner.vz")], -9.81 * t, 1e-9);
   EXPECT_NEAR(last[rec.column("corner.uz")], -0.5 * 9.81 * t * t, 1e-9);
+  EXPECT_NEAR(last[rec.column("block.uz")], -0.5 * 9.81 * t * t, 1e-9); // its centre of mass
+  EXPECT_NEAR(last[rec.column("block.ux")], 0, 1e-15);
   const real mass = 1000 * 0.02 * 0.02 * 0.02;
   EXPECT_NEAR(last[rec.column("kinetic_energy")], 0.5 * mass * std::pow(9.81 * t, 2), 1e-9);
   EXPECT_NEAR(last[rec.column("external_work")], last[rec.column("kinetic_energy")], 1e-9);
@@ -99,6 +102,10 @@ TEST(RigidBody, GivenMassAndRestrictedMotionsAreHonoured) {
   EXPECT_NEAR(last[rec.column("fist.vy")], -9.81 * t, 1e-9);
   EXPECT_NEAR(last[rec.column("fist.vz")], 0, 1e-12);
   EXPECT_NEAR(last[rec.column("fist.vx")], 1, 1e-12);
+  // The centre's displacement: uniform motion in x, free fall in y, none in z.
+  EXPECT_NEAR(last[rec.column("fist.ux")], t, 1e-9);
+  EXPECT_NEAR(last[rec.column("fist.uy")], -0.5 * 9.81 * t * t, 1e-9);
+  EXPECT_NEAR(last[rec.column("fist.uz")], 0, 1e-15);
   // Spinning about z only: every node keeps its z coordinate.
   for (const index_t n : model->rigid_bodies[0].nodes)
     EXPECT_NEAR(rec.frames.back().positions[n].z(), model->x0[n].z(), 1e-12);
