@@ -179,6 +179,28 @@ void select(CalibrationOutcome& o, const std::vector<size_t>& candidates, size_t
               "at most and is not adopted.";
 }
 
+// A sentence for the verdict on each target where the final model's held-out mean absolute
+// error is no better than that of no model at all (calibrate::held_out_mean_errors).
+std::string against_no_model(const CalibrationOutcome& o, const CalibrationModel& m) {
+  std::string s;
+  for (size_t t = 0; t < o.targets.size(); ++t) {
+    double model = 0, none = 0;
+    for (size_t i = 0; i < o.no_model_errors.size(); ++i) {
+      model += std::abs(m.cv.held_out[i][t]);
+      none += std::abs(o.no_model_errors[i][t]);
+    }
+    if (!(model >= none)) continue;
+    const double n = static_cast<double>(o.no_model_errors.size());
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  " Held out, %s predicts %s no better than no model: %.1f %% mean absolute "
+                  "error against %.1f %% for the other cases' geometric mean.",
+                  m.name.c_str(), o.targets[t].c_str(), 100 * model / n, 100 * none / n);
+    s += text;
+  }
+  return s;
+}
+
 // An adopted model is the explanation only if its held-out residual follows no covariate (a
 // permutation p below alpha over the number of targets times covariates, Bonferroni) and no
 // parameter sits at a bound (where the data would push it further, unseen). Otherwise it
@@ -311,6 +333,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
       o.models.resize(0);
     } else {
       const std::vector<std::vector<double>> measured = measured_of(o);
+      o.no_model_errors = calibrate::held_out_mean_errors(measured);
       std::vector<std::vector<double>> before_errors;
       for (const size_t u : o.used)
         before_errors.push_back(o.cases[u].before_error);
@@ -383,6 +406,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
       o.after_model = o.models[after].name;
       o.ranking_after = rank_residuals(o, o.models[after].cv.held_out);
       if (o.chosen >= 0) check_adopted(o);
+      o.verdict += against_no_model(o, o.models[after]);
     }
     o.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

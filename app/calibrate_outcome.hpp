@@ -25,8 +25,10 @@ struct CalibrationOutcome {
   std::string command;
   std::vector<std::string> targets;
   std::vector<std::string> covariate_names, covariate_units;
-  std::vector<CalibrationCase> cases;   // every case of the set
-  std::vector<size_t> used;             // indices into cases, fitted
+  std::vector<CalibrationCase> cases; // every case of the set
+  std::vector<size_t> used;           // indices into cases, fitted
+  // [used case][target]: the reference without a model (calibrate::held_out_mean_errors)
+  std::vector<std::vector<double>> no_model_errors;
   std::vector<CalibrationModel> models; // [0] the baseline, then baseline + each candidate
   std::vector<size_t> candidates_tried; // model indices compared with their base
   std::vector<size_t> base_of;          // per model: the model it extends (itself for [0])

@@ -296,6 +296,7 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
 
   md << "## Error before and after\n\n| model | target | cases | mean signed | mean absolute | "
         "RMS |\n|---|---|---:|---:|---:|---:|\n";
+  md_summary_rows(md, o, "no model (the others' geometric mean), held out", o.no_model_errors);
   md_summary_rows(md, o, "before (baseline, start values)", before_errors(o));
   for (const CalibrationModel& m : o.models) {
     if (!m.analysed) continue;
@@ -303,6 +304,9 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
     if (!m.verified_errors.empty())
       md_summary_rows(md, o, m.name + ", solver at the full fit", m.verified_errors);
   }
+  md << "\nThe first row is the reference without a model: each case predicted, held out, by the "
+        "geometric mean of the other cases' measured values. A model above it has learnt "
+        "nothing from the cases' set-ups that the measurements' average does not hold.\n";
   const int shown = o.chosen >= 0 ? o.chosen : o.partial;
   if (shown >= 0) {
     const CalibrationModel& m = o.models[shown];
@@ -397,6 +401,7 @@ std::string write_calibration_results(const fs::path& dir, const CalibrationSet&
   }
   j["cases"] = cases;
   if (!o.models.empty()) {
+    j["no_model_summary"] = summaries_json(o, o.no_model_errors);
     j["before_summary"] = summaries_json(o, before_errors(o));
     j["ranking_before"] = ranking_json(o, o.ranking_before);
     ordered_json models = ordered_json::array();

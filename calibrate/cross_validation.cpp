@@ -63,4 +63,27 @@ CrossValidation leave_one_out(const FitProblem& p) {
   return cv;
 }
 
+std::vector<std::vector<double>>
+held_out_mean_errors(const std::vector<std::vector<double>>& measured) {
+  const size_t n = measured.size(), targets = n ? measured.front().size() : 0;
+  std::vector<std::vector<double>> errors(n, std::vector<double>(targets, NAN));
+  if (n < 2) return errors;
+  for (size_t t = 0; t < targets; ++t) {
+    bool positive = true;
+    for (const auto& m : measured)
+      positive = positive && m[t] > 0;
+    // Sums over all cases once, then each case's own term taken out (in logs when positive).
+    double sum = 0;
+    for (const auto& m : measured)
+      sum += positive ? std::log(m[t]) : m[t];
+    for (size_t i = 0; i < n; ++i) {
+      const double own = positive ? std::log(measured[i][t]) : measured[i][t];
+      const double others = (sum - own) / static_cast<double>(n - 1);
+      const double predicted = positive ? std::exp(others) : others;
+      errors[i][t] = (predicted - measured[i][t]) / measured[i][t];
+    }
+  }
+  return errors;
+}
+
 } // namespace blunt::calibrate

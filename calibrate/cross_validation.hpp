@@ -40,6 +40,13 @@ struct CrossValidation {
 
 CrossValidation leave_one_out(const FitProblem& p);
 
+// The reference without a model: each case's targets predicted, held out, by the geometric
+// mean of the other cases' measured values (the arithmetic mean for a target with a value
+// <= 0). A model that does not beat it has learnt nothing from the covariates that the
+// measurements' average does not already hold. Returns relative errors [case][target].
+std::vector<std::vector<double>>
+held_out_mean_errors(const std::vector<std::vector<double>>& measured);
+
 // The jackknife standard error of one parameter from its leave-one-out estimates.
 double jackknife_standard_error(const std::vector<double>& estimates);
 

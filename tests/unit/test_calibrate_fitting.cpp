@@ -98,6 +98,19 @@ TEST(CalibrateCrossValidation, RecoversAKnownParameterAndPredictsLeftOutCases) {
   EXPECT_NEAR(jackknife_standard_error({2.75, 2.5, 2.25, 2.0, 1.75}), std::sqrt(2.5 / 5), 1e-12);
 }
 
+// The no-model reference: measured 1, 2, 4 are predicted by the geometric mean of the other
+// two, sqrt(8), sqrt(4) and sqrt(2); a target with a negative value uses the arithmetic mean.
+TEST(CalibrateCrossValidation, NoModelReferencePredictsEachCaseByTheOthersMean) {
+  const auto e = held_out_mean_errors({{1, -1}, {2, 1}, {4, 3}});
+  ASSERT_EQ(e.size(), 3u);
+  EXPECT_NEAR(e[0][0], std::sqrt(8.0) - 1, 1e-14);
+  EXPECT_NEAR(e[1][0], 0, 1e-14);
+  EXPECT_NEAR(e[2][0], (std::sqrt(2.0) - 4) / 4, 1e-14);
+  EXPECT_NEAR(e[0][1], (2 - -1) / -1.0, 1e-14); // (1 + 3) / 2 against -1
+  EXPECT_NEAR(e[1][1], (1 - 1) / 1.0, 1e-14);   // (-1 + 3) / 2 against 1
+  EXPECT_NEAR(e[2][1], (0 - 3) / 3.0, 1e-14);   // (-1 + 1) / 2 against 3
+}
+
 TEST(CalibrateSelection, ImprovementOnEveryCaseIsSignificantAndABiasIsFound) {
   std::vector<std::vector<double>> before, after, biased;
   for (int i = 0; i < 8; ++i) {
