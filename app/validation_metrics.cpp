@@ -60,7 +60,10 @@ Simulated evaluate(const Comparison& c, const CsvTable& histories, const nlohman
     size_t at = first;
     for (size_t i = first; i < value.size(); ++i) {
       const double strain = std::abs(travel[i] - travel[first]) / *height;
-      if (strain > largest) largest = strain, at = i; // the first row of the largest
+      if (strain > largest) { // the first row of the largest
+        largest = strain;
+        at = i;
+      }
     }
     s.value = c.kind == Comparison::Kind::peak_strain ? largest : c.sign * value[at];
     s.note = "initial height " + std::to_string(*height * 1e3) + " mm";
