@@ -117,6 +117,12 @@ set = { "material[tissue].viscoelastic.G2" = "40 kPa", "material[tissue].viscoel
     EXPECT_LT((*m)["solver_at_fit_summary"][t]["rms_pct"].get<double>(), 2 * 100 * noise_level)
         << t;
   }
+  // The forces rise with the speed, so the model beats the reference without a model (each
+  // block predicted by the others' geometric mean), and the verdict does not say otherwise.
+  for (const std::string t : {"peak_force", "peak_strain"})
+    EXPECT_GT(j["no_model_summary"][t]["rms_pct"].get<double>(), 2 * held_out_rms(*m, t)) << t;
+  EXPECT_EQ(j["verdict"].get<std::string>().find("no better than no model"), std::string::npos)
+      << j["verdict"];
   EXPECT_TRUE(fs::exists(f.path / "out/calibration.md"));
   EXPECT_TRUE(fs::exists(f.path / "out/residuals.csv"));
   // The residual-against-covariate figures (gnuplot, scripts/install-deps.sh): PNG files.
