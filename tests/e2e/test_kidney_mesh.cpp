@@ -83,23 +83,25 @@ TEST(KidneyMesh, AHeightScaleFlattensTheOrganAtTheSameMassAndComposesWithTheExpo
   EXPECT_NEAR(ec.x() / ea.x(), 1 / std::sqrt(s), 0.01);
 }
 
-TEST(KidneyMesh, AHeightScaleOutsideItsBoundsIsRefusedWithTheKey) {
+// The error that reading the kidney's case with `shape` raises (none: an empty one).
+InputError refusal(const std::string& shape) {
   try {
-    kidney_case("height_scale = 0.1");
-    FAIL() << "accepted";
+    kidney_case(shape);
   } catch (const InputError& e) {
-    EXPECT_EQ(e.where().key, "part[1].surface.height_scale");
+    return e;
   }
+  ADD_FAILURE() << "accepted: " << shape;
+  return InputError({}, "", "");
+}
+
+TEST(KidneyMesh, AHeightScaleOutsideItsBoundsIsRefusedWithTheKey) {
+  EXPECT_EQ(refusal("height_scale = 0.1").where().key, "part[1].surface.height_scale");
 }
 
 TEST(KidneyMesh, AHeightExponentWithoutAReferenceMassIsRefusedWithTheKey) {
-  try {
-    kidney_case("height_exponent = -0.5");
-    FAIL() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.where().key, "part[1].surface.height_exponent");
-    EXPECT_NE(std::string(e.what()).find("reference_mass"), std::string::npos) << e.what();
-  }
+  const InputError e = refusal("height_exponent = -0.5");
+  EXPECT_EQ(e.where().key, "part[1].surface.height_exponent");
+  EXPECT_NE(std::string(e.what()).find("reference_mass"), std::string::npos) << e.what();
 }
 
 } // namespace
