@@ -113,6 +113,27 @@ void mark_failed_cases(const CalibrationRuns& runs, const std::vector<Calibratio
   }
 }
 
+// Near-replicates among the used cases, by the validation set's template parameters (the inputs
+// every case is built from), with the baseline's own spread over each pair.
+void find_replicates(const CalibrationSet& set, CalibrationOutcome& o,
+                     const std::vector<std::vector<double>>& measured) {
+  std::vector<std::vector<double>> inputs;
+  for (const size_t u : o.used) {
+    std::vector<double>& in = inputs.emplace_back();
+    for (const TemplateParameter& p : set.validation.parameters)
+      in.push_back(column_value(set, o.cases[u].row, {p.column, p.scale}));
+  }
+  o.replicate_tolerance = set.replicate_tolerance;
+  o.replicates = calibrate::near_replicate_floor(inputs, measured, set.replicate_tolerance);
+  for (const calibrate::NearReplicatePair& pair : o.replicates.pairs) {
+    std::vector<double>& spread = o.replicate_model_spread.emplace_back();
+    for (size_t t = 0; t < o.targets.size(); ++t)
+      spread.push_back(
+          calibrate::relative_difference(o.cases[o.used[pair.first]].before_simulated[t],
+                                         o.cases[o.used[pair.second]].before_simulated[t]));
+  }
+}
+
 std::vector<std::vector<double>> measured_of(const CalibrationOutcome& o) {
   std::vector<std::vector<double>> m;
   for (const size_t u : o.used)
@@ -334,6 +355,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
     } else {
       const std::vector<std::vector<double>> measured = measured_of(o);
       o.no_model_errors = calibrate::held_out_mean_errors(measured);
+      find_replicates(set, o, measured);
       std::vector<std::vector<double>> before_errors;
       for (const size_t u : o.used)
         before_errors.push_back(o.cases[u].before_error);

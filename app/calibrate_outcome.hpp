@@ -4,6 +4,7 @@
 #include "app/calibrate_model.hpp"
 #include "app/calibrate_runs.hpp"
 #include "calibrate/covariate_ranking.hpp"
+#include "calibrate/near_replicates.hpp"
 #include "calibrate/work_bound.hpp"
 
 #include <optional>
@@ -29,6 +30,12 @@ struct CalibrationOutcome {
   std::vector<size_t> used;           // indices into cases, fitted
   // [used case][target]: the reference without a model (calibrate::held_out_mean_errors)
   std::vector<std::vector<double>> no_model_errors;
+  // Near-replicates among the used cases (pair indices into `used`) and the floor their scatter
+  // puts under any model of the declared inputs; per pair and target, the baseline's own
+  // relative difference between the two (how far the model itself tells them apart).
+  calibrate::ReplicateFloor replicates;
+  std::vector<std::vector<double>> replicate_model_spread;
+  double replicate_tolerance = 0.05;
   std::vector<CalibrationModel> models; // [0] the baseline, then baseline + each candidate
   std::vector<size_t> candidates_tried; // model indices compared with their base
   std::vector<size_t> base_of;          // per model: the model it extends (itself for [0])

@@ -76,6 +76,28 @@ ordered_json summaries_json(const CalibrationOutcome& o,
   return j;
 }
 
+ordered_json replicates_json(const CalibrationOutcome& o) {
+  ordered_json pairs = ordered_json::array();
+  for (size_t p = 0; p < o.replicates.pairs.size(); ++p) {
+    const calibrate::NearReplicatePair& pair = o.replicates.pairs[p];
+    ordered_json floor = ordered_json::object(), spread = ordered_json::object();
+    for (size_t t = 0; t < o.targets.size(); ++t) {
+      floor[o.targets[t]] = pct(pair.floor[t]);
+      spread[o.targets[t]] = pct(o.replicate_model_spread[p][t]);
+    }
+    pairs.push_back({{"cases", {o.cases[o.used[pair.first]].id, o.cases[o.used[pair.second]].id}},
+                     {"input_difference_pct", pct(pair.input_difference)},
+                     {"floor_pct", floor},
+                     {"baseline_spread_pct", spread}});
+  }
+  ordered_json floor = ordered_json::object();
+  for (size_t t = 0; t < o.targets.size(); ++t)
+    floor[o.targets[t]] = pct(o.replicates.mean_absolute[t]);
+  return {{"tolerance_pct", pct(o.replicate_tolerance)},
+          {"pairs", pairs},
+          {"mean_absolute_floor_pct", floor}};
+}
+
 ordered_json ranking_json(const CalibrationOutcome& o,
                           const std::vector<std::vector<calibrate::CovariateEffect>>& r) {
   ordered_json j = ordered_json::object();
@@ -174,6 +196,42 @@ void write_csv(const fs::path& path, const CalibrationOutcome& o) {
       }
 }
 
+// The near-replicates (calibrate/near_replicates.hpp): pairs of cases built from nearly the same
+// inputs, and the error their scatter leaves to any model of those inputs.
+void md_replicates(std::ostream& md, const CalibrationOutcome& o) {
+  md << "\n### Near-replicates (every template parameter within " << g4(pct(o.replicate_tolerance))
+     << " %)\n\n";
+  if (o.replicates.pairs.empty()) {
+    md << "None: no two fitted cases were built from inputs this close.\n";
+    return;
+  }
+  md << "| cases | largest input difference |";
+  for (const std::string& t : o.targets)
+    md << " " << t << " measured | scatter floor | baseline's own spread |";
+  md << "\n|---|---:|";
+  for (size_t t = 0; t < o.targets.size(); ++t)
+    md << "---|---:|---:|";
+  md << "\n";
+  for (size_t p = 0; p < o.replicates.pairs.size(); ++p) {
+    const calibrate::NearReplicatePair& pair = o.replicates.pairs[p];
+    const CalibrationCase &a = o.cases[o.used[pair.first]], &b = o.cases[o.used[pair.second]];
+    md << "| " << a.id << " & " << b.id << " | " << f1(pct(pair.input_difference)) << " % |";
+    for (size_t t = 0; t < o.targets.size(); ++t)
+      md << " " << g4(a.measured[t]) << " / " << g4(b.measured[t]) << " | "
+         << f1(pct(pair.floor[t])) << " % | " << f1(pct(o.replicate_model_spread[p][t])) << " % |";
+    md << "\n";
+  }
+  md << "\nA model of these inputs that gives the two cases of a pair one value errs, summed over "
+        "the pair, by at least the scatter floor |a - b| / max(|a|, |b|), whatever its "
+        "parameters. Over the "
+     << o.used.size() << " fitted cases that is a mean absolute error of at least";
+  for (size_t t = 0; t < o.targets.size(); ++t)
+    md << (t ? "," : "") << " " << f1(pct(o.replicates.mean_absolute[t])) << " % in "
+       << o.targets[t];
+  md << ". The baseline's own spread shows how far the model tells the pair apart (when it is "
+        "well under the floor, the floor holds for the model to within about that spread).\n";
+}
+
 void md_summary_rows(std::ostream& md, const CalibrationOutcome& o, const std::string& label,
                      const std::vector<std::vector<double>>& errors) {
   for (size_t t = 0; t < o.targets.size(); ++t) {
@@ -232,6 +290,7 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
     md << " | " << (k.dropped.empty() ? "yes" : "no: " + k.dropped) << " |\n";
   }
   if (o.models.empty()) return;
+  md_replicates(md, o);
 
   md << "\n## Residuals before (baseline at its start values)\n\n| case |";
   for (const std::string& t : o.targets)
@@ -304,6 +363,11 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
     if (!m.verified_errors.empty())
       md_summary_rows(md, o, m.name + ", solver at the full fit", m.verified_errors);
   }
+  if (!o.replicates.pairs.empty())
+    for (size_t t = 0; t < o.targets.size(); ++t)
+      md << "| floor: the near-replicates' scatter (any model of the inputs) | " << o.targets[t]
+         << " | " << o.used.size() << " | - | >= " << f1(pct(o.replicates.mean_absolute[t]))
+         << " % | - |\n";
   md << "\nThe first row is the reference without a model: each case predicted, held out, by the "
         "geometric mean of the other cases' measured values. A model above it has learnt "
         "nothing from the cases' set-ups that the measurements' average does not hold.\n";
@@ -402,6 +466,7 @@ std::string write_calibration_results(const fs::path& dir, const CalibrationSet&
   j["cases"] = cases;
   if (!o.models.empty()) {
     j["no_model_summary"] = summaries_json(o, o.no_model_errors);
+    j["near_replicates"] = replicates_json(o);
     j["before_summary"] = summaries_json(o, before_errors(o));
     j["ranking_before"] = ranking_json(o, o.ranking_before);
     ordered_json models = ordered_json::array();

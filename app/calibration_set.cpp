@@ -280,6 +280,12 @@ CalibrationSet read_calibration_set(const std::string& path, const std::string& 
   set.alpha = root.quantity("alpha", dim::none).value_or(0.05);
   if (!(set.alpha > 0 && set.alpha < 1))
     root.fail("alpha", "the significance level must lie in (0, 1)", "write alpha = 0.05");
+  set.replicate_tolerance = root.quantity("replicate_tolerance", dim::none).value_or(0.05);
+  if (!(set.replicate_tolerance >= 0 && set.replicate_tolerance <= 0.5))
+    root.fail("replicate_tolerance",
+              "the relative difference under which two cases count as near-replicates must lie "
+              "in [0, 0.5]",
+              "write replicate_tolerance = 0.05 (5 %), or 0 for exact replicates only");
   set.max_effects = static_cast<int>(root.integer("max_effects").value_or(1));
   if (set.max_effects < 1 || set.max_effects > 2)
     root.fail("max_effects", "max_effects must be 1 or 2", "write max_effects = 1");

@@ -47,6 +47,9 @@ struct CalibrationSet {
   CalibrationCovariates covariates;
   int levels = 0; // design points per parameter; 0: 5 for one parameter, 3 for more
   double alpha = 0.05;
+  // Cases whose template parameters all agree within this relative difference are reported as
+  // near-replicates, with the error floor their scatter sets (calibrate/near_replicates.hpp).
+  double replicate_tolerance = 0.05;
   int max_effects = 1; // 2: a second effect is tried when the first leaves a residual
   int threads = 1;     // per run
   EffectSpec baseline;

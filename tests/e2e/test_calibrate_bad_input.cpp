@@ -1,7 +1,7 @@
 // `blunt calibrate` on bad input (issue 9): a data table with a missing column, a non-numeric
 // cell, a case without data or a duplicate id; a unit that does not fit its quantity; an
 // unknown effect or parameter; bounds that are empty or exclude the start; an effect parameter
-// without its neutral value. Each is an error
+// without its neutral value; a near-replicate tolerance out of range. Each is an error
 // naming the file, the row or key and the column, exit 2, and nothing written (no output folder,
 // no cache).
 #include "../support/crushed_block_set.hpp"
@@ -125,7 +125,13 @@ INSTANTIATE_TEST_SUITE_P(
                  good_table,
                  with("start = 20", "start = 50"),
                  {},
-                 {"set.toml", "effect[2].parameter[1].start", "outside the bounds"}}),
+                 {"set.toml", "effect[2].parameter[1].start", "outside the bounds"}},
+        BadInput{"replicate_tolerance_out_of_range",
+                 good_table,
+                 with("validation = \"block.toml\"\n",
+                      "validation = \"block.toml\"\nreplicate_tolerance = 0.8\n"),
+                 {},
+                 {"set.toml", "replicate_tolerance", "[0, 0.5]"}}),
     [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
 
 } // namespace

@@ -4,10 +4,12 @@
 #include "calibrate/bounded_minimise.hpp"
 #include "calibrate/cross_validation.hpp"
 #include "calibrate/effect_selection.hpp"
+#include "calibrate/near_replicates.hpp"
 #include "calibrate/parameter_space.hpp"
 #include "calibrate/quadratic_surrogate.hpp"
 #include "calibrate/work_bound.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 
@@ -109,6 +111,39 @@ TEST(CalibrateCrossValidation, NoModelReferencePredictsEachCaseByTheOthersMean) 
   EXPECT_NEAR(e[0][1], (2 - -1) / -1.0, 1e-14); // (1 + 3) / 2 against -1
   EXPECT_NEAR(e[1][1], (1 - 1) / 1.0, 1e-14);   // (-1 + 3) / 2 against 1
   EXPECT_NEAR(e[2][1], (0 - 3) / 3.0, 1e-14);   // (-1 + 1) / 2 against 3
+}
+
+TEST(CalibrateNearReplicates, ScatterOfAPairIsTheLeastErrorOfOnePredictionForBoth) {
+  // Umale kidneys 8 and 9 (seed 000 Table 2): 62 and 65 g, both at 1.54 m/s, 1348 and 875 N.
+  // Kidney 7 (82 g) is not within 5 %; kidney 6 (64 g, 1.87 m/s) is 1.5 % off in mass but
+  // 17.6 % in speed.
+  const std::vector<std::vector<double>> inputs = {{82, 1.54}, {62, 1.54}, {65, 1.54}, {64, 1.87}};
+  const std::vector<std::vector<double>> measured = {{1402}, {1348}, {875}, {1692}};
+  const ReplicateFloor r = near_replicate_floor(inputs, measured, 0.05);
+  ASSERT_EQ(r.pairs.size(), 1u);
+  EXPECT_EQ(r.pairs[0].first, 1u);
+  EXPECT_EQ(r.pairs[0].second, 2u);
+  EXPECT_NEAR(r.pairs[0].input_difference, 3.0 / 65, 1e-15);
+  EXPECT_NEAR(r.pairs[0].floor[0], (1348.0 - 875) / 1348, 1e-15);
+  EXPECT_NEAR(r.mean_absolute[0], (1348.0 - 875) / 1348 / 4, 1e-15);
+  // The floor is the minimum over every single prediction F of the two relative errors.
+  double least = 1e300;
+  for (double F = 0; F <= 3000; F += 0.5)
+    least = std::min(least, std::abs(F - 1348) / 1348 + std::abs(F - 875) / 875);
+  EXPECT_NEAR(least, r.pairs[0].floor[0], 1e-12);
+}
+
+TEST(CalibrateNearReplicates, PairsAreDisjointClosestFirstAndSignsAreAllowed) {
+  // A-B 1 % apart, B-C 2 %, A-C 3 %: A-B is taken and C, whose only partners are used, is left.
+  const std::vector<std::vector<double>> inputs = {{100}, {101}, {103}};
+  const std::vector<std::vector<double>> measured = {{-2, 10}, {1, 10}, {5, 1}};
+  const ReplicateFloor r = near_replicate_floor(inputs, measured, 0.05);
+  ASSERT_EQ(r.pairs.size(), 1u);
+  EXPECT_EQ(r.pairs[0].first, 0u);
+  EXPECT_EQ(r.pairs[0].second, 1u);
+  EXPECT_NEAR(r.pairs[0].floor[0], 3.0 / 2, 1e-15); // F = 1: |1 - -2| / 2 + 0
+  EXPECT_NEAR(r.pairs[0].floor[1], 0, 1e-15);       // equal measurements: no floor
+  EXPECT_TRUE(near_replicate_floor(inputs, measured, 0.005).pairs.empty());
 }
 
 TEST(CalibrateSelection, ImprovementOnEveryCaseIsSignificantAndABiasIsFound) {
