@@ -2,6 +2,7 @@
 
 #include "app/report.hpp"
 #include "blunt_version.hpp"
+#include "calibrate/near_replicates.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -40,6 +41,11 @@ std::string fixed(std::optional<double> v, int digits) {
   return o.str();
 }
 
+// Decimals shown for a measured value: 3 below 10 (a strain), else none (a force in N).
+int digits_of(double measured) {
+  return std::abs(measured) < 10 ? 3 : 0;
+}
+
 // The rows of every comparison in the CSV and the markdown table; returns the statistics per
 // comparison (ours and the seed's) as report.json's "summary".
 nlohmann::ordered_json write_rows(const ValidationSet& set, const std::vector<ComparisonRow>& rows,
@@ -56,7 +62,7 @@ nlohmann::ordered_json write_rows(const ValidationSet& set, const std::vector<Co
       csv << row.id << ',' << c.name << ',' << row.measured << ',' << fixed(row.simulated, 3) << ','
           << fixed(e, 2) << ',' << fixed(row.seed, 3) << ',' << fixed(se, 2) << ",\"" << row.note
           << "\"\n";
-      const int digits = std::abs(row.measured) < 10 ? 3 : 0; // a strain, or a force in N
+      const int digits = digits_of(row.measured);
       md << "| " << row.id << " | " << c.name << " | " << fixed(row.measured, digits) << " | "
          << fixed(row.simulated, digits) << " | " << fixed(e, 1) << " | " << fixed(row.seed, 0)
          << " | " << fixed(se, 1) << " | " << row.note << " |\n";
@@ -73,6 +79,49 @@ nlohmann::ordered_json write_rows(const ValidationSet& set, const std::vector<Co
                        {"seed_rms_error_pct", ss.rms}});
   }
   return summary;
+}
+
+// Near-replicates (calibrate/near_replicates.hpp): cases built from template parameters within
+// 5 % of each other, whose measured scatter no model of those inputs can remove. One markdown
+// paragraph per comparison that has a pair; the floors per comparison go to report.json.
+constexpr double replicate_tolerance = 0.05;
+
+std::string write_replicates(const ValidationSet& set, const std::vector<ComparisonRow>& rows,
+                             nlohmann::ordered_json& summary) {
+  std::ostringstream md;
+  const size_t id_col = set.data.column(set.id_column);
+  for (size_t k = 0; k < set.comparisons.size(); ++k) {
+    std::vector<std::vector<double>> inputs, measured;
+    std::vector<std::string> ids;
+    for (const ComparisonRow& row : rows) {
+      if (row.comparison != set.comparisons[k].name) continue;
+      for (const auto& data_row : set.data.rows)
+        if (data_row[id_col] == row.id) {
+          std::vector<double>& in = inputs.emplace_back();
+          for (const TemplateParameter& p : set.parameters)
+            in.push_back(parse_number(data_row[set.data.column(p.column)]).value_or(0));
+        }
+      measured.push_back({row.measured});
+      ids.push_back(row.id);
+    }
+    if (inputs.size() != measured.size()) continue; // an id twice in the table: not checked
+    const calibrate::ReplicateFloor r =
+        calibrate::near_replicate_floor(inputs, measured, replicate_tolerance);
+    summary[k]["near_replicate_floor_pct"] = r.pairs.empty() ? 0.0 : 100 * r.mean_absolute[0];
+    if (r.pairs.empty()) continue;
+    md << "\nNear-replicates in " << set.comparisons[k].name
+       << " (every template parameter within 5 %):";
+    for (const calibrate::NearReplicatePair& pair : r.pairs)
+      md << " " << ids[pair.first] << " & " << ids[pair.second] << ", measured "
+         << fixed(measured[pair.first][0], digits_of(measured[pair.first][0])) << " / "
+         << fixed(measured[pair.second][0], digits_of(measured[pair.second][0])) << " (inputs "
+         << fixed(100 * pair.input_difference, 1) << " % apart, scatter floor "
+         << fixed(100 * pair.floor[0], 1) << " %);";
+    md << " a model of these inputs that gives each pair one value errs by at least "
+       << fixed(100 * r.mean_absolute[0], 1) << " % mean absolute over the " << measured.size()
+       << " cases, whatever its parameters (docs/calibration.md).\n";
+  }
+  return md.str();
 }
 
 void write_summary_table(const nlohmann::ordered_json& summary, std::ostream& md) {
@@ -125,8 +174,9 @@ std::string write_validation_results(const std::filesystem::path& dir, const Val
   md << "| case | comparison | measured | blunt | error % | seed LS-DYNA | seed error % | note "
         "|\n"
         "|---|---|---:|---:|---:|---:|---:|---|\n";
-  const nlohmann::ordered_json summary = write_rows(set, rows, csv, md);
+  nlohmann::ordered_json summary = write_rows(set, rows, csv, md);
   write_summary_table(summary, md);
+  md << write_replicates(set, rows, summary);
   if (!set.seed_reported.empty()) {
     md << "\nThe seed study's own figures, as published:\n\n";
     for (const std::string& line : set.seed_reported)

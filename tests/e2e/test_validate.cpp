@@ -25,7 +25,9 @@ TEST(Validate, ClosedFormSetComesBackWithItsKnownErrors) {
                                             "id,mass_g,velocity_m_s,ke_J\n"
                                             "A,500,2,1\n"
                                             "B,250,4,2\n"
-                                            "C,1000,1,1\n"; // measured doubled: -50 %
+                                            "C,1000,1,1\n"     // measured doubled: -50 %
+                                            "D,1020,1,0.51\n"; // C's near-replicate
+
   std::ofstream(dir / "flight.case.toml") << R"(title = "flight {{id}}"
 [run]
 end_time = "1 ms"
@@ -63,15 +65,23 @@ value = "body.kinetic_energy"
   nlohmann::json report;
   std::ifstream(dir / "out/report.json") >> report;
   const auto& s = report["summary"][0];
-  EXPECT_EQ(s["cases"], 3);
-  EXPECT_NEAR(s["mean_signed_error_pct"].get<double>(), -50.0 / 3, 1e-6);
-  EXPECT_NEAR(s["mean_absolute_error_pct"].get<double>(), 50.0 / 3, 1e-6);
-  EXPECT_NEAR(s["rms_error_pct"].get<double>(), std::sqrt(2500.0 / 3), 1e-6);
+  EXPECT_EQ(s["cases"], 4);
+  EXPECT_NEAR(s["mean_signed_error_pct"].get<double>(), -50.0 / 4, 1e-6);
+  EXPECT_NEAR(s["mean_absolute_error_pct"].get<double>(), 50.0 / 4, 1e-6);
+  EXPECT_NEAR(s["rms_error_pct"].get<double>(), std::sqrt(2500.0 / 4), 1e-6);
+  // C and D (1000 and 1020 g at 1 m/s, 2 % apart) are near-replicates measured 1 and 0.51 J: a
+  // floor of 49 % on the pair, 12.25 % over the four cases. The exact model, which tells C and
+  // D apart by 2 %, sits just above it (12.5 %).
+  EXPECT_NEAR(s["near_replicate_floor_pct"].get<double>(), 49.0 / 4, 1e-9);
   std::ifstream table(dir / "out/validation.csv");
   std::string text((std::istreambuf_iterator<char>(table)), {});
   EXPECT_NE(text.find("A,kinetic_energy,1,1.000,0.00"), std::string::npos) << text;
   EXPECT_NE(text.find("C,kinetic_energy,1,0.500,-50.00"), std::string::npos) << text;
-  EXPECT_TRUE(fs::exists(dir / "out/summary.md"));
+  std::ifstream summary_md(dir / "out/summary.md");
+  const std::string md((std::istreambuf_iterator<char>(summary_md)), {});
+  EXPECT_NE(md.find("C & D, measured 1.000 / 0.510 (inputs 2.0 % apart, scatter floor 49.0 %)"),
+            std::string::npos)
+      << md;
   fs::remove_all(dir);
 }
 
