@@ -70,6 +70,8 @@ SurfaceSource read_surface(TableReader& s, const std::filesystem::path& case_dir
   surface.scale = s.number("scale");
   surface.element_size = s.number("element_size");
   surface.mass = s.optional_number("mass");
+  if (s.choice("orient", "surface orientation") == "principal")
+    surface.orient = SurfaceSource::Orient::principal;
   try {
     surface.rotate = s.vec("rotate");
   } catch (const InputError& e) { // the reader's fix speaks of dimensionless numbers

@@ -61,6 +61,8 @@ constexpr ParamSpec mesh_specs[] = {
            "length of one unit of the file's coordinates (\"1 mm\" for a file in millimetres)"),
 };
 
+constexpr std::string_view orient_choices[] = {"file", "principal"};
+
 constexpr ParamSpec surface_specs[] = {
     text("file", {},
          "closed triangle surface (any format assimp reads), relative to the case file"),
@@ -69,6 +71,10 @@ constexpr ParamSpec surface_specs[] = {
            "edge length of the tetrahedra, in final (scaled) metres"),
     optional_number("mass", dim::mass, positive, "the file's size",
                     "target mass with the part material's density: the surface is scaled to it"),
+    choice("orient", orient_choices, "file",
+           "file: as the file lies; principal: turned first so that the principal axes of the "
+           "enclosed volume lie along x (longest), y, z (thinnest), the way an organ rests on a "
+           "flat plate, broad face down; rotate then turns it from there"),
     vector("rotate", dim::angle, any, std::array<double, 3>{0, 0, 0},
            "angles about x, then y, then z (world axes), about the centroid"),
     vector("bottom_center", dim::length, any, std::nullopt,

@@ -189,6 +189,7 @@ json surface_echo(const SurfaceSource& s) {
       .set("scale", s.scale)
       .set("element_size", s.element_size)
       .set("mass", s.mass ? json(*s.mass) : json(nullptr))
+      .set("orient", s.orient == SurfaceSource::Orient::principal ? "principal" : "file")
       .set("rotate", vec(s.rotate))
       .set("bottom_center", optional_vec(s.bottom_center))
       .set("height_scale", s.height_scale)

@@ -41,6 +41,7 @@ TriangleSurface load_surface_part(const PartCase& part, real density) {
     TriangleSurface surface = read_surface(src.file, src.scale);
     require_closed_manifold(surface, src.file); // before its enclosed volume means anything
     if (src.mass) scale_to_mass(surface, density, *src.mass, src.file);
+    if (src.orient == SurfaceSource::Orient::principal) orient_principal(surface);
     if (src.rotate != Vec3::Zero()) rotate_about_centroid(surface, src.rotate);
     if (src.height_scale != 1 || src.height_exponent != 0) {
       real s = src.height_scale; // with an exponent, both masses are there (checked on reading)

@@ -90,15 +90,20 @@ struct MeshSource {  // tetrahedra of one 3D physical group of a Gmsh .msh file
 };
 
 // A closed triangle surface (any format assimp reads: STL, OBJ, PLY, ...) meshed into
-// tetrahedra. In order: file units to metres, uniform scaling to `mass`, rotation, the
+// tetrahedra. In order: file units to metres, uniform scaling to `mass`, the principal
+// orientation (with `orient = principal`), rotation, the
 // allometric height stretch, meshing,
 // then (with `mass`) a last uniform scaling of the tetrahedra to the exact mass, then the
 // translation to `bottom_center`.
 struct SurfaceSource {
-  std::string file;                  // resolved path
-  real scale = 1;                    // length of one file unit, m
-  real element_size = 0;             // m
-  std::optional<real> mass;          // kg, with the part material's density
+  std::string file;         // resolved path
+  real scale = 1;           // length of one file unit, m
+  real element_size = 0;    // m
+  std::optional<real> mass; // kg, with the part material's density
+  // principal: before `rotate`, the surface is turned so that the principal axes of its enclosed
+  // volume lie along x (the longest), y and z (the thinnest): the way an organ rests on a flat
+  // plate, on its broad face (model/mesh/surface_transform.hpp, principal_rotation).
+  enum class Orient { file, principal } orient = Orient::file;
   Vec3 rotate = Vec3::Zero();        // rad about x, then y, then z (world axes), about the centroid
   std::optional<Vec3> bottom_center; // m: where the bottom-face centre of the bounding box goes
   // Laid height (after the rotation): the surface is stretched along z by

@@ -1,5 +1,6 @@
 #include "model/mesh/surface_transform.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
@@ -35,6 +36,37 @@ Mat3 xyz_rotation(const Vec3& angles) {
 void rotate_about_centroid(TriangleSurface& surface, const Vec3& angles) {
   const Vec3 c = enclosed_solid(surface).centroid;
   const Mat3 R = xyz_rotation(angles);
+  for (Vec3& v : surface.vertices)
+    v = c + R * (v - c);
+}
+
+Mat3 principal_rotation(const TriangleSurface& s) {
+  const EnclosedSolid solid = enclosed_solid(s);
+  Mat3 moment = Mat3::Zero(); // about the centroid
+  for (const auto& t : s.triangles) {
+    const Vec3 a = s.vertices[t[0]] - solid.centroid, b = s.vertices[t[1]] - solid.centroid,
+               c = s.vertices[t[2]] - solid.centroid;
+    const real v = a.dot(b.cross(c)) / 6;
+    const Vec3 sum = a + b + c;
+    moment += v / 20 *
+              (a * a.transpose() + b * b.transpose() + c * c.transpose() + sum * sum.transpose());
+  }
+  const Eigen::SelfAdjointEigenSolver<Mat3> eigen(moment); // eigenvalues in increasing order
+  Mat3 R;
+  for (int row = 0; row < 3; ++row) {
+    Vec3 axis = eigen.eigenvectors().col(2 - row); // x: the largest moment
+    Eigen::Index largest = 0;
+    axis.cwiseAbs().maxCoeff(&largest);
+    if (axis[largest] < 0) axis = -axis;
+    R.row(row) = axis.transpose();
+  }
+  if (R.determinant() < 0) R.row(2) = -R.row(2);
+  return R;
+}
+
+void orient_principal(TriangleSurface& surface) {
+  const Vec3 c = enclosed_solid(surface).centroid;
+  const Mat3 R = principal_rotation(surface);
   for (Vec3& v : surface.vertices)
     v = c + R * (v - c);
 }

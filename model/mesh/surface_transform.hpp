@@ -25,6 +25,18 @@ Mat3 xyz_rotation(const Vec3& angles);
 // Rotates every vertex by xyz_rotation(angles) about the enclosed solid's centroid.
 void rotate_about_centroid(TriangleSurface& surface, const Vec3& angles);
 
+// The rotation R that takes the principal axes of the enclosed solid's second moment of volume,
+// integral (x - c)(x - c)^T dV, onto the world axes: the axis of the largest moment (the longest
+// extent) onto x, the smallest (the thinnest) onto z. Each axis is signed so that its component
+// of largest magnitude is positive, then z is flipped if needed for a right-handed frame, so the
+// result is fixed for a given surface. (The moments from the divergence theorem on tetrahedra,
+// as the volume: integral x x^T over a tetrahedron with a vertex at the reference point is
+// V/20 (sum v v^T + (sum v)(sum v)^T) over its other three vertices.)
+Mat3 principal_rotation(const TriangleSurface& surface);
+
+// Turns every vertex by principal_rotation about the enclosed solid's centroid.
+void orient_principal(TriangleSurface& surface);
+
 // Stretches every vertex about the enclosed solid's centroid by factors.x(), .y(), .z() along
 // the world axes.
 void stretch_about_centroid(TriangleSurface& surface, const Vec3& factors);

@@ -83,6 +83,29 @@ TEST(KidneyMesh, AHeightScaleFlattensTheOrganAtTheSameMassAndComposesWithTheExpo
   EXPECT_NEAR(ec.x() / ea.x(), 1 / std::sqrt(s), 0.01);
 }
 
+// orient = "principal": the BodyParts3D right kidney's principal extents are 106.3, 59.6 and
+// 43.6 mm at its file size (125.5 cm^3; computed apart from blunt, from the file's triangles),
+// so at 73 g (x (73 / 125.5)^(1/3)) it lies 88.7 x 49.7 x 36.4 mm, broad face down, instead of
+// standing 44.2 mm tall on the template's anterior-posterior axis. The template's own rotation
+// is dropped for it (orient comes first, and a rotation would turn the kidney off its face).
+TEST(KidneyMesh, PrincipalOrientationLaysTheKidneyOnItsBroadFace) {
+  Case c = kidney_case();
+  const auto upright = build_model(c, nullptr);
+  ASSERT_TRUE(c.parts[0].surface.has_value());
+  c.parts[0].surface->orient = SurfaceSource::Orient::principal;
+  c.parts[0].surface->rotate = Vec3::Zero();
+  const auto flat = build_model(c, nullptr);
+  const ModelSummary upright_summary = summarize(*upright), flat_summary = summarize(*flat);
+  const PartSummary &a = kidney_of(upright_summary), &b = kidney_of(flat_summary);
+  EXPECT_NEAR(b.mass, a.mass, 1e-9);
+  const double f = std::cbrt(73 / 125.5);
+  const Vec3 e = b.box_max - b.box_min;
+  EXPECT_NEAR(e.x(), 106.3e-3 * f, 0.01 * 106.3e-3 * f);
+  EXPECT_NEAR(e.y(), 59.6e-3 * f, 0.01 * 59.6e-3 * f);
+  EXPECT_NEAR(e.z(), 43.6e-3 * f, 0.01 * 43.6e-3 * f);
+  EXPECT_NEAR(a.box_max.z() - a.box_min.z(), 53.0e-3 * f, 0.01 * 53.0e-3 * f);
+}
+
 // The error that reading the kidney's case with `shape` raises (none: an empty one).
 InputError refusal(const std::string& shape) {
   try {

@@ -1,10 +1,11 @@
 // Organ import: read_surface (assimp), check_surface / require_closed_manifold, mesh_volume
-// (Gmsh) and scale_to_mass, on a unit cube written by the test in OBJ and STL, broken variants
+// (Gmsh), scale_to_mass and the principal orientation, on a unit cube written by the test in OBJ and STL, broken variants
 // of it, and the BodyParts3D liver when its file is there.
 #include "model/core/error.hpp"
 #include "model/io/msh_reader.hpp"
 #include "model/io/surface_reader.hpp"
 #include "model/mesh/surface_check.hpp"
+#include "model/mesh/surface_transform.hpp"
 #include "model/mesh/volume_mesher.hpp"
 #include "tests/support/input_error.hpp"
 
@@ -338,6 +339,32 @@ TEST(ScaleToMass, GivesTheExactMass) {
 }
 
 // BodyParts3D liver (SOURCES.md: mm as stored, 1564.9 cm^3, 1.63 kg at 1040 kg/m^3).
+// A 3 x 2 x 1 box turned by arbitrary angles is turned back by orient_principal: longest along
+// x, thinnest along z (the box's extents exactly, about the same centroid), by a proper rotation.
+TEST(PrincipalOrientation, TurnsATiltedBoxBackOntoItsBroadFace) {
+  TriangleSurface box = unit_cube();
+  for (Vec3& v : box.vertices)
+    v = Vec3(3 * v.x(), 2 * v.y(), v.z()) + Vec3(5, -1, 2);
+  // the box's shorter sides along x and y, and tilted: no world axis is one of its axes
+  TriangleSurface turned = box;
+  rotate_about_centroid(turned, Vec3(0.7, -0.4, 1.9));
+  const Vec3 centroid = enclosed_solid(turned).centroid;
+  const Mat3 R = principal_rotation(turned);
+  EXPECT_NEAR((R * R.transpose() - Mat3::Identity()).norm(), 0, 1e-12);
+  EXPECT_NEAR(R.determinant(), 1, 1e-12);
+  orient_principal(turned);
+  const BoundingBox b = bounding_box(turned.vertices);
+  EXPECT_NEAR(b.max.x() - b.min.x(), 3, 1e-12);
+  EXPECT_NEAR(b.max.y() - b.min.y(), 2, 1e-12);
+  EXPECT_NEAR(b.max.z() - b.min.z(), 1, 1e-12);
+  EXPECT_NEAR((enclosed_solid(turned).centroid - centroid).norm(), 0, 1e-12);
+  EXPECT_NEAR(enclosed_solid(turned).volume, 6, 1e-12);
+  // Fixed for a given surface: the same vertices give the same rotation, bit for bit.
+  TriangleSurface again = box;
+  rotate_about_centroid(again, Vec3(0.7, -0.4, 1.9));
+  EXPECT_EQ(principal_rotation(again), R);
+}
+
 TEST(OrganImport, BodyParts3DLiverMeshesAt10mm) {
   const std::string path = anatomy_file("FMA7197_Liver-welded.obj");
   if (path.empty()) GTEST_SKIP() << "FMA7197_Liver-welded.obj not found";
