@@ -134,6 +134,41 @@ void find_replicates(const CalibrationSet& set, CalibrationOutcome& o,
   }
 }
 
+// The power law of `values` [used case][target] on the scaling covariates, per target.
+std::vector<calibrate::PowerLaw> scaling_of(const CalibrationOutcome& o,
+                                            const std::vector<std::vector<double>>& values) {
+  std::vector<size_t> columns;
+  for (const std::string& name : o.scaling_covariates)
+    for (size_t k = 0; k < o.covariate_names.size(); ++k)
+      if (o.covariate_names[k] == name) columns.push_back(k);
+  std::vector<std::vector<double>> x;
+  for (const size_t u : o.used) {
+    std::vector<double>& row = x.emplace_back();
+    for (const size_t k : columns)
+      row.push_back(o.cases[u].covariates[k]);
+  }
+  std::vector<calibrate::PowerLaw> laws;
+  for (size_t t = 0; t < o.targets.size(); ++t) {
+    std::vector<double> y;
+    for (const auto& v : values)
+      y.push_back(v[t]);
+    laws.push_back(calibrate::fit_power_law(y, x));
+  }
+  return laws;
+}
+
+// Values [used case][target] a model predicts, from its relative errors.
+std::vector<std::vector<double>> predicted_by(const CalibrationOutcome& o,
+                                              const std::vector<std::vector<double>>& errors) {
+  std::vector<std::vector<double>> v;
+  for (size_t i = 0; i < o.used.size(); ++i) {
+    std::vector<double>& row = v.emplace_back();
+    for (size_t t = 0; t < o.targets.size(); ++t)
+      row.push_back(o.cases[o.used[i]].measured[t] * (1 + errors[i][t]));
+  }
+  return v;
+}
+
 std::vector<std::vector<double>> measured_of(const CalibrationOutcome& o) {
   std::vector<std::vector<double>> m;
   for (const size_t u : o.used)
@@ -360,6 +395,12 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
       for (const size_t u : o.used)
         before_errors.push_back(o.cases[u].before_error);
       o.ranking_before = rank_residuals(o, before_errors);
+      for (const char* name : {"impactor_energy", "organ_mass"})
+        if (std::find(o.covariate_names.begin(), o.covariate_names.end(), name) !=
+            o.covariate_names.end())
+          o.scaling_covariates.emplace_back(name);
+      o.scaling_measured = scaling_of(o, measured);
+      o.scaling_before = scaling_of(o, predicted_by(o, before_errors));
       for (CalibrationModel& m : o.models)
         analyse_model(m, runs, o.used, measured);
       o.models[0].bias = calibrate::test_bias(o.models[0].cv.held_out, {set.alpha});
@@ -427,6 +468,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
       const size_t after = verify >= 0 ? static_cast<size_t>(verify) : 0;
       o.after_model = o.models[after].name;
       o.ranking_after = rank_residuals(o, o.models[after].cv.held_out);
+      o.scaling_after = scaling_of(o, predicted_by(o, o.models[after].cv.held_out));
       if (o.chosen >= 0) check_adopted(o);
       o.verdict += against_no_model(o, o.models[after]);
     }

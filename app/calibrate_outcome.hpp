@@ -5,6 +5,7 @@
 #include "app/calibrate_runs.hpp"
 #include "calibrate/covariate_ranking.hpp"
 #include "calibrate/near_replicates.hpp"
+#include "calibrate/power_law.hpp"
 #include "calibrate/work_bound.hpp"
 
 #include <optional>
@@ -36,6 +37,11 @@ struct CalibrationOutcome {
   calibrate::ReplicateFloor replicates;
   std::vector<std::vector<double>> replicate_model_spread;
   double replicate_tolerance = 0.05;
+  // How each target scales with the impact energy and the organ mass (those of them the set
+  // gives): power laws [target] of the measured values, of the baseline before and of the
+  // final model held out (calibrate/power_law.hpp).
+  std::vector<std::string> scaling_covariates;
+  std::vector<calibrate::PowerLaw> scaling_measured, scaling_before, scaling_after;
   std::vector<CalibrationModel> models; // [0] the baseline, then baseline + each candidate
   std::vector<size_t> candidates_tried; // model indices compared with their base
   std::vector<size_t> base_of;          // per model: the model it extends (itself for [0])

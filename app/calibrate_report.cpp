@@ -76,6 +76,28 @@ ordered_json summaries_json(const CalibrationOutcome& o,
   return j;
 }
 
+ordered_json power_law_json(const CalibrationOutcome& o,
+                            const std::vector<calibrate::PowerLaw>& laws) {
+  ordered_json j = ordered_json::object();
+  for (size_t t = 0; t < laws.size() && t < o.targets.size(); ++t) {
+    const calibrate::PowerLaw& law = laws[t];
+    if (!law.valid) {
+      j[o.targets[t]] = nullptr;
+      continue;
+    }
+    ordered_json e = ordered_json::object(), se = ordered_json::object();
+    for (size_t c = 0; c < o.scaling_covariates.size(); ++c) {
+      e[o.scaling_covariates[c]] = law.exponents[c];
+      se[o.scaling_covariates[c]] = law.standard_errors[c];
+    }
+    j[o.targets[t]] = {{"log_prefactor", law.log_prefactor},
+                       {"exponents", e},
+                       {"standard_errors", se},
+                       {"r2", law.r2}};
+  }
+  return j;
+}
+
 ordered_json replicates_json(const CalibrationOutcome& o) {
   ordered_json pairs = ordered_json::array();
   for (size_t p = 0; p < o.replicates.pairs.size(); ++p) {
@@ -194,6 +216,40 @@ void write_csv(const fs::path& path, const CalibrationOutcome& o) {
         if (!m.verified_errors.empty())
           row(o.cases[o.used[i]], t, "solver_at_fit", m.name, m.verified_errors[i][t]);
       }
+}
+
+// The power laws of each target on the impact energy and the organ mass: the measurements, the
+// baseline before and the final model held out (calibrate/power_law.hpp).
+void md_scaling(std::ostream& md, const CalibrationOutcome& o) {
+  if (o.scaling_covariates.empty() || o.scaling_measured.empty()) return;
+  md << "\n### How each target scales (least-squares power law, in logarithms)\n\n"
+        "An elastic organ struck by a free impactor is a spring: its peak force goes as "
+        "impactor_energy^0.5; one crushed into the steep part of a stiffening law, as "
+        "impactor_energy^1 or more. Exponents +- their standard errors.\n\n| target | values |";
+  for (const std::string& c : o.scaling_covariates)
+    md << " exponent on " << c << " |";
+  md << " R^2 |\n|---|---|";
+  for (size_t c = 0; c < o.scaling_covariates.size(); ++c)
+    md << "---:|";
+  md << "---:|\n";
+  for (size_t t = 0; t < o.targets.size(); ++t) {
+    const std::pair<const char*, const std::vector<calibrate::PowerLaw>*> rows[] = {
+        {"measured", &o.scaling_measured},
+        {"baseline, before", &o.scaling_before},
+        {"held out", &o.scaling_after}};
+    for (const auto& [label, laws] : rows) {
+      if (t >= laws->size()) continue;
+      const calibrate::PowerLaw& law = (*laws)[t];
+      md << "| " << o.targets[t] << " | "
+         << (std::string(label) == "held out" ? o.after_model + ", held out" : label) << " |";
+      for (size_t c = 0; c < o.scaling_covariates.size(); ++c)
+        md << " "
+           << (law.valid ? g4(law.exponents[c]) + " +- " + g4(law.standard_errors[c])
+                         : std::string("-"))
+           << " |";
+      md << " " << (law.valid ? g4(law.r2) : std::string("-")) << " |\n";
+    }
+  }
 }
 
 // The near-replicates (calibrate/near_replicates.hpp): pairs of cases built from nearly the same
@@ -392,6 +448,7 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
   }
   md << "\n### What the held-out residual of " << o.after_model << " follows\n";
   md_ranking(md, o, o.ranking_after);
+  md_scaling(md, o);
   md << "\nresiduals.csv holds every residual with the case's covariates; the figures plot them "
         "(before: the baseline at its start values; held out: "
      << o.after_model << ").\n\n";
@@ -467,6 +524,11 @@ std::string write_calibration_results(const fs::path& dir, const CalibrationSet&
   if (!o.models.empty()) {
     j["no_model_summary"] = summaries_json(o, o.no_model_errors);
     j["near_replicates"] = replicates_json(o);
+    j["scaling"] = {
+        {"covariates", o.scaling_covariates},
+        {"measured", power_law_json(o, o.scaling_measured)},
+        {"before", power_law_json(o, o.scaling_before)},
+        {"after", {{"model", o.after_model}, {"laws", power_law_json(o, o.scaling_after)}}}};
     j["before_summary"] = summaries_json(o, before_errors(o));
     j["ranking_before"] = ranking_json(o, o.ranking_before);
     ordered_json models = ordered_json::array();

@@ -3,6 +3,7 @@
 // null relation, R^2 of a hand-computed line, and the ranking of covariates by what they explain.
 #include "calibrate/covariate_ranking.hpp"
 #include "calibrate/permutation_test.hpp"
+#include "calibrate/power_law.hpp"
 #include "calibrate/statistics.hpp"
 
 #include <cmath>
@@ -124,4 +125,45 @@ TEST(CalibrateCovariates, TheCovariateTheResidualFollowsRanksFirstAndIsSignifica
 }
 
 } // namespace
+TEST(CalibratePowerLaw, AnExactLawIsRecoveredWithNoError) {
+  std::vector<double> y;
+  std::vector<std::vector<double>> x;
+  for (int i = 0; i < 6; ++i) {
+    const double e = 1.5 + i, m = 40.0 + 7 * ((i * 5) % 6); // not proportional to e
+    x.push_back({e, m});
+    y.push_back(3 * std::sqrt(e) / m);
+  }
+  const PowerLaw law = fit_power_law(y, x);
+  ASSERT_TRUE(law.valid);
+  EXPECT_NEAR(law.exponents[0], 0.5, 1e-12);
+  EXPECT_NEAR(law.exponents[1], -1, 1e-12);
+  EXPECT_NEAR(law.log_prefactor, std::log(3.0), 1e-11);
+  EXPECT_LT(law.standard_errors[0], 1e-10);
+  EXPECT_NEAR(law.r2, 1, 1e-12);
+}
+
+// One covariate, log x = 0..3 and log y = 0, 1, 1, 3, by hand: slope 4.5 / 5 = 0.9, residuals
+// 0.1, 0.2, -0.7, 0.4 (SS 0.70 on 2 degrees of freedom), standard error sqrt(0.35 / 5), R^2 =
+// 1 - 0.70 / 4.75.
+TEST(CalibratePowerLaw, StandardErrorAndR2OfAHandComputedLine) {
+  std::vector<double> y, lx = {0, 1, 2, 3}, ly = {0, 1, 1, 3};
+  std::vector<std::vector<double>> x;
+  for (size_t i = 0; i < 4; ++i) {
+    x.push_back({std::exp(lx[i])});
+    y.push_back(std::exp(ly[i]));
+  }
+  const PowerLaw law = fit_power_law(y, x);
+  ASSERT_TRUE(law.valid);
+  EXPECT_NEAR(law.exponents[0], 0.9, 1e-12);
+  EXPECT_NEAR(law.log_prefactor, -0.1, 1e-12);
+  EXPECT_NEAR(law.standard_errors[0], std::sqrt(0.07), 1e-12);
+  EXPECT_NEAR(law.r2, 1 - 0.70 / 4.75, 1e-12);
+}
+
+TEST(CalibratePowerLaw, ANonPositiveValueOrACovariateWithoutSpreadIsNoFit) {
+  EXPECT_FALSE(fit_power_law({1, 2, 0, 4}, {{1}, {2}, {3}, {4}}).valid);
+  EXPECT_FALSE(fit_power_law({1, 2, 3, 4}, {{2}, {2}, {2}, {2}}).valid);
+  EXPECT_FALSE(fit_power_law({1, 2}, {{1}, {2}}).valid); // no degree of freedom left
+}
+
 } // namespace blunt::calibrate
