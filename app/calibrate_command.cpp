@@ -237,6 +237,29 @@ void select(CalibrationOutcome& o, const std::vector<size_t>& candidates, size_t
 
 // A sentence for the verdict on each target where the final model's held-out mean absolute
 // error is no better than that of no model at all (calibrate::held_out_mean_errors).
+// A sentence per target and scaling covariate where the final model's exponent lies more than
+// two standard errors of the measured one away from it (calibrate/power_law.hpp): how the data
+// and the model scale differently, which is what a missing effect must change.
+std::string scaling_mismatch(const CalibrationOutcome& o) {
+  std::string s;
+  for (size_t t = 0; t < o.targets.size() && t < o.scaling_after.size(); ++t) {
+    const calibrate::PowerLaw &measured = o.scaling_measured[t], &model = o.scaling_after[t];
+    if (!measured.valid || !model.valid) continue;
+    for (size_t c = 0; c < o.scaling_covariates.size(); ++c) {
+      const double a = measured.exponents[c], se = measured.standard_errors[c],
+                   b = model.exponents[c];
+      if (!(std::abs(b - a) > 2 * se)) continue;
+      char text[300];
+      std::snprintf(text, sizeof text,
+                    " The measured %s goes as %s^%.2f +- %.2f, %s held out as %s^%.2f.",
+                    o.targets[t].c_str(), o.scaling_covariates[c].c_str(), a, se,
+                    o.after_model.c_str(), o.scaling_covariates[c].c_str(), b);
+      s += text;
+    }
+  }
+  return s;
+}
+
 std::string against_no_model(const CalibrationOutcome& o, const CalibrationModel& m) {
   std::string s;
   for (size_t t = 0; t < o.targets.size(); ++t) {
@@ -471,6 +494,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
       o.scaling_after = scaling_of(o, predicted_by(o, o.models[after].cv.held_out));
       if (o.chosen >= 0) check_adopted(o);
       o.verdict += against_no_model(o, o.models[after]);
+      o.verdict += scaling_mismatch(o);
     }
     o.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
