@@ -1,6 +1,6 @@
 // Organ import: read_surface (assimp), check_surface / require_closed_manifold, mesh_volume
-// (Gmsh), scale_to_mass and the principal orientation, on a unit cube written by the test in OBJ and STL, broken variants
-// of it, and the BodyParts3D liver when its file is there.
+// (Gmsh), scale_to_mass and the principal orientation, on a unit cube written by the test in OBJ
+// and STL, broken variants of it, and the BodyParts3D liver when its file is there.
 #include "model/core/error.hpp"
 #include "model/io/msh_reader.hpp"
 #include "model/io/surface_reader.hpp"
