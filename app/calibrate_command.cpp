@@ -302,15 +302,25 @@ void check_adopted(CalibrationOutcome& o) {
                " residual still follows " + e.name + " (p = " + p + ")";
       }
   if (why.empty()) return;
+  const CalibrationModel& base = o.models[o.base_of[static_cast<size_t>(o.chosen)]];
   o.partial = o.chosen;
   o.chosen = -1;
   o.unexplained = true;
-  const size_t from = o.verdict.find("from "), to = o.verdict.find(')', from);
-  const std::string gain =
-      from == std::string::npos ? "" : " " + o.verdict.substr(from, to - from + 1);
+  char p[32];
+  std::snprintf(p, sizeof p, "%.2g", m.improvement.p_value);
   o.verdict = "Nothing in the library explains the residual: " + m.name +
-              " lowers the held-out error" + gain + " without a bias of the mean, but " + why +
+              " lowers the held-out error from " + rms_text(base.cv.held_out) + " to " +
+              rms_text(m.cv.held_out) + " RMS (paired sign-flip p = " + p +
+              ") without a bias of the mean, but " + why +
               ", so it explains part of the residual at most and is not adopted.";
+}
+
+// The selection's winner, checked at once (check_adopted), so that a second effect is tried on
+// top of a candidate demoted there as on one whose residual stays biased.
+void check_chosen(CalibrationOutcome& o) {
+  if (o.chosen < 0) return;
+  o.ranking_after = rank_residuals(o, o.models[static_cast<size_t>(o.chosen)].cv.held_out);
+  check_adopted(o);
 }
 
 // The designed runs of a model, each case parsed now; a bad override names the effect too.
@@ -431,6 +441,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
       for (size_t k = 1; k < o.models.size(); ++k)
         candidates.push_back(k);
       select(o, candidates, 0);
+      check_chosen(o);
 
       // A second effect on top of a partial one.
       if (o.partial >= 0 && set.max_effects >= 2) {
@@ -459,6 +470,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
           const std::string first_verdict = o.verdict;
           o.partial = -1;
           select(o, analysed, first);
+          check_chosen(o);
           if (o.chosen < 0 && o.partial < 0) o.partial = static_cast<int>(first);
           o.verdict = first_verdict + " " + o.verdict;
         }
@@ -492,7 +504,6 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
       o.after_model = o.models[after].name;
       o.ranking_after = rank_residuals(o, o.models[after].cv.held_out);
       o.scaling_after = scaling_of(o, predicted_by(o, o.models[after].cv.held_out));
-      if (o.chosen >= 0) check_adopted(o);
       o.verdict += against_no_model(o, o.models[after]);
       o.verdict += scaling_mismatch(o);
     }
