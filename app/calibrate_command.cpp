@@ -76,6 +76,14 @@ void fill_covariates(const CalibrationSet& set, CalibrationCase& k, std::optiona
                                      column_value(set, k.row, *c.peak_strain), *h});
 }
 
+// Column t of a [case][target] table.
+std::vector<double> column_of(const std::vector<std::vector<double>>& table, size_t t) {
+  std::vector<double> column;
+  for (const auto& row : table)
+    column.push_back(row[t]);
+  return column;
+}
+
 std::vector<std::vector<calibrate::CovariateEffect>>
 rank_residuals(const CalibrationOutcome& o, const std::vector<std::vector<double>>& errors) {
   std::vector<calibrate::Covariate> covariates;
@@ -88,10 +96,7 @@ rank_residuals(const CalibrationOutcome& o, const std::vector<std::vector<double
   }
   std::vector<std::vector<calibrate::CovariateEffect>> ranking;
   for (size_t t = 0; t < o.targets.size(); ++t) {
-    std::vector<double> residual;
-    for (const auto& e : errors)
-      residual.push_back(e[t]);
-    ranking.push_back(calibrate::rank_covariates(residual, covariates));
+    ranking.push_back(calibrate::rank_covariates(column_of(errors, t), covariates));
   }
   return ranking;
 }
@@ -149,10 +154,7 @@ std::vector<calibrate::PowerLaw> scaling_of(const CalibrationOutcome& o,
   }
   std::vector<calibrate::PowerLaw> laws;
   for (size_t t = 0; t < o.targets.size(); ++t) {
-    std::vector<double> y;
-    for (const auto& v : values)
-      y.push_back(v[t]);
-    laws.push_back(calibrate::fit_power_law(y, x));
+    laws.push_back(calibrate::fit_power_law(column_of(values, t), x));
   }
   return laws;
 }
