@@ -15,6 +15,7 @@
 #include "model/solver/stop_diagnostics.hpp"
 #include "model/solver/wait_policy.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -32,16 +33,19 @@ std::string format_time(real t) {
   return o.str();
 }
 
-struct OutputClock { // due times for history rows and frames
+struct OutputClock { // due times for history rows and frames: the multiples of the interval
   real interval = 0;
   real next = 0;
   bool due(real t, real end) const {
     return interval <= 0 || t >= next * (1 - 1e-12) || t >= end * (1 - 1e-12);
   }
+  // The next due time is the first multiple of the interval past t, found in one step: an
+  // interval far below the time step (1e-12 s) must not cost a loop over every multiple passed.
   void advance(real t) {
     if (interval <= 0) return;
-    while (next <= t * (1 + 1e-12))
-      next += interval;
+    const real passed = std::floor(t * (1 + 1e-12) / interval);
+    next = std::max(next, (passed + 1) * interval);
+    if (next <= t * (1 + 1e-12)) next += interval; // the product rounded down onto t
   }
 };
 
