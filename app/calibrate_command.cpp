@@ -350,6 +350,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
     select_effects(set, options.effects);
     if (options.levels > 0) set.levels = options.levels;
     if (options.max_effects > 0) set.max_effects = options.max_effects;
+    if (!options.surrogate.empty()) set.surrogate = *surrogate_kind(options.surrogate);
     // --set: on every run, as fixed keys of the baseline ahead of its own.
     std::vector<CaseOverride> fixed;
     for (const std::string& o : options.overrides)
@@ -438,7 +439,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
       o.scaling_measured = scaling_of(o, measured);
       o.scaling_before = scaling_of(o, predicted_by(o, before_errors));
       for (CalibrationModel& m : o.models)
-        analyse_model(m, runs, o.used, measured);
+        analyse_model(m, runs, o.used, measured, set.surrogate);
       o.models[0].bias = calibrate::test_bias(o.models[0].cv.held_out, {set.alpha});
       std::vector<size_t> candidates;
       for (size_t k = 1; k < o.models.size(); ++k)
@@ -466,7 +467,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
             for (const size_t u : o.used)
               ok = ok && runs[point[u]].ok;
           if (!ok) continue; // reported as not analysed
-          analyse_model(o.models[k], runs, o.used, measured);
+          analyse_model(o.models[k], runs, o.used, measured, set.surrogate);
           analysed.push_back(k);
         }
         if (!analysed.empty()) {

@@ -26,6 +26,7 @@ struct CalibrateOptions {
   int jobs = 0;                       // processes at a time; 0: one per core
   int levels = 0;                     // designed runs per parameter; 0: the set's
   int max_effects = 0;                // effects the loop may add (1 or 2); 0: the set's
+  std::string surrogate;              // quadratic, piecewise_linear or auto; empty: the set's
   std::string executable;             // blunt binary for the runs; empty: this process's
   std::vector<std::string> overrides; // KEY=VALUE on every run, before the baseline's own keys
   std::string command_line;           // as typed, for the report

@@ -1,6 +1,6 @@
 #include "app/calibrate_model.hpp"
 
-#include "calibrate/quadratic_surrogate.hpp"
+#include "calibrate/surrogate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -61,23 +61,36 @@ void register_design(CalibrationModel& m, CalibrationRuns& runs, const std::vect
 
 void analyse_model(CalibrationModel& m, const CalibrationRuns& runs,
                    const std::vector<size_t>& used,
-                   const std::vector<std::vector<double>>& measured) {
+                   const std::vector<std::vector<double>>& measured,
+                   calibrate::SurrogateKind choice) {
+  using calibrate::SurrogateKind;
   const size_t d = m.parameters.size();
   const size_t targets = measured.empty() ? 0 : measured.front().size();
-  // surrogate[case][target]; with no parameter, the single run's value.
-  std::vector<std::vector<calibrate::QuadraticSurrogate>> surrogate(used.size());
-  m.surrogate_error = NAN; // stays NaN when no design point is spare (as many as coefficients)
+  // values[case][target]: the designed runs' results. Both kinds' held-out errors, relative to
+  // the measured value, are reported, so that the other kind's can be seen.
+  std::vector<std::vector<std::vector<double>>> values(used.size());
+  std::vector<std::optional<double>> own, other;
+  const SurrogateKind other_kind = choice == SurrogateKind::quadratic
+                                       ? SurrogateKind::piecewise_linear
+                                       : SurrogateKind::quadratic;
   for (size_t c = 0; c < used.size(); ++c)
     for (size_t t = 0; t < targets; ++t) {
-      std::vector<double> values;
+      std::vector<double>& v = values[c].emplace_back();
       for (size_t k = 0; k < m.design.size(); ++k)
-        values.push_back(*runs[m.runs[k][used[c]]].targets[t]);
-      surrogate[c].emplace_back(m.design, values); // d = 0: one point, a constant
-      if (const auto e = calibrate::held_out_design_error(m.design, values))
-        m.surrogate_error = std::isnan(m.surrogate_error)
-                                ? *e / std::abs(measured[c][t])
-                                : std::max(m.surrogate_error, *e / std::abs(measured[c][t]));
+        v.push_back(*runs[m.runs[k][used[c]]].targets[t]);
+      for (const auto& [kind, all] : {std::pair{choice, &own}, std::pair{other_kind, &other}})
+        for (std::optional<double> e : calibrate::held_out_errors(kind, m.design, v))
+          all->push_back(e ? std::optional(*e / std::abs(measured[c][t])) : std::nullopt);
     }
+  m.surrogate = choice;
+  // NaN where the kind has no point to check (3 levels of one parameter for the quadratic).
+  m.surrogate_error = calibrate::largest_error(own).value_or(NAN);
+  m.other_surrogate_error = calibrate::largest_error(other).value_or(NAN);
+  // surrogate[case][target]; with no parameter, the single run's value.
+  std::vector<std::vector<calibrate::Surrogate>> surrogate(used.size());
+  for (size_t c = 0; c < used.size(); ++c)
+    for (size_t t = 0; t < targets; ++t)
+      surrogate[c].emplace_back(m.surrogate, m.design, values[c][t]); // d = 0: a constant
   calibrate::FitProblem p;
   p.parameters = d;
   p.measured = measured;

@@ -1,13 +1,15 @@
 // One model of a calibration: the baseline plus zero, one or two candidate effects, with its
 // free parameters, its designed runs (a full-factorial grid in the parameters' unit coordinates,
-// app/calibrate_runs.hpp), a quadratic surrogate per case and target fitted to them
-// (calibrate/quadratic_surrogate.hpp), and its leave-one-out fit (calibrate/cross_validation.hpp).
+// app/calibrate_runs.hpp), a surrogate per case and target fitted to them (quadratic or
+// piecewise-linear, calibrate/surrogate.hpp), and its leave-one-out fit
+// (calibrate/cross_validation.hpp).
 #pragma once
 
 #include "app/calibrate_runs.hpp"
 #include "app/calibration_set.hpp"
 #include "calibrate/cross_validation.hpp"
 #include "calibrate/effect_selection.hpp"
+#include "calibrate/surrogate.hpp"
 
 #include <string>
 #include <vector>
@@ -26,9 +28,11 @@ struct CalibrationModel {
   calibrate::CrossValidation cv;
   std::vector<double> fitted, standard_error;     // in the parameters' units
   std::vector<std::vector<double>> fitted_errors; // [case][target] at the full fit (surrogate)
-  // Largest held-out design-point error / |measured|, all cases; NaN when the design has no
-  // point to spare (3 levels of one parameter: the quadratic interpolates, unchecked).
-  double surrogate_error = 0;
+  // The surrogate used, and the largest held-out design-point error / |measured| over all cases
+  // and targets, of it and of the other kind; NaN when that kind could check no point (3 levels
+  // of one parameter for the quadratic, 2 levels for the piecewise-linear).
+  calibrate::SurrogateKind surrogate = calibrate::SurrogateKind::quadratic;
+  double surrogate_error = 0, other_surrogate_error = 0;
   calibrate::ImprovementTest improvement; // against the model it extends
   calibrate::BiasTest bias;
   std::vector<size_t> verify_runs;                  // [case slot] solver runs at `fitted`
@@ -46,10 +50,11 @@ std::vector<CaseOverride> model_overrides(const CalibrationModel& m,
 // Registers the model's designed runs for the rows `rows` (one slot each).
 void register_design(CalibrationModel& m, CalibrationRuns& runs, const std::vector<size_t>& rows);
 
-// Fits surrogates and the leave-one-out fit on the case slots `used`, against `measured`
-// ([used case][target]).
+// Fits surrogates of the kind `choice` and the leave-one-out fit on the case slots `used`, against
+// `measured` ([used case][target]).
 void analyse_model(CalibrationModel& m, const CalibrationRuns& runs,
                    const std::vector<size_t>& used,
-                   const std::vector<std::vector<double>>& measured);
+                   const std::vector<std::vector<double>>& measured,
+                   calibrate::SurrogateKind choice);
 
 } // namespace blunt

@@ -19,7 +19,7 @@ namespace {
 
 constexpr const char* criterion =
     "Each model's free parameters are fitted by BOBYQA/COBYLA (NLopt) within their bounds to the "
-    "sum of squared relative errors over cases and targets, on quadratic surrogates of the "
+    "sum of squared relative errors over cases and targets, on surrogates of the "
     "designed runs, under leave-one-out cross-validation. A candidate is adopted when its "
     "per-case held-out score (mean squared relative error over the targets) is lower than the "
     "model it extends on average with a paired one-sided sign-flip permutation test p < alpha "
@@ -30,11 +30,15 @@ constexpr const char* criterion =
     "the residual, not adopted.";
 
 constexpr const char* surrogate_text =
-    "full quadratic response surface in the parameters' unit coordinates, least squares on a "
-    "full-factorial grid of designed runs (5 levels for one parameter, 3 per parameter for "
-    "more, unless the set says `levels`); checked by refitting without each design point in "
-    "turn and predicting it (the error reported is the largest over cases, targets and points, "
-    "relative to the measured value)";
+    "per case and target, over a full-factorial grid of designed runs in the parameters' unit "
+    "coordinates (5 levels for one parameter, 3 per parameter for more, unless the set says "
+    "`levels`), either a full quadratic response surface fitted by least squares, checked by "
+    "refitting without each design point in turn and predicting it, or a piecewise-linear "
+    "(multilinear) interpolant of the grid, which follows a kink, checked by predicting each "
+    "point interior along an axis from its two neighbours; the set's `surrogate` (or "
+    "--surrogate) picks one, and both kinds' errors are reported. "
+    "The error reported is the largest over cases, targets and points, relative to the measured "
+    "value";
 
 double pct(double fraction) {
   return 100 * fraction;
@@ -167,16 +171,21 @@ ordered_json model_json(const CalibrationOutcome& o, size_t k) {
       e[o.targets[t]] = pct(m.cv.held_out[i][t]);
     held.push_back({{"case", o.cases[o.used[i]].id}, {"error_pct", e}});
   }
-  ordered_json j = {{"name", m.name},
-                    {"extends", o.models[o.base_of[k]].name},
-                    {"parameters", params},
-                    {"design_points", m.design.size()},
-                    {"surrogate_held_out_error_pct", std::isfinite(m.surrogate_error)
-                                                         ? ordered_json(pct(m.surrogate_error))
-                                                         : ordered_json(nullptr)},
-                    {"held_out", held},
-                    {"held_out_summary", summaries_json(o, m.cv.held_out)},
-                    {"fitted_summary_surrogate", summaries_json(o, m.fitted_errors)}};
+  ordered_json j = {
+      {"name", m.name},
+      {"extends", o.models[o.base_of[k]].name},
+      {"parameters", params},
+      {"design_points", m.design.size()},
+      {"surrogate", calibrate::surrogate_name(m.surrogate)},
+      {"surrogate_held_out_error_pct", std::isfinite(m.surrogate_error)
+                                           ? ordered_json(pct(m.surrogate_error))
+                                           : ordered_json(nullptr)},
+      {"other_surrogate_held_out_error_pct", std::isfinite(m.other_surrogate_error)
+                                                 ? ordered_json(pct(m.other_surrogate_error))
+                                                 : ordered_json(nullptr)},
+      {"held_out", held},
+      {"held_out_summary", summaries_json(o, m.cv.held_out)},
+      {"fitted_summary_surrogate", summaries_json(o, m.fitted_errors)}};
   if (k != 0)
     j["improvement"] = {{"mean_score_base", m.improvement.mean_score_before},
                         {"mean_score", m.improvement.mean_score_after},
@@ -391,11 +400,20 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
            << " is at a bound: the data push it beyond, so the fit is limited by the bound and "
               "its standard error says nothing\n";
     if (!m.parameters.empty()) {
-      md << "- " << m.design.size() << " design points per case; surrogate held-out error ";
+      const bool quadratic = m.surrogate == calibrate::SurrogateKind::quadratic;
+      md << "- " << m.design.size() << " design points per case; "
+         << calibrate::surrogate_name(m.surrogate) << " surrogate, held-out error ";
       if (std::isfinite(m.surrogate_error))
-        md << f1(pct(m.surrogate_error)) << " % of the measured value at most\n";
+        md << f1(pct(m.surrogate_error)) << " % of the measured value at most";
       else
-        md << "not checked (no design point to spare: the quadratic interpolates the runs)\n";
+        md << (quadratic
+                   ? "not checked (no design point to spare: the quadratic interpolates the runs)"
+                   : "not checked (2 levels: no point between two others)");
+      md << " (the " << (quadratic ? "piecewise-linear" : "quadratic") << " one: ";
+      if (std::isfinite(m.other_surrogate_error))
+        md << f1(pct(m.other_surrogate_error)) << " %)\n";
+      else
+        md << "not checked)\n";
     }
     if (k != 0)
       md << "- against " << o.models[o.base_of[k]].name << ": mean held-out score "

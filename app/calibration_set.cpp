@@ -277,6 +277,14 @@ CalibrationSet read_calibration_set(const std::string& path, const std::string& 
   if (set.levels == 1 || set.levels < 0 || set.levels > 9)
     root.fail("levels", "levels must be 2 to 9 design points per parameter",
               "write levels = 5, or leave it out");
+  if (const std::optional<std::string> s = root.string("surrogate")) {
+    if (const std::optional<calibrate::SurrogateKind> kind = surrogate_kind(*s))
+      set.surrogate = *kind;
+    else
+      root.fail("surrogate", "unknown surrogate '" + *s + "'",
+                "use \"quadratic\" (the default, for a smooth response) or \"piecewise_linear\" "
+                "(where the designed runs cross a threshold, such as a stop that some reach)");
+  }
   set.alpha = root.quantity("alpha", dim::none).value_or(0.05);
   if (!(set.alpha > 0 && set.alpha < 1))
     root.fail("alpha", "the significance level must lie in (0, 1)", "write alpha = 0.05");
@@ -309,6 +317,13 @@ CalibrationSet read_calibration_set(const std::string& path, const std::string& 
   root.check_unknown_keys();
   check_table(set);
   return set;
+}
+
+std::optional<calibrate::SurrogateKind> surrogate_kind(const std::string& name) {
+  for (const calibrate::SurrogateKind k :
+       {calibrate::SurrogateKind::quadratic, calibrate::SurrogateKind::piecewise_linear})
+    if (name == calibrate::surrogate_name(k)) return k;
+  return std::nullopt;
 }
 
 void select_effects(CalibrationSet& set, const std::vector<std::string>& names) {

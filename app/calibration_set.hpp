@@ -8,6 +8,7 @@
 #include "app/case_overrides.hpp"
 #include "app/validation_set.hpp"
 #include "calibrate/parameter_space.hpp"
+#include "calibrate/surrogate.hpp"
 #include "model/core/error.hpp"
 
 #include <optional>
@@ -46,6 +47,8 @@ struct CalibrationSet {
   enum class Compare { all, consistent } compare = Compare::all;
   CalibrationCovariates covariates;
   int levels = 0; // design points per parameter; 0: 5 for one parameter, 3 for more
+  // The surrogate over the designed runs (calibrate/surrogate.hpp).
+  calibrate::SurrogateKind surrogate = calibrate::SurrogateKind::quadratic;
   double alpha = 0.05;
   // Cases whose template parameters all agree within this relative difference are reported as
   // near-replicates, with the error floor their scatter sets (calibrate/near_replicates.hpp).
@@ -60,6 +63,9 @@ struct CalibrationSet {
 // have the same columns), and checks every name, unit, bound and cell the calibration uses.
 // Throws InputError naming the file, line or row, and the key or column.
 CalibrationSet read_calibration_set(const std::string& path, const std::string& data_file = "");
+
+// "quadratic" or "piecewise_linear"; nullopt for any other name.
+std::optional<calibrate::SurrogateKind> surrogate_kind(const std::string& name);
 
 // Keeps only the named effects (all when `names` is empty); an unknown name is an InputError.
 void select_effects(CalibrationSet& set, const std::vector<std::string>& names);

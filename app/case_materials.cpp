@@ -32,7 +32,8 @@ const LawDescription& resolve_law(TableReader& t, const std::string& name) {
 
 // viscoelastic = { G1 = "0.631 kPa", beta1 = "0.28e-3 1/s", G2 = ..., beta2 = ... }. A term is
 // used when either of its keys is given, and then both are required: a forgotten beta_i would
-// otherwise default to 0 and silently turn a relaxing term into a permanent stiffness.
+// otherwise default to 0 and silently turn a relaxing term into a permanent stiffness. A term's
+// yield_i (its arm's yield stress) is optional, but only on a term that is given.
 std::vector<PronyTerm> read_prony(TableReader& v) {
   v.bind(prony_param_specs());
   std::vector<PronyTerm> terms;
@@ -42,15 +43,25 @@ std::vector<PronyTerm> read_prony(TableReader& v) {
     const ParamSpec* g_spec = find_param(specs, gi);
     const ParamSpec* b_spec = find_param(specs, bi);
     if (!g_spec || !b_spec) break;
+    const std::string yi = "yield" + std::to_string(i);
     const bool has_g = v.has(gi), has_b = v.has(bi);
-    if (!has_g && !has_b) continue;
+    if (!has_g && !has_b) {
+      if (v.has(yi))
+        v.fail(yi,
+               "Prony term " + std::to_string(i) + " has a yield stress but no " + gi + " and " +
+                   bi,
+               "give the arm that yields: " + gi + " = \"50 kPa\", " + bi + " = \"0 1/s\", " + yi +
+                   " = \"10 kPa\"");
+      continue;
+    }
     if (!has_g)
       v.fail_missing(gi, "Prony term " + std::to_string(i) + " has " + bi + " but no " + gi,
                      "add " + gi + " = \"0.631 kPa\"");
     if (!has_b)
       v.fail_missing(bi, "Prony term " + std::to_string(i) + " has " + gi + " but no " + bi,
                      "add " + bi + " = \"100 1/s\"");
-    terms.push_back(PronyTerm{v.param(*g_spec), v.param(*b_spec)});
+    const ParamSpec* y_spec = find_param(specs, yi);
+    terms.push_back(PronyTerm{v.param(*g_spec), v.param(*b_spec), v.param(*y_spec)});
   }
   v.check_unknown_keys();
   if (terms.empty())

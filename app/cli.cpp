@@ -109,6 +109,11 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
       ->add_option("--max-effects", calibrate_options.max_effects,
                    "effects the loop may add, 1 or 2 (default: the set's max_effects)")
       ->check(CLI::Range(1, 2));
+  calibrate
+      ->add_option("--surrogate", calibrate_options.surrogate,
+                   "quadratic (smooth) or piecewise_linear (follows a kink, such as a stop "
+                   "that some designed runs reach); default: the set's surrogate")
+      ->check(CLI::IsMember({"quadratic", "piecewise_linear"}));
   calibrate->add_option("--set", calibrate_options.overrides,
                         "KEY=VALUE, as for run, on every run of the calibration, e.g. "
                         "part[liver].surface.element_size=\"20 mm\" (repeatable)");

@@ -105,6 +105,7 @@ json prony_echo(const MaterialCase& m) {
     const std::string n = std::to_string(i);
     e.set("G" + n, given ? m.prony[i - 1].G : 0.0);
     e.set("beta" + n, given ? m.prony[i - 1].beta : 0.0);
+    e.set("yield" + n, given ? m.prony[i - 1].yield : 0.0);
   }
   return e.done();
 }

@@ -1,6 +1,7 @@
 #include "calibrate/quadratic_surrogate.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -51,11 +52,11 @@ double QuadraticSurrogate::operator()(std::span<const double> u) const {
   return f;
 }
 
-std::optional<double> held_out_design_error(const std::vector<std::vector<double>>& points,
-                                            const std::vector<double>& values) {
-  if (points.empty() || points.size() <= quadratic_terms(points.front().size()))
-    return std::nullopt;
-  double worst = 0;
+std::vector<std::optional<double>>
+quadratic_held_out_errors(const std::vector<std::vector<double>>& points,
+                          const std::vector<double>& values) {
+  std::vector<std::optional<double>> errors(points.size());
+  if (points.empty() || points.size() <= quadratic_terms(points.front().size())) return errors;
   for (size_t i = 0; i < points.size(); ++i) {
     std::vector<std::vector<double>> p;
     std::vector<double> v;
@@ -64,9 +65,9 @@ std::optional<double> held_out_design_error(const std::vector<std::vector<double
         p.push_back(points[j]);
         v.push_back(values[j]);
       }
-    worst = std::max(worst, std::abs(QuadraticSurrogate(p, v)(points[i]) - values[i]));
+    errors[i] = std::abs(QuadraticSurrogate(p, v)(points[i]) - values[i]);
   }
-  return worst;
+  return errors;
 }
 
 } // namespace blunt::calibrate

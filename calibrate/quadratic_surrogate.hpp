@@ -26,9 +26,10 @@ private:
 
 size_t quadratic_terms(size_t dimension);
 
-// Largest |f_without_i(u_i) - y_i| over the design points; nullopt when the design has no
-// point to spare (as many points as coefficients).
-std::optional<double> held_out_design_error(const std::vector<std::vector<double>>& points,
-                                            const std::vector<double>& values);
+// |f_without_i(u_i) - y_i| at each design point i, the surface refitted without it; all nullopt
+// when the design has no point to spare (as many points as coefficients).
+std::vector<std::optional<double>>
+quadratic_held_out_errors(const std::vector<std::vector<double>>& points,
+                          const std::vector<double>& values);
 
 } // namespace blunt::calibrate

@@ -16,7 +16,20 @@
 // (midpoint stress times dashpot strain increment); under a held strain this telescopes exactly
 // to the loss of stored energy. Objective by construction: E and S_v are referential.
 //
-// Parameters: Base::Params + up to 6 terms {G_i [Pa] >= 0, beta_i [1/s] >= 0}.
+// A yielding arm (yield_i > 0) has a perfectly plastic slider in series with its spring and
+// dashpot, as the flow element of the parallel-network models of amorphous polymers and soft
+// tissue (Bergstrom & Boyce 1998, J Mech Phys Solids 46:931, network B; here rate-independent
+// flow on top of the dashpot's): after the viscous update, the arm's stress S_i = 2 G_i h_i is
+// returned radially onto the von Mises surface q_i = sqrt(3/2) |S_i| <= yield_i,
+//   h_i <- h_i min(1, yield_i / q_i),
+// which is exact for a linear spring (the flow direction is the trial stress's). With beta_i = 0
+// the arm is elastic-perfectly plastic: a stiff initial response 2 G_i that levels off at the
+// yield stress beyond a strain of about yield_i / (3 G_i). The dissipation below counts the
+// slider's work with the dashpot's (the arm's non-elastic strain increment, dashpot plus
+// slider). The yield acts on the referential (second Piola-Kirchhoff) stress of the arm, like its
+// spring.
+//
+// Parameters: Base::Params + up to 6 terms {G_i [Pa] >= 0, beta_i [1/s] >= 0, yield_i [Pa] >= 0}.
 // State: Base::State, dev E at the end of the last step, h_i (symmetric, 6 components each).
 // Wave speed: the base's speed with the instantaneous viscous shear modulus sum_i G_i added,
 //   c^2 = c_base^2 + 4/3 sum_i G_i s^2 / rho0, s = max(1, lambda_max(C)) (invariant bound).
@@ -27,6 +40,7 @@
 #include "model/materials/prony_term.hpp"
 #include "model/materials/tensor_ops.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <span>
@@ -52,24 +66,30 @@ inline constexpr ParamSpec prony[] = {
     number("beta4", dim::rate, non_negative, 0.0, "Prony term 4: decay constant"),
     number("beta5", dim::rate, non_negative, 0.0, "Prony term 5: decay constant"),
     number("beta6", dim::rate, non_negative, 0.0, "Prony term 6: decay constant"),
+    number("yield1", dim::pressure, non_negative, 0.0, "Prony term 1: yield stress (0: none)"),
+    number("yield2", dim::pressure, non_negative, 0.0, "Prony term 2: yield stress (0: none)"),
+    number("yield3", dim::pressure, non_negative, 0.0, "Prony term 3: yield stress (0: none)"),
+    number("yield4", dim::pressure, non_negative, 0.0, "Prony term 4: yield stress (0: none)"),
+    number("yield5", dim::pressure, non_negative, 0.0, "Prony term 5: yield stress (0: none)"),
+    number("yield6", dim::pressure, non_negative, 0.0, "Prony term 6: yield stress (0: none)"),
 };
 } // namespace law_parameters
 
-// Throws ParamRangeError ("G2", "beta1", ...) for a term outside the declared ranges.
+// Throws ParamRangeError ("G2", "beta1", "yield3", ...) for a term outside the declared ranges.
 inline void check_prony_ranges(std::span<const PronyTerm> terms) {
   for (std::size_t i = 0; i < terms.size(); ++i) {
-    const std::string n = std::to_string(i + 1), G = "G" + n, beta = "beta" + n;
-    if (i < 6)
-      check_ranges("viscoelastic", law_parameters::prony, {{G, terms[i].G}, {beta, terms[i].beta}});
-    else // past the declared terms: the same ranges as the last
-      check_ranges("viscoelastic", law_parameters::prony,
-                   {{"G6", terms[i].G}, {"beta6", terms[i].beta}});
+    // past the declared terms: the same ranges as the last
+    const std::string n = std::to_string(i < 6 ? i + 1 : 6);
+    check_ranges(
+        "viscoelastic", law_parameters::prony,
+        {{"G" + n, terms[i].G}, {"beta" + n, terms[i].beta}, {"yield" + n, terms[i].yield}});
   }
 }
 
 template <class Base> class Viscoelastic {
 public:
   static constexpr int max_terms = 6;
+  static constexpr real sqrt_three_halves = 1.2247448713915890491; // von Mises q = sqrt(3/2)|s|
 
   struct Params {
     typename Base::Params base;
@@ -116,13 +136,21 @@ public:
       const auto [decay, g] = step_factors(x);
       const real Gi = params_.terms[i].G;
       Sym6& h = s.h[i];
+      Sym6 h_new;
+      for (int k = 0; k < 6; ++k)
+        h_new[k] = decay * h[k] + g * de[k];
+      if (const real yield = params_.terms[i].yield; yield > 0) { // the slider's radial return
+        const real q = sqrt_three_halves * 2 * Gi * std::sqrt(ddot(h_new, h_new));
+        const real f = std::min(real(1), yield / q); // q = 0: yield / 0 = inf, f = 1
+        for (int k = 0; k < 6; ++k)
+          h_new[k] *= f;
+      }
       Sym6 h_mid, dashpot;
       for (int k = 0; k < 6; ++k) {
-        const real h_new = decay * h[k] + g * de[k];
-        h_mid[k] = h[k] + h_new;
-        dashpot[k] = de[k] - (h_new - h[k]);
-        h[k] = h_new;
-        S[k] += 2 * Gi * h_new;
+        h_mid[k] = h[k] + h_new[k];
+        dashpot[k] = de[k] - (h_new[k] - h[k]);
+        h[k] = h_new[k];
+        S[k] += 2 * Gi * h_new[k];
       }
       stored += Gi * ddot(h, h);
       dissipated += Gi * ddot(h_mid, dashpot);

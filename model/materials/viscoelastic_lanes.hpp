@@ -38,12 +38,21 @@ update_lanes(const Viscoelastic<Base>& law, const LaneMat3<W>& F, Lanes<W> J_vol
   for (int i = 0; i < p.count; ++i) {
     const auto [decay, g] = Viscoelastic<Base>::step_factors(p.terms[i].beta * dt);
     const real Gi = p.terms[i].G;
-    LaneSym6<W> h_mid, dashpot, h_new;
+    LaneSym6<W> h_old, h_mid, dashpot, h_new;
     for (int k = 0; k < 6; ++k) {
-      const V h = make_lanes<W>([&](int l) { return states[l].h[i][k]; });
-      h_new[k] = decay * h + g * de[k];
-      h_mid[k] = h + h_new[k];
-      dashpot[k] = de[k] - (h_new[k] - h);
+      h_old[k] = make_lanes<W>([&](int l) { return states[l].h[i][k]; });
+      h_new[k] = decay * h_old[k] + g * de[k];
+    }
+    if (const real yield = p.terms[i].yield; yield > 0) { // the slider's radial return
+      const V q = Viscoelastic<Base>::sqrt_three_halves * 2 * Gi *
+                  lanes_sqrt<W>(lanes_ddot<W>(h_new, h_new));
+      const V f = lanes_min<W>(broadcast<W>(1), yield / q);
+      for (int k = 0; k < 6; ++k)
+        h_new[k] *= f;
+    }
+    for (int k = 0; k < 6; ++k) {
+      h_mid[k] = h_old[k] + h_new[k];
+      dashpot[k] = de[k] - (h_new[k] - h_old[k]);
       S[k] += 2 * Gi * h_new[k];
     }
     for (int l = 0; l < W; ++l)

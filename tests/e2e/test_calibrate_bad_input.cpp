@@ -1,9 +1,9 @@
 // `blunt calibrate` on bad input (issue 9): a data table with a missing column, a non-numeric
 // cell, a case without data or a duplicate id; a unit that does not fit its quantity; an
 // unknown effect or parameter; bounds that are empty or exclude the start; an effect parameter
-// without its neutral value; a near-replicate tolerance out of range. Each is an error
-// naming the file, the row or key and the column, exit 2, and nothing written (no output folder,
-// no cache).
+// without its neutral value; a near-replicate tolerance out of range; an unknown surrogate. Each is
+// an error naming the file, the row or key and the column, exit 2, and nothing written (no output
+// folder, no cache).
 #include "../support/crushed_block_set.hpp"
 #include "app/cli.hpp"
 
@@ -131,7 +131,13 @@ INSTANTIATE_TEST_SUITE_P(
                  with("validation = \"block.toml\"\n",
                       "validation = \"block.toml\"\nreplicate_tolerance = 0.8\n"),
                  {},
-                 {"set.toml", "replicate_tolerance", "[0, 0.5]"}}),
+                 {"set.toml", "replicate_tolerance", "[0, 0.5]"}},
+        BadInput{"unknown_surrogate",
+                 good_table,
+                 with("validation = \"block.toml\"\n",
+                      "validation = \"block.toml\"\nsurrogate = \"cubic\"\n"),
+                 {},
+                 {"set.toml", "surrogate", "unknown surrogate 'cubic'", "piecewise_linear"}}),
     [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
 
 } // namespace

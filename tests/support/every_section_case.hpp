@@ -30,7 +30,7 @@ mu2 = "0.1 kPa"
 alpha2 = -2
 mu3 = "0.01 kPa"
 alpha3 = 3
-viscoelastic = { G1 = "0.5 kPa", beta1 = "10 1/s", G2 = "0.4 kPa", beta2 = "20 1/s", G3 = "0.3 kPa", beta3 = "30 1/s", G4 = "0.2 kPa", beta4 = "40 1/s", G5 = "0.1 kPa", beta5 = "50 1/s", G6 = "0.05 kPa", beta6 = "60 1/s" }
+viscoelastic = { G1 = "0.5 kPa", beta1 = "10 1/s", G2 = "0.4 kPa", beta2 = "20 1/s", G3 = "0.3 kPa", beta3 = "30 1/s", G4 = "0.2 kPa", beta4 = "40 1/s", G5 = "0.1 kPa", beta5 = "50 1/s", G6 = "0.05 kPa", beta6 = "60 1/s", yield1 = "1 kPa", yield2 = "2 kPa", yield3 = "3 kPa", yield4 = "4 kPa", yield5 = "5 kPa", yield6 = "6 kPa" }
 failure = { max_principal_strain = 0.5 }
 damage = { onset_strain = 0.1, max_damage = 0.3, saturation_strain = 0.2 }
 

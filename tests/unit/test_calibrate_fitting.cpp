@@ -6,7 +6,7 @@
 #include "calibrate/effect_selection.hpp"
 #include "calibrate/near_replicates.hpp"
 #include "calibrate/parameter_space.hpp"
-#include "calibrate/quadratic_surrogate.hpp"
+#include "calibrate/surrogate.hpp"
 #include "calibrate/work_bound.hpp"
 
 #include <algorithm>
@@ -44,19 +44,19 @@ TEST(CalibrateSurrogate, QuadraticIsReproducedAndAnInteractionCubicShowsItsHeldO
   const QuadraticSurrogate s(points, quadratic);
   const std::vector<double> probe{0.3, 0.7};
   EXPECT_NEAR(s(probe), 1 + 0.6 - 0.7 + 3 * 0.21 + 0.5 * 0.49, 1e-12);
-  EXPECT_LT(*held_out_design_error(points, quadratic), 1e-12);
+  EXPECT_LT(*largest_error(quadratic_held_out_errors(points, quadratic)), 1e-12);
   // u0^2 u1 is outside the quadratic's span on any 8 of the 9 points: the check sees it.
-  EXPECT_GT(*held_out_design_error(points, interaction), 0.05);
+  EXPECT_GT(*largest_error(quadratic_held_out_errors(points, interaction)), 0.05);
   // A limit of a 3-level grid, stated rather than hidden: a cubic in one parameter keeps its
   // three levels when any one point is left out, and three levels fix a quadratic, so the
   // check cannot see that curvature (5 levels, the default for one parameter, can).
-  EXPECT_LT(*held_out_design_error(points, cubic), 1e-12);
+  EXPECT_LT(*largest_error(quadratic_held_out_errors(points, cubic)), 1e-12);
   std::vector<double> cubic5;
   const auto line = grid_design(1, 5);
   for (const auto& u : line)
     cubic5.push_back(u[0] * u[0] * u[0]);
-  EXPECT_GT(*held_out_design_error(line, cubic5), 0.01);
-  EXPECT_FALSE(held_out_design_error(grid_design(1, 3), {1, 2, 3}).has_value());
+  EXPECT_GT(*largest_error(quadratic_held_out_errors(line, cubic5)), 0.01);
+  EXPECT_FALSE(largest_error(quadratic_held_out_errors(grid_design(1, 3), {1, 2, 3})).has_value());
 }
 
 TEST(CalibrateParameters, LogScaleMapsTheUnitIntervalOntoDecades) {

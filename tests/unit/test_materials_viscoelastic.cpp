@@ -1,5 +1,6 @@
 // Viscoelastic<Base> (Prony series over a hyperelastic base): stress relaxation under a held
-// stretch, the exact ramp response of the recursive update, and the viscous energy balance.
+// stretch, the exact ramp response of the recursive update, the viscous energy balance, and an
+// arm that yields.
 #include "model/materials/mooney_rivlin.hpp"
 #include "model/materials/viscoelastic.hpp"
 #include "tests/unit/test_materials_support.hpp"
@@ -116,6 +117,53 @@ TEST(MaterialsViscoelastic, SlowTermsOfTheSeedDoNotRelaxInAnImpact) {
   for (int k = 0; k < 150; ++k)
     out = test::step(law, s, F, F, 1e-4);
   EXPECT_NEAR(out.cauchy(0, 1), first, 1e-4 * (631 + 711) * unit_viscous_shear(0.2));
+}
+
+// An arm that yields (viscoelastic.hpp: spring 2 G in series with a perfectly plastic slider,
+// beta = 0): in simple shear it follows the elastic arm up to its yield stress, then its von
+// Mises stress stays on the yield stress; the work done on it is its stored plus its dissipated
+// energy; unloaded, it springs back with its elastic modulus, from the yield stress down.
+TEST(MaterialsViscoelastic, AYieldingArmLevelsOffAtItsYieldStressAndDissipatesItsSlidersWork) {
+  const real G = 50e3, yield = 10e3;
+  const std::array<PronyTerm, 1> arm{PronyTerm{G, 0, yield}};
+  const Viscoelastic<MooneyRivlinLaw> law(liver, arm);
+  const MooneyRivlinLaw base(liver);
+  Viscoelastic<MooneyRivlinLaw>::State s{};
+  const auto arm_q = [&] { // von Mises value of the arm's stress 2 G h
+    return std::sqrt(1.5) * 2 * G * std::sqrt(ddot(s.h[0], s.h[0]));
+  };
+  // Yield at sqrt(3) G g = yield to first order (dev E ~ the shear g / 2): g = 0.115.
+  const int n = 3000;
+  const real g_end = 0.3, dg = g_end / n;
+  real work = 0, dissipated = 0, shear_prev = 0, g_first_yield = -1;
+  for (int k = 1; k <= n; ++k) {
+    const real g = k * dg;
+    const LawOutput out = test::step(law, s, simple_shear_F(g), simple_shear_F(g - dg), 1e-6);
+    const real shear = out.cauchy(0, 1) - test::evaluate(base, simple_shear_F(g)).cauchy(0, 1);
+    work += 0.5 * (shear + shear_prev) * dg; // sigma : d = sigma_12 dg/dt for J = 1
+    shear_prev = shear;
+    dissipated += out.dissipation_increment;
+    if (g_first_yield < 0 && arm_q() > yield * (1 - 1e-12)) g_first_yield = g;
+    if (g < 0.1) { // elastic: the arm's stress is that of its spring, h = dev E
+      EXPECT_NEAR(shear, G * unit_viscous_shear(g), 1e-9 * G * unit_viscous_shear(g)) << g;
+      EXPECT_EQ(out.dissipation_increment, 0) << g;
+    }
+    if (g > 0.12) {
+      EXPECT_NEAR(arm_q(), yield, 1e-12 * yield) << g;
+    }
+  }
+  EXPECT_NEAR(g_first_yield, yield / (std::sqrt(3.0) * G), 0.01);
+  // Far below what the elastic arm would carry (G unit_viscous_shear(0.3) = 16.8 kPa).
+  EXPECT_LT(shear_prev, 0.8 * G * unit_viscous_shear(g_end));
+  const real stored = G * ddot(s.h[0], s.h[0]);
+  EXPECT_GT(dissipated, stored);
+  EXPECT_NEAR(work, stored + dissipated, 1e-3 * work);
+  // Unloading by 1 % of the shear: elastic, the arm's stress drops below the yield stress by its
+  // spring's modulus, and nothing more is dissipated.
+  const LawOutput back =
+      test::step(law, s, simple_shear_F(0.99 * g_end), simple_shear_F(g_end), 1e-6);
+  EXPECT_LT(arm_q(), yield * 0.99);
+  EXPECT_LT(back.dissipation_increment, 1e-12 * yield);
 }
 
 } // namespace

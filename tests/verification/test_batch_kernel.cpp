@@ -193,6 +193,9 @@ TEST_P(BatchKernelTest, NamesTheSameInvertedElementAsTheScalarKernel) {
 
 // Prony terms with beta dt below and above 1e-3 (dt = 1 us), the two branches of the step factors.
 const std::vector<PronyTerm> prony{{4000, 631}, {2500, 3000}, {1500, 0.3}};
+// An arm that yields (its slider flows once its stress reaches 500 Pa, at a shear of about 1.4 %)
+// beside one that relaxes.
+const std::vector<PronyTerm> prony_yield{{4000, 631}, {20000, 0, 500}};
 const ParamValues mooney{{"nu", 0.49},  {"C10", 6206}, {"C01", 1200},
                          {"C20", 3492}, {"C02", -800}, {"C11", 500}};
 // A plastic_kinematic material that yields in part of the deformed block, with and without the
@@ -203,7 +206,7 @@ const ParamValues plastic{{"E", 1e7},    {"nu", 0.3}, {"sigma_y", 4e5}, {"E_t", 
 const ParamValues plastic_rate{{"E", 1e7},    {"nu", 0.3}, {"sigma_y", 4e5}, {"E_t", 1e6},
                                {"beta", 0.2}, {"C", 2e4},  {"P", 4}};
 const FailureCriterion plastic_failure{FailureCriterion::Kind::plastic_strain, 0.12};
-const std::array<BatchCase, 9> laws{
+const std::array<BatchCase, 10> laws{
     BatchCase{"elastic_tet4", "elastic", {{"E", 1e6}, {"nu", 0.3}}, Formulation::tet4},
     BatchCase{"elastic_anp", "elastic", {{"E", 1e6}, {"nu", 0.49}}, Formulation::tet4_anp},
     BatchCase{"mooney_rivlin_tet4", "mooney_rivlin", seed_liver_mooney_rivlin(), Formulation::tet4},
@@ -211,6 +214,8 @@ const std::array<BatchCase, 9> laws{
     BatchCase{
         "elastic_prony_tet4", "elastic", {{"E", 1e6}, {"nu", 0.45}}, Formulation::tet4, prony},
     BatchCase{"mooney_rivlin_prony_anp", "mooney_rivlin", mooney, Formulation::tet4_anp, prony},
+    BatchCase{"mooney_rivlin_yield_anp", "mooney_rivlin", mooney, Formulation::tet4_anp,
+              prony_yield},
     BatchCase{"plastic_tet4", "plastic_kinematic", plastic, Formulation::tet4},
     BatchCase{"plastic_rate_anp", "plastic_kinematic", plastic_rate, Formulation::tet4_anp},
     BatchCase{"plastic_failure_tet4",
