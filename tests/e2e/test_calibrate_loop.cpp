@@ -187,6 +187,32 @@ set = { "part[plate].rigid.stop.compression" = "0.08", "part[plate].rigid.stop.o
     EXPECT_LT(held_out_rms(*m, t), 2 * 100 * noise_level) << t;
 }
 
+// The same hidden arrest where it makes the response kinked: at 12 % the slowest plate
+// (0.4 m/s, 11 % of free compression) never reaches the stop and the others (15-36 %) do, and
+// over the candidate's bounds [0.05, 0.2] the stop passes the free compression of the three
+// slowest. The piecewise-linear surrogate (surrogate = "piecewise_linear") follows that kink
+// between its 5 levels; with it the loop must again name the arrest and recover the fraction
+// within 25 %. (The quadratic passes this set too, at 5 levels: the test checks the
+// piecewise-linear path of the loop end to end, not that the quadratic fails.)
+TEST(CalibrateLoop, RecoversAHiddenArrestThatSomeCasesReachWithThePiecewiseLinearSurrogate) {
+  Folder f("arrest_kink");
+  make_measurements(f, R"([baseline]
+set = { "part[plate].rigid.stop.compression" = "0.12", "part[plate].rigid.stop.of" = '"block"' }
+)");
+  std::string arrest = testing::crushed_block_arrest_effect;
+  arrest.replace(arrest.find("bounds = [0.05, 0.11]"), 21, "bounds = [0.05, 0.2]");
+  std::string set = testing::crushed_block_calibration("", true) + arrest;
+  const std::string line = "validation = \"block.toml\"\n";
+  set.insert(set.find(line) + line.size(), "surrogate = \"piecewise_linear\"\n");
+  f.write("set.toml", set);
+  const nlohmann::json j = calibrate(f, "set.toml", "out");
+  EXPECT_EQ(j["adopted"], "baseline + impactor_arrest") << j["verdict"];
+  const nlohmann::json* m = model_named(j, "baseline + impactor_arrest");
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ((*m)["surrogate"], "piecewise_linear");
+  EXPECT_NEAR((*m)["parameters"][0]["fitted"].get<double>(), 0.12, 0.03);
+}
+
 // Two hidden effects at once, a fast Prony term and a stiffer matrix, with `max_effects = 2`:
 // the first effect alone leaves a residual, so the loop tries each other effect on top of it
 // and must adopt both, each parameter within 25 %, the held-out error brought to the noise.

@@ -102,12 +102,14 @@ TEST(MaterialsRegistry, SpecsAreWellFormed) {
     EXPECT_EQ(spec_in(og->params, a)->default_value, 2.0) << a;
   }
   EXPECT_EQ(range_text(*spec_in(og->params, "nu")), "[0, 0.5)");
-  EXPECT_EQ(prony_param_specs().size(), 12u);
+  EXPECT_EQ(prony_param_specs().size(), 18u);
   for (int i = 1; i <= 6; ++i) {
     const std::string n = std::to_string(i);
     EXPECT_EQ(spec_in(prony_param_specs(), "G" + n)->dimension, dim::pressure);
     EXPECT_EQ(spec_in(prony_param_specs(), "beta" + n)->dimension, dim::rate);
     EXPECT_EQ(spec_in(prony_param_specs(), "G" + n)->default_value, 0.0);
+    EXPECT_EQ(spec_in(prony_param_specs(), "yield" + n)->dimension, dim::pressure);
+    EXPECT_EQ(spec_in(prony_param_specs(), "yield" + n)->default_value, 0.0); // no slider
   }
   EXPECT_EQ(spec_in(failure_param_specs(), "plastic_strain")->dimension, dim::none);
   EXPECT_EQ(spec_in(failure_param_specs(), "max_principal_strain")->dimension, dim::none);
