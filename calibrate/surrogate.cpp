@@ -3,16 +3,24 @@
 #include <algorithm>
 
 namespace blunt::calibrate {
+namespace {
+
+std::variant<QuadraticSurrogate, GridInterpolant>
+make_surface(SurrogateKind kind, const std::vector<std::vector<double>>& points,
+             const std::vector<double>& values) {
+  if (kind == SurrogateKind::quadratic) return QuadraticSurrogate(points, values);
+  return GridInterpolant(points, values);
+}
+
+} // namespace
+
 std::string_view surrogate_name(SurrogateKind kind) {
   return kind == SurrogateKind::quadratic ? "quadratic" : "piecewise_linear";
 }
 
 Surrogate::Surrogate(SurrogateKind kind, const std::vector<std::vector<double>>& points,
                      const std::vector<double>& values)
-    : surface_(kind == SurrogateKind::quadratic ? std::variant<QuadraticSurrogate, GridInterpolant>(
-                                                      std::in_place_index<0>, points, values)
-                                                : std::variant<QuadraticSurrogate, GridInterpolant>(
-                                                      std::in_place_index<1>, points, values)) {}
+    : surface_(make_surface(kind, points, values)) {}
 
 double Surrogate::operator()(std::span<const double> u) const {
   return std::visit([&](const auto& s) { return s(u); }, surface_);
