@@ -101,12 +101,14 @@ rank_residuals(const CalibrationOutcome& o, const std::vector<std::vector<double
   return ranking;
 }
 
-// The cases whose every run of `models` (and the baseline's start run) gave every target.
+// The cases whose every run of `models` (and the baseline's start runs, at both resolutions)
+// gave every target.
 void mark_failed_cases(const CalibrationRuns& runs, const std::vector<CalibrationModel>& models,
-                       const std::vector<size_t>& before, CalibrationOutcome& o) {
+                       const std::vector<size_t>& before, const std::vector<size_t>& design_before,
+                       CalibrationOutcome& o) {
   for (CalibrationCase& k : o.cases) {
     if (!k.dropped.empty()) continue;
-    std::vector<size_t> all{before[k.slot]};
+    std::vector<size_t> all{before[k.slot], design_before[k.slot]};
     for (const CalibrationModel& m : models)
       for (const auto& point : m.runs)
         all.push_back(point[k.slot]);
@@ -326,15 +328,42 @@ void check_chosen(CalibrationOutcome& o) {
 }
 
 // The designed runs of a model, each case parsed now; a bad override names the effect too.
-void register_checked(CalibrationModel& m, CalibrationRuns& runs, const std::vector<size_t>& rows) {
+void register_checked(CalibrationModel& m, CalibrationRuns& runs, const std::vector<size_t>& rows,
+                      const DesignResolution& design) {
   try {
-    register_design(m, runs, rows);
+    register_design(m, runs, rows, design.set);
   } catch (const InputError& e) {
     const EffectSpec& part = *m.parts.back();
     throw InputError(part.where,
                      part.name + ": a case with its overrides is invalid:\n  " + e.what(),
                      "give the parameter a unit of the key's quantity, within its range");
   }
+}
+
+// The baseline at its start values with the [design] keys: the designed runs' resolution. A bad
+// design key is named as the design's.
+size_t register_design_baseline(const CalibrationSet& set, CalibrationRuns& runs, size_t row,
+                                const std::vector<CaseOverride>& baseline) {
+  std::vector<CaseOverride> o = set.design.set;
+  o.insert(o.end(), baseline.begin(), baseline.end());
+  try {
+    return runs.add(row, o);
+  } catch (const InputError& e) {
+    throw InputError(
+        set.design.where.file.empty() ? InputLocation{"--design-set", 0, ""} : set.design.where,
+        std::string("[design]: a case with the design's keys is invalid:\n  ") + e.what(),
+        "give each design key a case-file key and a value of its quantity");
+  }
+}
+
+// Per used case and target, the correction from the designed runs' resolution to the set's, at
+// the baseline's start values (calibrate/fidelity_correction.hpp).
+std::vector<std::vector<calibrate::FidelityCorrection>>
+corrections_of(const CalibrationOutcome& o) {
+  std::vector<std::vector<calibrate::FidelityCorrection>> c;
+  for (const size_t u : o.used)
+    c.push_back(o.cases[u].correction);
+  return c;
 }
 
 int job_count(const CalibrateOptions& o) {
@@ -356,6 +385,9 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
     for (const std::string& o : options.overrides)
       fixed.push_back(parse_override(o));
     set.baseline.set.insert(set.baseline.set.begin(), fixed.begin(), fixed.end());
+    // --design-set: on the designed runs only, after the set's [design] keys.
+    for (const std::string& o : options.design_overrides)
+      set.design.set.push_back(parse_override(o));
     const fs::path out_dir = options.output_dir.empty()
                                  ? fs::path("out") / fs::path(options.set_path).stem()
                                  : fs::path(options.output_dir);
@@ -374,7 +406,9 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
     describe_covariates(set, o);
     const std::vector<size_t> rows = selected_rows(set);
     CalibrationRuns runs(set, cache);
-    std::vector<size_t> before;
+    // The baseline at its start values, at the set's resolution ("before") and at the designed
+    // runs' (the same run when the set has no [design]).
+    std::vector<size_t> before, design_before;
     for (size_t s = 0; s < rows.size(); ++s) {
       CalibrationCase k;
       k.row = rows[s];
@@ -385,7 +419,10 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
         k.measured.push_back(c.measured_scale * column_value(set, k.row, {c.measured_column, 1}));
       }
       o.cases.push_back(k);
-      before.push_back(runs.add(k.row, effect_overrides(set.baseline, start_values(set.baseline))));
+      const std::vector<CaseOverride> start =
+          effect_overrides(set.baseline, start_values(set.baseline));
+      before.push_back(runs.add(k.row, start));
+      design_before.push_back(register_design_baseline(set, runs, k.row, start));
     }
     o.models.push_back(make_model(set, {}, set.levels));
     o.base_of.push_back(0);
@@ -394,7 +431,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
       o.base_of.push_back(0);
     }
     for (CalibrationModel& m : o.models)
-      register_checked(m, runs, rows);
+      register_checked(m, runs, rows, set.design);
 
     // Everything is parsed: from here on, files are written.
     fs::create_directories(cache);
@@ -405,14 +442,20 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
     out << "runs: " << o.tallies.back().cached << " from the cache, " << o.tallies.back().ran
         << " run, " << o.tallies.back().failed << " failed\n";
 
-    mark_failed_cases(runs, o.models, before, o);
+    mark_failed_cases(runs, o.models, before, design_before, o);
     for (CalibrationCase& k : o.cases) {
       const CalibrationRun& r = runs[before[k.slot]];
+      const CalibrationRun& coarse = runs[design_before[k.slot]];
       fill_covariates(set, k, r.height);
       for (size_t t = 0; t < o.targets.size(); ++t) {
         const double sim = r.targets[t].value_or(NAN);
         k.before_simulated.push_back(sim);
         k.before_error.push_back((sim - k.measured[t]) / k.measured[t]);
+        k.design_simulated.push_back(coarse.targets[t].value_or(NAN));
+        k.correction.push_back(set.design.set.empty()
+                                   ? calibrate::FidelityCorrection{}
+                                   : calibrate::fidelity_correction(set.design.correction, sim,
+                                                                    k.design_simulated.back()));
       }
       if (k.dropped.empty() && set.compare == CalibrationSet::Compare::consistent && k.check &&
           !k.check->consistent)
@@ -438,8 +481,9 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
           o.scaling_covariates.emplace_back(name);
       o.scaling_measured = scaling_of(o, measured);
       o.scaling_before = scaling_of(o, predicted_by(o, before_errors));
+      const std::vector<std::vector<calibrate::FidelityCorrection>> correction = corrections_of(o);
       for (CalibrationModel& m : o.models)
-        analyse_model(m, runs, o.used, measured, set.surrogate);
+        analyse_model(m, runs, o.used, measured, correction, set.surrogate);
       o.models[0].bias = calibrate::test_bias(o.models[0].cv.held_out, {set.alpha});
       std::vector<size_t> candidates;
       for (size_t k = 1; k < o.models.size(); ++k)
@@ -456,7 +500,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
           if (&e == e1) continue;
           o.models.push_back(make_model(set, {e1, &e}, set.levels));
           o.base_of.push_back(first);
-          register_checked(o.models.back(), runs, rows);
+          register_checked(o.models.back(), runs, rows, set.design);
           pairs.push_back(o.models.size() - 1);
         }
         o.tallies.push_back(runs.run(exe, jobs, out));
@@ -467,7 +511,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
             for (const size_t u : o.used)
               ok = ok && runs[point[u]].ok;
           if (!ok) continue; // reported as not analysed
-          analyse_model(o.models[k], runs, o.used, measured, set.surrogate);
+          analyse_model(o.models[k], runs, o.used, measured, correction, set.surrogate);
           analysed.push_back(k);
         }
         if (!analysed.empty()) {
@@ -480,7 +524,8 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
         }
       }
 
-      // Solver runs at the fitted values of the adopted (or best partial) model.
+      // Solver runs at the fitted values of the adopted (or best partial) model, at the set's
+      // resolution: with a [design], the check of the corrected coarse surrogates too.
       const int verify = o.chosen >= 0 ? o.chosen : o.partial;
       std::vector<size_t> to_verify;
       if (verify >= 0) to_verify.push_back(static_cast<size_t>(verify));

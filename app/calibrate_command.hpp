@@ -3,9 +3,11 @@
 //   blunt calibrate cases/validation/sparks2007_liver_calibration.toml -j 2
 //   blunt calibrate set.toml --data my_series.csv --effects fast_viscoelasticity
 //   blunt calibrate set.toml --set 'part[liver].surface.element_size="20 mm"' (coarser runs)
+//   blunt calibrate set.toml --design-set 'part[liver].surface.element_size="20 mm"'
+//     (coarser designed runs; the baseline before and the solver at the fit as the set has them)
 // It checks the data against the physics of the set-up, runs the baseline and ranks the
 // covariates its residuals follow, runs designed cases for every candidate effect (cached by
-// case hash), fits each under leave-one-out cross-validation on quadratic surrogates, adopts the
+// case hash), fits each under leave-one-out cross-validation on surrogates, adopts the
 // candidate that lowers the held-out error beyond chance and leaves no bias (or says that none
 // does), verifies the fit with solver runs and writes calibration.md, calibration.json and
 // residuals.csv (docs/calibration.md).
@@ -29,7 +31,8 @@ struct CalibrateOptions {
   std::string surrogate;              // quadratic, piecewise_linear or auto; empty: the set's
   std::string executable;             // blunt binary for the runs; empty: this process's
   std::vector<std::string> overrides; // KEY=VALUE on every run, before the baseline's own keys
-  std::string command_line;           // as typed, for the report
+  std::vector<std::string> design_overrides; // KEY=VALUE on the designed runs only ([design])
+  std::string command_line;                  // as typed, for the report
 };
 
 int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::ostream& err);

@@ -49,9 +49,12 @@ std::vector<CaseOverride> model_overrides(const CalibrationModel& m,
   return out;
 }
 
-void register_design(CalibrationModel& m, CalibrationRuns& runs, const std::vector<size_t>& rows) {
+void register_design(CalibrationModel& m, CalibrationRuns& runs, const std::vector<size_t>& rows,
+                     const std::vector<CaseOverride>& resolution) {
   for (const std::vector<double>& u : m.design) {
-    const std::vector<CaseOverride> o = model_overrides(m, parameter_values(m, u));
+    std::vector<CaseOverride> o = resolution;
+    for (CaseOverride& own : model_overrides(m, parameter_values(m, u)))
+      o.push_back(std::move(own));
     std::vector<size_t> slot;
     for (const size_t row : rows)
       slot.push_back(runs.add(row, o));
@@ -62,12 +65,13 @@ void register_design(CalibrationModel& m, CalibrationRuns& runs, const std::vect
 void analyse_model(CalibrationModel& m, const CalibrationRuns& runs,
                    const std::vector<size_t>& used,
                    const std::vector<std::vector<double>>& measured,
+                   const std::vector<std::vector<calibrate::FidelityCorrection>>& correction,
                    calibrate::SurrogateKind choice) {
   using calibrate::SurrogateKind;
   const size_t d = m.parameters.size();
   const size_t targets = measured.empty() ? 0 : measured.front().size();
-  // values[case][target]: the designed runs' results. Both kinds' held-out errors, relative to
-  // the measured value, are reported, so that the other kind's can be seen.
+  // values[case][target]: the designed runs' results at the set's resolution. Both kinds' held-out
+  // errors, relative to the measured value, are reported, so that the other kind's can be seen.
   std::vector<std::vector<std::vector<double>>> values(used.size());
   std::vector<std::optional<double>> own, other;
   const SurrogateKind other_kind = choice == SurrogateKind::quadratic
@@ -77,7 +81,7 @@ void analyse_model(CalibrationModel& m, const CalibrationRuns& runs,
     for (size_t t = 0; t < targets; ++t) {
       std::vector<double>& v = values[c].emplace_back();
       for (size_t k = 0; k < m.design.size(); ++k)
-        v.push_back(*runs[m.runs[k][used[c]]].targets[t]);
+        v.push_back(correction[c][t](*runs[m.runs[k][used[c]]].targets[t]));
       for (const auto& [kind, all] : {std::pair{choice, &own}, std::pair{other_kind, &other}})
         for (std::optional<double> e : calibrate::held_out_errors(kind, m.design, v))
           all->push_back(e ? std::optional(*e / std::abs(measured[c][t])) : std::nullopt);

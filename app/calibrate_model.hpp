@@ -9,6 +9,7 @@
 #include "app/calibration_set.hpp"
 #include "calibrate/cross_validation.hpp"
 #include "calibrate/effect_selection.hpp"
+#include "calibrate/fidelity_correction.hpp"
 #include "calibrate/surrogate.hpp"
 
 #include <string>
@@ -47,14 +48,18 @@ std::vector<double> parameter_values(const CalibrationModel& m, const std::vecto
 std::vector<CaseOverride> model_overrides(const CalibrationModel& m,
                                           const std::vector<double>& values);
 
-// Registers the model's designed runs for the rows `rows` (one slot each).
-void register_design(CalibrationModel& m, CalibrationRuns& runs, const std::vector<size_t>& rows);
+// Registers the model's designed runs for the rows `rows` (one slot each), each with the
+// `resolution` keys (the set's [design]) ahead of the model's own.
+void register_design(CalibrationModel& m, CalibrationRuns& runs, const std::vector<size_t>& rows,
+                     const std::vector<CaseOverride>& resolution);
 
 // Fits surrogates of the kind `choice` and the leave-one-out fit on the case slots `used`, against
-// `measured` ([used case][target]).
+// `measured` ([used case][target]), to the designed runs' values brought to the set's resolution
+// by `correction` ([used case][target]; the identity when the runs are at that resolution).
 void analyse_model(CalibrationModel& m, const CalibrationRuns& runs,
                    const std::vector<size_t>& used,
                    const std::vector<std::vector<double>>& measured,
+                   const std::vector<std::vector<calibrate::FidelityCorrection>>& correction,
                    calibrate::SurrogateKind choice);
 
 } // namespace blunt

@@ -4,6 +4,7 @@
 #include "app/calibrate_model.hpp"
 #include "app/calibrate_runs.hpp"
 #include "calibrate/covariate_ranking.hpp"
+#include "calibrate/fidelity_correction.hpp"
 #include "calibrate/near_replicates.hpp"
 #include "calibrate/power_law.hpp"
 #include "calibrate/work_bound.hpp"
@@ -20,6 +21,10 @@ struct CalibrationCase {
   std::string dropped;      // why the case is not fitted; empty when it is
   std::vector<double> measured, before_simulated, before_error; // per target
   std::vector<double> covariates;                               // per covariate, SI
+  // With a [design]: the baseline at the designed runs' resolution, and the correction from it
+  // to before_simulated (calibrate/fidelity_correction.hpp); per target.
+  std::vector<double> design_simulated;
+  std::vector<calibrate::FidelityCorrection> correction;
   std::optional<calibrate::WorkBoundCheck> check;
 };
 

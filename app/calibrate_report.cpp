@@ -319,6 +319,45 @@ void md_ranking(std::ostream& md, const CalibrationOutcome& o,
   }
 }
 
+std::string design_keys(const CalibrationSet& set) {
+  std::string keys;
+  for (const CaseOverride& d : set.design.set)
+    keys += (keys.empty() ? "`" : ", `") + d.key + " = " + d.value + "`";
+  return keys;
+}
+
+// The designed runs' resolution against the set's, at the baseline (calibrate/
+// fidelity_correction.hpp): how far the coarse runs are off, and the correction applied.
+void md_design(std::ostream& md, const CalibrationSet& set, const CalibrationOutcome& o) {
+  if (set.design.set.empty()) return;
+  const bool ratio = set.design.correction == calibrate::CorrectionKind::ratio;
+  md << "\n### The designed runs' resolution\n\n"
+     << "The surrogates' designed runs have the set's `[design]` keys (" << design_keys(set)
+     << "); the baseline before and the solver at the fit do not. "
+     << (ratio ? "Per case and target, the designed runs' values are scaled by the set's baseline "
+                 "over the design's (the scaling factor of global-local approximation, Haftka "
+                 "1991), so the two agree at the baseline; what the design's resolution does to "
+                 "one effect more than to the baseline shows in the solver runs at the fit."
+               : "`correction = \"none\"`: the designed runs' values are taken as they are.")
+     << "\n\n| case |";
+  for (const std::string& t : o.targets)
+    md << " " << t << " at the design's resolution | the set's | correction |";
+  md << "\n|---|";
+  for (size_t t = 0; t < o.targets.size(); ++t)
+    md << "---:|---:|---|";
+  md << "\n";
+  for (const size_t u : o.used) {
+    const CalibrationCase& k = o.cases[u];
+    md << "| " << k.id << " |";
+    for (size_t t = 0; t < o.targets.size(); ++t) {
+      const calibrate::FidelityCorrection& c = k.correction[t];
+      md << " " << g4(k.design_simulated[t]) << " | " << g4(k.before_simulated[t]) << " | "
+         << (c.shift != 0 ? "+ " + g4(c.shift) : "x " + g4(c.scale)) << " |";
+    }
+    md << "\n";
+  }
+}
+
 void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutcome& o) {
   md << "# Calibration: " << set.title << "\n\n";
   if (!o.command.empty()) md << "Command: `" << o.command << "`\n\n";
@@ -330,7 +369,11 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
     md << "- phase " << p + 1 << ": " << o.tallies[p].total << " solver runs, "
        << o.tallies[p].cached << " from the cache, " << o.tallies[p].ran << " run in "
        << f1(o.tallies[p].wall_seconds) << " s, " << o.tallies[p].failed << " failed\n";
-  md << "- whole calibration: " << f1(o.wall_seconds) << " s\n\n";
+  md << "- whole calibration: " << f1(o.wall_seconds) << " s\n";
+  if (!set.design.set.empty())
+    md << "- the designed runs at the design's resolution (" << design_keys(set)
+       << "), the baseline before and the solver at the fit at the set's own\n";
+  md << "\n";
 
   md << "## Cases and the data check\n\n"
      << "Work bound: the impactor's energy m v^2 / 2 against the most work the measured force "
@@ -372,6 +415,7 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
          << f1(pct(k.before_error[t])) << " |";
     md << "\n";
   }
+  md_design(md, set, o);
   md << "\n### What the residual follows (before)\n";
   md_ranking(md, o, o.ranking_before);
 
@@ -509,6 +553,13 @@ std::string write_calibration_results(const fs::path& dir, const CalibrationSet&
   j["run_phases"] = runs;
   j["wall_seconds"] = o.wall_seconds;
   j["compare"] = set.compare == CalibrationSet::Compare::all ? "all" : "consistent";
+  if (!set.design.set.empty()) {
+    ordered_json keys = ordered_json::object();
+    for (const CaseOverride& d : set.design.set)
+      keys[d.key] = d.value;
+    j["design"] = {{"set", keys},
+                   {"correction", calibrate::correction_name(set.design.correction)}};
+  }
   ordered_json cases = ordered_json::array();
   for (const CalibrationCase& k : o.cases) {
     ordered_json c = {{"id", k.id}, {"fitted", k.dropped.empty()}, {"dropped", k.dropped}};
@@ -527,6 +578,14 @@ std::string write_calibration_results(const fs::path& dir, const CalibrationSet&
     c["before_simulated"] = s;
     c["before_error_pct"] = e;
     c["covariates"] = cov;
+    if (!set.design.set.empty() && k.dropped.empty()) {
+      ordered_json d = ordered_json::object();
+      for (size_t t = 0; t < o.targets.size(); ++t)
+        d[o.targets[t]] = {{"at_design_resolution", k.design_simulated[t]},
+                           {"scale", k.correction[t].scale},
+                           {"shift", k.correction[t].shift}};
+      c["design_correction"] = d;
+    }
     if (k.check)
       c["work_bound"] = {{"energy_J", k.check->energy},
                          {"bound_J", k.check->work_bound},

@@ -175,6 +175,39 @@ EffectSpec read_effect(TableReader& t, bool baseline) {
   return e;
 }
 
+// `[design]`: fixed case keys (no {{parameter}}: the design's resolution is not fitted).
+DesignResolution read_design(TableReader& root) {
+  DesignResolution d;
+  std::optional<TableReader> t = root.table("design");
+  if (!t) return d;
+  d.where = t->where();
+  std::optional<TableReader> set = t->table("set");
+  if (!set)
+    t->fail_missing("set", "a [design] table without case keys",
+                    "write set = { \"part[liver].surface.element_size\" = '\"20 mm\"' }, or "
+                    "remove [design]");
+  for (const std::string& key : set->keys()) {
+    const std::optional<std::string> value = set->string(key);
+    if (!value)
+      set->fail(key, "expected the value as TOML text in a string",
+                "write \"" + key + "\" = '\"20 mm\"'");
+    if (std::regex_search(*value, placeholder))
+      set->fail(key, "a parameter in a design key: the designed runs' resolution is fixed",
+                "give a fixed value; a fitted parameter belongs to an [[effect]]");
+    d.set.push_back({key, *value});
+  }
+  set->check_unknown_keys();
+  const std::string correction = t->string("correction").value_or("ratio");
+  if (correction == "none")
+    d.correction = calibrate::CorrectionKind::none;
+  else if (correction != "ratio")
+    t->fail("correction", "unknown correction '" + correction + "'",
+            "use \"ratio\" (the coarse surrogates scaled to the set's resolution at the "
+            "baseline, the default) or \"none\"");
+  t->check_unknown_keys();
+  return d;
+}
+
 // The data table's problems, named by file, line and column, before anything runs.
 void check_table(const CalibrationSet& set) {
   const ValidationSet& v = set.validation;
@@ -300,6 +333,7 @@ CalibrationSet read_calibration_set(const std::string& path, const std::string& 
   set.threads = static_cast<int>(root.integer("threads").value_or(1));
   if (set.threads < 1) root.fail("threads", "threads must be at least 1", "write threads = 1");
   set.covariates = read_covariates(root);
+  set.design = read_design(root);
   if (std::optional<TableReader> b = root.table("baseline")) set.baseline = read_effect(*b, true);
   set.baseline.name = "baseline";
   for (TableReader& t : root.tables("effect")) {

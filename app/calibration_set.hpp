@@ -7,6 +7,7 @@
 
 #include "app/case_overrides.hpp"
 #include "app/validation_set.hpp"
+#include "calibrate/fidelity_correction.hpp"
 #include "calibrate/parameter_space.hpp"
 #include "calibrate/surrogate.hpp"
 #include "model/core/error.hpp"
@@ -38,6 +39,15 @@ struct CalibrationCovariates {
   std::string height_part; // the organ whose initial height (as modelled) the runs report
 };
 
+// The designed runs at another resolution than the reported ones (`[design]`): the case keys
+// that make them coarser, and how their surrogates are brought to the set's own resolution
+// (calibrate/fidelity_correction.hpp). Empty `set`: one resolution, every run alike.
+struct DesignResolution {
+  std::vector<CaseOverride> set;
+  calibrate::CorrectionKind correction = calibrate::CorrectionKind::ratio;
+  InputLocation where;
+};
+
 struct CalibrationSet {
   std::string file, title;
   ValidationSet validation;
@@ -55,6 +65,7 @@ struct CalibrationSet {
   double replicate_tolerance = 0.05;
   int max_effects = 1; // 2: a second effect is tried when the first leaves a residual
   int threads = 1;     // per run
+  DesignResolution design;
   EffectSpec baseline;
   std::vector<EffectSpec> effects;
 };

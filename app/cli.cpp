@@ -117,6 +117,11 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
   calibrate->add_option("--set", calibrate_options.overrides,
                         "KEY=VALUE, as for run, on every run of the calibration, e.g. "
                         "part[liver].surface.element_size=\"20 mm\" (repeatable)");
+  calibrate->add_option("--design-set", calibrate_options.design_overrides,
+                        "KEY=VALUE on the designed runs of the surrogates only, after the set's "
+                        "[design] keys, e.g. part[liver].surface.element_size=\"20 mm\"; the "
+                        "baseline before and the solver at the fit keep the set's resolution "
+                        "(repeatable)");
 
   std::string topic;
   CLI::App* help =

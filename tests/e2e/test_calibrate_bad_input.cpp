@@ -1,9 +1,10 @@
 // `blunt calibrate` on bad input (issue 9): a data table with a missing column, a non-numeric
 // cell, a case without data or a duplicate id; a unit that does not fit its quantity; an
 // unknown effect or parameter; bounds that are empty or exclude the start; an effect parameter
-// without its neutral value; a near-replicate tolerance out of range; an unknown surrogate. Each is
-// an error naming the file, the row or key and the column, exit 2, and nothing written (no output
-// folder, no cache).
+// without its neutral value; a near-replicate tolerance out of range; an unknown surrogate; a
+// [design] key with a parameter, a design key the case does not have, an unknown correction. Each
+// is an error naming the file, the row or key and the column, exit 2, and nothing written (no
+// output folder, no cache).
 #include "../support/crushed_block_set.hpp"
 #include "app/cli.hpp"
 
@@ -137,7 +138,29 @@ INSTANTIATE_TEST_SUITE_P(
                  with("validation = \"block.toml\"\n",
                       "validation = \"block.toml\"\nsurrogate = \"cubic\"\n"),
                  {},
-                 {"set.toml", "surrogate", "unknown surrogate 'cubic'", "piecewise_linear"}}),
+                 {"set.toml", "surrogate", "unknown surrogate 'cubic'", "piecewise_linear"}},
+        BadInput{"design_parameter",
+                 good_table,
+                 set + "\n[design]\nset = { \"part[block].block.divisions\" = \"{{n}}\" }\n",
+                 {},
+                 {"set.toml", "part[block].block.divisions", "a parameter in a design key",
+                  "[[effect]]"}},
+        BadInput{"design_unknown_key",
+                 good_table,
+                 set + "\n[design]\nset = { \"part[block].block.cells\" = \"[2, 2, 1]\" }\n",
+                 {},
+                 {"set.toml", "[design]", "cells"}},
+        BadInput{"design_set_flag_unknown_key",
+                 good_table,
+                 set,
+                 {"--design-set", "part[block].block.cells=[2, 2, 1]"},
+                 {"--design-set", "[design]", "cells"}},
+        BadInput{"unknown_correction",
+                 good_table,
+                 set + "\n[design]\nset = { \"part[block].block.divisions\" = \"[2, 2, 1]\" }\n"
+                       "correction = \"linear\"\n",
+                 {},
+                 {"set.toml", "correction", "unknown correction 'linear'", "ratio"}}),
     [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
 
 } // namespace

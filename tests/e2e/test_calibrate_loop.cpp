@@ -245,6 +245,54 @@ set = { "material[tissue].viscoelastic.G2" = "40 kPa", "material[tissue].viscoel
   }
 }
 
+// Two resolutions (`[design]`): the designed runs of the surrogates on a cheaper model of the
+// block, 2 x 2 x 1 cells (24 tetrahedra) of plain linear tetrahedra (`tet4`, which lock at
+// nu = 0.49), instead of the template's 4 x 4 x 2 (192) with averaged nodal pressure; its force
+// differs by a factor that changes with the speed (up to 18 %; the mesh alone, at 4-5 %, would
+// not test much). The baseline before and the solver at the fit are on the template's block.
+// With the surrogates scaled to the template's model at the baseline (`correction = "ratio"`,
+// the default), the hidden fast Prony term must still be named, recovered within 25 % and
+// brought to the noise by the solver at the fit; taken as they are (`correction = "none"`), the
+// cheap runs must miss it, which shows that the correction does the work.
+TEST(CalibrateLoop, FitsOnCoarseDesignedRunsScaledToTheSetsResolution) {
+  Folder f("design");
+  make_measurements(f, R"([baseline]
+set = { "material[tissue].viscoelastic.G2" = "40 kPa", "material[tissue].viscoelastic.beta2" = "1000 1/s" }
+)");
+  const std::string set = testing::crushed_block_calibration("", true) +
+                          "\n[design]\nset = { \"part[block].block.divisions\" = \"[2, 2, 1]\", "
+                          "\"part[block].formulation\" = \"\\\"tet4\\\"\" }\n";
+  f.write("set.toml", set);
+  const nlohmann::json j = calibrate(f, "set.toml", "out");
+  EXPECT_EQ(j["design"]["correction"], "ratio");
+  double largest_departure = 0;
+  for (const auto& c : j["cases"])
+    largest_departure =
+        std::max(largest_departure,
+                 std::abs(c["design_correction"]["peak_force"]["scale"].get<double>() - 1));
+  EXPECT_GT(largest_departure, 0.1) << "the cheap block must differ for the test to mean much";
+  EXPECT_EQ(j["adopted"], "baseline + fast_viscoelasticity") << j["verdict"];
+  const nlohmann::json* m = model_named(j, "baseline + fast_viscoelasticity");
+  ASSERT_NE(m, nullptr);
+  EXPECT_NEAR((*m)["parameters"][0]["fitted"].get<double>(), 40.0, 10.0);
+  for (const std::string t : {"peak_force", "peak_strain"})
+    EXPECT_LT((*m)["solver_at_fit_summary"][t]["rms_pct"].get<double>(), 2 * 100 * noise_level)
+        << t;
+
+  f.write("none.toml", set + "correction = \"none\"\n");
+  const nlohmann::json raw = calibrate(f, "none.toml", "none");
+  EXPECT_EQ(raw["design"]["correction"], "none");
+  const nlohmann::json* r = model_named(raw, "baseline + fast_viscoelasticity");
+  ASSERT_NE(r, nullptr);
+  const bool recovered = std::abs(r->at("parameters")[0]["fitted"].get<double>() - 40.0) < 10.0;
+  const bool verified = !r->contains("solver_at_fit_summary") ||
+                        (r->at("solver_at_fit_summary")["peak_force"]["rms_pct"].get<double>() <
+                             2 * 100 * noise_level &&
+                         r->at("solver_at_fit_summary")["peak_strain"]["rms_pct"].get<double>() <
+                             2 * 100 * noise_level);
+  EXPECT_FALSE(recovered && verified) << raw["verdict"];
+}
+
 // A case whose runs give no result (B4: a plate at rest is no impactor, so `blunt run` refuses
 // the case's end_on_rebound) is recorded as dropped, with the run's own error, and the loop
 // goes on without it.
