@@ -101,23 +101,47 @@ rank_residuals(const CalibrationOutcome& o, const std::vector<std::vector<double
   return ranking;
 }
 
-// The cases whose every run of `models` (and the baseline's start runs, at both resolutions)
-// gave every target.
-void mark_failed_cases(const CalibrationRuns& runs, const std::vector<CalibrationModel>& models,
+// Drops the cases where a run of the baseline failed: its start runs (at both resolutions) or a
+// designed run of the baseline model, whose parameters every model shares.
+void mark_failed_cases(const CalibrationRuns& runs, const CalibrationModel& baseline,
                        const std::vector<size_t>& before, const std::vector<size_t>& design_before,
                        CalibrationOutcome& o) {
   for (CalibrationCase& k : o.cases) {
     if (!k.dropped.empty()) continue;
     std::vector<size_t> all{before[k.slot], design_before[k.slot]};
-    for (const CalibrationModel& m : models)
-      for (const auto& point : m.runs)
-        all.push_back(point[k.slot]);
+    for (const auto& point : baseline.runs)
+      all.push_back(point[k.slot]);
     for (const size_t r : all)
       if (!runs[r].ok) {
         k.dropped = "a run failed (" + runs[r].note + "): the loop goes on without this case";
         break;
       }
   }
+}
+
+// A candidate with a designed run that failed for a fitted case (a parameter value the solver
+// refuses for that case, a surface Gmsh cannot mesh at that value) is set aside with the reason,
+// and the other models keep every case: one candidate's failure does not cost the others a case.
+// Returns whether `m` can be analysed.
+bool check_designed_runs(const CalibrationRuns& runs, const CalibrationOutcome& o,
+                         CalibrationModel& m) {
+  for (const auto& point : m.runs)
+    for (const size_t u : o.used)
+      if (!runs[point[u]].ok) {
+        m.not_analysed =
+            "a designed run of " + o.cases[u].id + " failed (" + runs[point[u]].note + ")";
+        return false;
+      }
+  return true;
+}
+
+// A sentence naming the candidates set aside by check_designed_runs.
+std::string set_aside(const CalibrationOutcome& o) {
+  std::string names;
+  for (const CalibrationModel& m : o.models)
+    if (!m.not_analysed.empty())
+      names += (names.empty() ? "" : "; ") + m.name + ": " + m.not_analysed;
+  return names.empty() ? "" : " Not analysed, a designed run having failed: " + names + ".";
 }
 
 // Near-replicates among the used cases, by the validation set's template parameters (the inputs
@@ -442,7 +466,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
     out << "runs: " << o.tallies.back().cached << " from the cache, " << o.tallies.back().ran
         << " run, " << o.tallies.back().failed << " failed\n";
 
-    mark_failed_cases(runs, o.models, before, design_before, o);
+    mark_failed_cases(runs, o.models[0], before, design_before, o);
     for (CalibrationCase& k : o.cases) {
       const CalibrationRun& r = runs[before[k.slot]];
       const CalibrationRun& coarse = runs[design_before[k.slot]];
@@ -482,12 +506,13 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
       o.scaling_measured = scaling_of(o, measured);
       o.scaling_before = scaling_of(o, predicted_by(o, before_errors));
       const std::vector<std::vector<calibrate::FidelityCorrection>> correction = corrections_of(o);
-      for (CalibrationModel& m : o.models)
-        analyse_model(m, runs, o.used, measured, correction, set.surrogate);
-      o.models[0].bias = calibrate::test_bias(o.models[0].cv.held_out, {set.alpha});
       std::vector<size_t> candidates;
-      for (size_t k = 1; k < o.models.size(); ++k)
-        candidates.push_back(k);
+      for (size_t k = 0; k < o.models.size(); ++k) {
+        if (k > 0 && !check_designed_runs(runs, o, o.models[k])) continue;
+        analyse_model(o.models[k], runs, o.used, measured, correction, set.surrogate);
+        if (k > 0) candidates.push_back(k);
+      }
+      o.models[0].bias = calibrate::test_bias(o.models[0].cv.held_out, {set.alpha});
       select(o, candidates, 0);
       check_chosen(o);
 
@@ -506,11 +531,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
         o.tallies.push_back(runs.run(exe, jobs, out));
         std::vector<size_t> analysed;
         for (const size_t k : pairs) {
-          bool ok = true;
-          for (const auto& point : o.models[k].runs)
-            for (const size_t u : o.used)
-              ok = ok && runs[point[u]].ok;
-          if (!ok) continue; // reported as not analysed
+          if (!check_designed_runs(runs, o, o.models[k])) continue;
           analyse_model(o.models[k], runs, o.used, measured, correction, set.surrogate);
           analysed.push_back(k);
         }
@@ -554,6 +575,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
       o.ranking_after = rank_residuals(o, o.models[after].cv.held_out);
       o.scaling_after = scaling_of(o, predicted_by(o, o.models[after].cv.held_out));
       o.verdict += against_no_model(o, o.models[after]);
+      o.verdict += set_aside(o);
       o.verdict += scaling_mismatch(o);
     }
     o.wall_seconds =

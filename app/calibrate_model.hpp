@@ -26,6 +26,7 @@ struct CalibrationModel {
 
   // Results (analyse_model):
   bool analysed = false;
+  std::string not_analysed; // why not: the first designed run of a fitted case that failed
   calibrate::CrossValidation cv;
   std::vector<double> fitted, standard_error;     // in the parameters' units
   std::vector<std::vector<double>> fitted_errors; // [case][target] at the full fit (surrogate)

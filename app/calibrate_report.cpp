@@ -424,7 +424,7 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
     const CalibrationModel& m = o.models[k];
     md << "### " << m.name << "\n\n";
     if (!m.analysed) {
-      md << "Not analysed: a designed run of a fitted case failed.\n\n";
+      md << "Not analysed: " << m.not_analysed << ".\n\n";
       continue;
     }
     for (const EffectSpec* p : m.parts)
@@ -613,9 +613,8 @@ std::string write_calibration_results(const fs::path& dir, const CalibrationSet&
       if (o.models[k].analysed)
         models.push_back(model_json(o, k));
       else
-        models.push_back({{"name", o.models[k].name},
-                          {"analysed", false},
-                          {"why", "a designed run of a fitted case failed"}});
+        models.push_back(
+            {{"name", o.models[k].name}, {"analysed", false}, {"why", o.models[k].not_analysed}});
     j["models"] = models;
     j["ranking_after"] = {{"model", o.after_model}, {"ranking", ranking_json(o, o.ranking_after)}};
   }

@@ -327,5 +327,50 @@ TEST(CalibrateLoop, RecordsACaseWhoseRunsFailAndGoesOnWithoutIt) {
   EXPECT_NE(text.find("no: a run failed"), std::string::npos);
 }
 
+// A candidate whose designed runs fail (a plate speed that reaches 0 m/s at its bound, which
+// `blunt run` refuses as no impactor) is set aside with the run's error; the cases stay, and the
+// other candidate is fitted on all of them.
+TEST(CalibrateLoop, SetsAsideACandidateWhoseDesignedRunsFailAndKeepsEveryCase) {
+  Folder f("set_aside");
+  f.write("data.csv", "id,velocity_m_s,peak_force_N,peak_strain_pct\n"
+                      "B1,0.5,4,20\nB2,0.8,6,25\nB3,1.1,8,30\n");
+  f.write("set.toml", testing::crushed_block_calibration("", true) + R"(
+[[effect]]
+name = "plate_speed"
+summary = "another plate speed, down to rest"
+signature = "none: a candidate made to fail"
+set = { "part[plate].rigid.velocity" = "[0, 0, {{v}}]" }
+[[effect.parameter]]
+name = "v"
+unit = "m/s"
+bounds = [-1, 0]
+start = -0.5
+neutral = -0.5
+)");
+  std::ostringstream out, err;
+  const int code = run_cli({"blunt", "calibrate", (f.path / "set.toml").string(), "-o",
+                            (f.path / "out").string(), "--effects", "matrix_stiffness,plate_speed",
+                            "-j", "2", "--blunt", BLUNT_EXECUTABLE},
+                           out, err);
+  ASSERT_EQ(code, 0) << err.str() << out.str();
+  nlohmann::json j;
+  std::ifstream(f.path / "out/calibration.json") >> j;
+  for (const auto& c : j["cases"])
+    EXPECT_TRUE(c["fitted"].get<bool>()) << c;
+  const nlohmann::json* bad = model_named(j, "baseline + plate_speed");
+  ASSERT_NE(bad, nullptr);
+  EXPECT_FALSE(bad->at("analysed").get<bool>());
+  const std::string why = bad->at("why").get<std::string>();
+  EXPECT_NE(why.find("a designed run of B1 failed"), std::string::npos) << why;
+  EXPECT_NE(why.find("end_on_rebound"), std::string::npos) << why;
+  const nlohmann::json* good = model_named(j, "baseline + matrix_stiffness");
+  ASSERT_NE(good, nullptr);
+  EXPECT_EQ(good->at("held_out").size(), 3u);
+  EXPECT_NE(j["verdict"].get<std::string>().find("Not analysed, a designed run having failed: "
+                                                 "baseline + plate_speed"),
+            std::string::npos)
+      << j["verdict"];
+}
+
 } // namespace
 } // namespace blunt
