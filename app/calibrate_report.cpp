@@ -319,6 +319,19 @@ void md_ranking(std::ostream& md, const CalibrationOutcome& o,
   }
 }
 
+// The header of a per-case table with the same columns for every target: "| case |", then per
+// target `columns` (each " <target> " prefixed to the first) and `alignment`.
+void md_per_target_header(std::ostream& md, const CalibrationOutcome& o, const std::string& columns,
+                          const std::string& alignment) {
+  md << "| case |";
+  for (const std::string& t : o.targets)
+    md << " " << t << " " << columns;
+  md << "\n|---|";
+  for (size_t t = 0; t < o.targets.size(); ++t)
+    md << alignment;
+  md << "\n";
+}
+
 std::string design_keys(const CalibrationSet& set) {
   std::string keys;
   for (const CaseOverride& d : set.design.set)
@@ -339,13 +352,9 @@ void md_design(std::ostream& md, const CalibrationSet& set, const CalibrationOut
                  "1991), so the two agree at the baseline; what the design's resolution does to "
                  "one effect more than to the baseline shows in the solver runs at the fit."
                : "`correction = \"none\"`: the designed runs' values are taken as they are.")
-     << "\n\n| case |";
-  for (const std::string& t : o.targets)
-    md << " " << t << " at the design's resolution | the set's | correction |";
-  md << "\n|---|";
-  for (size_t t = 0; t < o.targets.size(); ++t)
-    md << "---:|---:|---|";
-  md << "\n";
+     << "\n\n";
+  md_per_target_header(md, o, "at the design's resolution | the set's | correction |",
+                       "---:|---:|---|");
   for (const size_t u : o.used) {
     const CalibrationCase& k = o.cases[u];
     md << "| " << k.id << " |";
@@ -400,13 +409,8 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
   if (o.models.empty()) return;
   md_replicates(md, o);
 
-  md << "\n## Residuals before (baseline at its start values)\n\n| case |";
-  for (const std::string& t : o.targets)
-    md << " " << t << " measured | simulated | error % |";
-  md << "\n|---|";
-  for (size_t t = 0; t < o.targets.size(); ++t)
-    md << "---:|---:|---:|";
-  md << "\n";
+  md << "\n## Residuals before (baseline at its start values)\n\n";
+  md_per_target_header(md, o, "measured | simulated | error % |", "---:|---:|---:|");
   for (const size_t u : o.used) {
     const CalibrationCase& k = o.cases[u];
     md << "| " << k.id << " |";
@@ -492,13 +496,8 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
   const int shown = o.chosen >= 0 ? o.chosen : o.partial;
   if (shown >= 0) {
     const CalibrationModel& m = o.models[shown];
-    md << "\nPer case, " << m.name << " (held out: fitted without the case):\n\n| case |";
-    for (const std::string& t : o.targets)
-      md << " " << t << " before % | held out % | solver at fit % |";
-    md << "\n|---|";
-    for (size_t t = 0; t < o.targets.size(); ++t)
-      md << "---:|---:|---:|";
-    md << "\n";
+    md << "\nPer case, " << m.name << " (held out: fitted without the case):\n\n";
+    md_per_target_header(md, o, "before % | held out % | solver at fit % |", "---:|---:|---:|");
     for (size_t i = 0; i < o.used.size(); ++i) {
       md << "| " << o.cases[o.used[i]].id << " |";
       for (size_t t = 0; t < o.targets.size(); ++t)
