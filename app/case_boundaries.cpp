@@ -127,6 +127,16 @@ FixCase read_fix(TableReader& t, const Case& so_far) {
   return f;
 }
 
+AddedMassCase read_added_mass(TableReader& t, const Case& so_far) {
+  t.bind(added_mass_keys());
+  AddedMassCase a;
+  a.name = t.string("name").value_or("");
+  a.nodes = read_node_selection(t, so_far);
+  a.mass = t.number("mass");
+  t.check_unknown_keys();
+  return a;
+}
+
 VelocityCase read_velocity(TableReader& t, const Case& so_far, bool prescribed) {
   t.bind(prescribed ? prescribed_velocity_keys() : initial_velocity_keys());
   VelocityCase v;

@@ -122,6 +122,8 @@ Case parse_case_text(std::string text, const std::string& path,
     c.fixes.push_back(read_fix(t, c));
     boundary_names.add(c.fixes.back().name, name_location(t));
   }
+  for (TableReader& t : root.tables("added_mass"))
+    c.added_masses.push_back(read_added_mass(t, c));
   for (TableReader& t : root.tables("initial_velocity"))
     c.initial_velocities.push_back(read_velocity(t, c, false));
   for (TableReader& t : root.tables("prescribed_velocity")) {

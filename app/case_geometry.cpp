@@ -116,6 +116,13 @@ ShapeSource read_shape(TableReader& s) {
         direction(s, "axis", "give the direction from the base to the top, e.g. axis = [0, 0, 1]");
     c.radius = s.number("radius");
     c.height = s.number("height");
+    c.edge_radius = s.number("edge_radius");
+    if (!(c.edge_radius < std::min(c.radius, c.height)))
+      s.fail("edge_radius",
+             "edge_radius " + format_si(c.edge_radius, dim::length) +
+                 " does not fit: it must be below both the radius and the height (" +
+                 format_si(std::min(c.radius, c.height), dim::length) + ")",
+             "use a smaller edge_radius");
     out.shape = c;
   } else if (kind == "plate") {
     BoxShape b;

@@ -43,6 +43,10 @@ std::vector<CaseSection> all_sections() {
       {"part.place", "set the part on top of another after meshing (and settling)", place_keys()});
   s.push_back({"fix", "zero velocity on the selected nodes and components", fix_keys()});
   s.push_back({"box", "nodes inside an axis-aligned box", box_keys()});
+  s.push_back({"added_mass",
+               "mass on the selected nodes, shared in proportion to their own mass (LS-DYNA "
+               "*ELEMENT_MASS_PART)",
+               added_mass_keys()});
   s.push_back(
       {"initial_velocity", "an initial velocity of the selected nodes", initial_velocity_keys()});
   s.push_back({"prescribed_velocity", "a velocity held on the selected nodes for all time",

@@ -43,6 +43,7 @@ std::span<const ParamSpec> stop_keys();
 std::span<const ParamSpec> place_keys();
 std::span<const ParamSpec> fix_keys();
 std::span<const ParamSpec> box_keys();
+std::span<const ParamSpec> added_mass_keys(); // app/case_keys_loads.cpp
 std::span<const ParamSpec> initial_velocity_keys();
 std::span<const ParamSpec> prescribed_velocity_keys(); // initial_velocity's and rise_time
 std::span<const ParamSpec> gravity_keys();

@@ -15,6 +15,8 @@ constexpr ParamSpec root_specs[] = {
     tables("material", "material", {}, "materials: law, density and the law's parameters"),
     tables("part", "part", {}, "parts: a material and one geometry"),
     tables("fix", "fix", "none", "zero velocity on selected nodes and components"),
+    tables("added_mass", "added_mass", "none",
+           "mass without stiffness on selected nodes (the rest of a body, instruments)"),
     tables("initial_velocity", "initial_velocity", "none", "initial velocity of selected nodes"),
     tables("prescribed_velocity", "prescribed_velocity", "none",
            "velocity imposed on selected nodes for the whole run"),

@@ -24,6 +24,15 @@ constexpr ParamSpec velocity_spec =
 
 constexpr ParamSpec fix_specs[] = {name_spec, part_spec, box_spec, node_set_spec, dofs_spec};
 
+constexpr ParamSpec added_mass_specs[] = {
+    text("name", "unnamed", "name in report.json"),
+    part_spec,
+    box_spec,
+    node_set_spec,
+    number("mass", dim::mass, positive, no_default,
+           "added to the selected deformable nodes in proportion to their own mass"),
+};
+
 constexpr ParamSpec box_specs[] = {
     vector("min", dim::length, any, std::nullopt, "lowest corner"),
     vector("max", dim::length, any, std::nullopt, "highest corner (not below min)"),
@@ -62,6 +71,9 @@ constexpr ParamSpec history_specs[] = {
 
 std::span<const ParamSpec> fix_keys() {
   return fix_specs;
+}
+std::span<const ParamSpec> added_mass_keys() {
+  return added_mass_specs;
 }
 std::span<const ParamSpec> box_keys() {
   return box_specs;

@@ -103,6 +103,8 @@ constexpr ParamSpec cylinder_specs[] = {
            "direction from the base to the top (normalized; not zero)"),
     number("radius", dim::length, positive, no_default, "radius"),
     number("height", dim::length, positive, no_default, "length along the axis"),
+    number("edge_radius", dim::length, non_negative, 0,
+           "rounding of the top disc's edge (a hub's face), below the radius and the height"),
     element_size_spec,
 };
 

@@ -9,6 +9,7 @@ using namespace key_builders;
 
 constexpr std::string_view resolution_choices[] = {"coarse", "default", "paper"};
 constexpr std::string_view liver_contact_choices[] = {"penalty", "kinematic", "tied"};
+constexpr std::string_view support_choices[] = {"held", "free"};
 
 constexpr ParamSpec torso_specs[] = {
     choice("resolution", resolution_choices, "coarse",
@@ -24,6 +25,17 @@ constexpr ParamSpec torso_specs[] = {
            "method of the liver's frictionless pairs with its neighbours (docs/torso.md, "
            "\"The liver's contacts\"): penalty (element stiffness), kinematic (impulses, no "
            "stiffness, sliding), tied (bonded, no sliding)"),
+    choice("support", support_choices, "held",
+           "held: the lower spine fixed (seed 001); free: nothing fixed, the rest of the body's "
+           "mass on the window's top and bottom cuts (mass_above, mass_below), a free body as "
+           "the PMHS of the impact tests"),
+    // de Leva 1996 (J. Biomech. 29:1223-1230), male segment masses, of a 75 kg subject.
+    number("mass_above", dim::mass, non_negative, 18.6,
+           "with support = free: mass on the top cut, the head, neck, arms and upper trunk above "
+           "T6 (de Leva 1996: 6.94 + 2 x 4.94 + 7.98 % of 75 kg)"),
+    number("mass_below", dim::mass, non_negative, 38.2,
+           "with support = free: mass on the bottom cut, the pelvis, lower trunk and legs below "
+           "L3 (de Leva 1996: 11.17 + 2 x 19.86 % of 75 kg)"),
 };
 
 } // namespace

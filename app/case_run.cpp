@@ -24,6 +24,10 @@ RunCase read_run_section(TableReader& t) {
     run.end_on_rebound = *part;
     run.end_on_rebound_where = t.where("end_on_rebound");
   }
+  run.step_collapse = t.choice("step_collapse", "step collapse action") == "erode"
+                          ? RunCase::StepCollapse::erode
+                          : RunCase::StepCollapse::stop;
+  run.step_collapse_ratio = t.number("step_collapse_ratio");
   run.threads = static_cast<int>(t.whole("threads"));
   run.max_elements = static_cast<long>(t.whole("max_elements"));
   t.check_unknown_keys();

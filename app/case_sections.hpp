@@ -36,6 +36,7 @@ void read_geometry(TableReader& t, PartCase& p, const std::filesystem::path& cas
 
 // Shared by the readers above.
 NodeSelection read_node_selection(TableReader& t, const Case& so_far);
+AddedMassCase read_added_mass(TableReader& t, const Case& so_far);
 std::array<bool, 3> read_dofs(TableReader& t);
 // `name` when a part of that name was read, else an error with a did-you-mean and the list.
 std::string checked_part(TableReader& t, std::string_view key, const std::string& name,

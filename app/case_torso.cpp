@@ -40,6 +40,9 @@ void read_torso(TableReader& t, Case& c, const std::filesystem::path& case_dir) 
   torso.where = t.where();
   torso.resolution = t.string("resolution").value_or("coarse");
   torso.liver_contact = t.choice("liver_contact", "liver contact method");
+  torso.support = t.choice("support", "torso support");
+  torso.mass_above = t.number("mass_above");
+  torso.mass_below = t.number("mass_below");
   const std::optional<std::string> data = t.string("data");
   if (data) {
     torso.data = resolved(*data, case_dir);

@@ -206,7 +206,8 @@ json shape_echo(const ShapeSource& s) {
     e.set("base_center", vec(c->base_center))
         .set("axis", vec(c->axis))
         .set("radius", c->radius)
-        .set("height", c->height);
+        .set("height", c->height)
+        .set("edge_radius", c->edge_radius);
   else if (const auto* b = std::get_if<BoxShape>(&s.shape))
     e.set("center", vec(b->center)).set("size", vec(b->size));
   else if (const auto* sp = std::get_if<SphereShape>(&s.shape))
@@ -288,6 +289,31 @@ json fix_echo(const FixCase& f) {
   return selection_echo(e, f.name, f.nodes, f.dofs).done();
 }
 
+// The [[added_mass]] entries of the file, without the rest of the body a free torso adds (the
+// model's summary lists every one).
+std::vector<AddedMassCase> written_added_masses(const Case& c) {
+  std::vector<AddedMassCase> out;
+  for (const AddedMassCase& a : c.added_masses)
+    if (!a.by_torso) out.push_back(a);
+  return out;
+}
+
+json added_mass_echo(const AddedMassCase& a) {
+  using K = NodeSelection::Kind;
+  const NodeSelection& s = a.nodes;
+  const json box =
+      s.kind == K::box
+          ? SectionEcho(box_keys()).set("min", vec(s.box_min)).set("max", vec(s.box_max)).done()
+          : json(nullptr);
+  return SectionEcho(added_mass_keys())
+      .set("name", text_or_null(a.name))
+      .set("part", s.kind == K::part ? json(s.name) : json(nullptr))
+      .nest("box", box)
+      .set("node_set", s.kind == K::node_set ? json(s.name) : json(nullptr))
+      .set("mass", a.mass)
+      .done();
+}
+
 json velocity_echo(const VelocityCase& v, bool prescribed) {
   SectionEcho e(prescribed ? prescribed_velocity_keys() : initial_velocity_keys());
   selection_echo(e, v.name, v.nodes, v.dofs).set("velocity", vec(v.velocity));
@@ -310,8 +336,14 @@ json punch_echo(const std::optional<PunchCase>& p) {
   return SectionEcho(punch_keys())
       .set("direction", p->direction_name == "vector" ? vec(p->direction) : json(p->direction_name))
       .set("speed", p->speed)
-      .set("fist", p->fist_preset)
-      .set("fist_mass", p->fist_mass)
+      .set("impactor", impactor_name(p->impactor))
+      .set("fist", p->impactor == Impactor::fist ? json(p->fist_preset) : json(nullptr))
+      .set("fist_mass", p->impactor == Impactor::fist ? json(p->mass) : json(nullptr))
+      .set("mass", p->impactor == Impactor::fist ? json(nullptr) : json(p->mass))
+      .set("diameter", p->impactor == Impactor::fist ? json(nullptr) : json(p->geometry.diameter))
+      .set("length", p->impactor == Impactor::fist ? json(nullptr) : json(p->geometry.length))
+      .set("edge_radius",
+           p->impactor == Impactor::fist ? json(nullptr) : json(p->geometry.edge_radius))
       .set("aim", vec(p->aim))
       .set("skin", p->skin)
       .set("gap", p->gap)
@@ -378,6 +410,9 @@ json torso_echo(const std::optional<TorsoCase>& t) {
       .set("data", t->data)
       .set("cache", t->cache)
       .set("liver_contact", t->liver_contact)
+      .set("support", t->support)
+      .set("mass_above", t->mass_above)
+      .set("mass_below", t->mass_below)
       .done();
 }
 
@@ -395,6 +430,8 @@ json run_echo(const RunCase& r) {
       .set("assembled_step", r.assembled_step)
       .nest("bulk_viscosity", bulk_viscosity)
       .set("end_on_rebound", text_or_null(r.end_on_rebound))
+      .set("step_collapse", r.step_collapse == RunCase::StepCollapse::erode ? "erode" : "stop")
+      .set("step_collapse_ratio", r.step_collapse_ratio)
       .set("threads", r.threads)
       .set("max_elements", r.max_elements)
       .done();
@@ -468,6 +505,7 @@ json input_echo(const Case& c) {
           .nest("part", array_of(written(c, c.parts),
                                  [&](const PartCase& p) { return part_echo(p, is_rigid(c, p)); }))
           .nest("fix", array_of(c.fixes, fix_echo))
+          .nest("added_mass", array_of(written_added_masses(c), added_mass_echo))
           .nest("initial_velocity",
                 array_of(c.initial_velocities,
                          [](const VelocityCase& v) { return velocity_echo(v, false); }))

@@ -55,13 +55,18 @@ json model_summary_json(const ModelSummary& s) {
     }
     parts.push_back(j);
   }
+  json added = json::array();
+  for (const ModelSummary::AddedMass& a : s.added_masses)
+    added.push_back(
+        {{"name", a.name}, {"nodes", a.nodes}, {"mass", value_with_unit(a.mass, dim::mass)}});
   return {{"nodes", s.nodes},
           {"elements", s.elements},
           {"initial_dt", value_with_unit(s.initial_dt, dim::time)},
           {"mass", value_with_unit(s.mass, dim::mass)},
           {"bounding_box",
            {{"min", vec(s.box_min)}, {"max", vec(s.box_max)}, {"unit", si_unit_name(dim::length)}}},
-          {"parts", parts}};
+          {"parts", parts},
+          {"added_masses", added}};
 }
 
 nlohmann::ordered_json settle_report(const SettledGeometry& g) {
@@ -143,17 +148,20 @@ json provenance_json(const Case& c) {
           {"case_file", c.file}, {"case_sha256", sha256_hex(c.text)}, {"overrides", c.overrides}};
 }
 
-// The blow as struck: the fist's momentum and where it met the skin.
+// The blow as struck: the impactor's momentum and where it met the skin.
 json punch_json(const Case& c, const ModelSummary& model) {
   if (!c.punch) return nullptr;
   const PunchCase& p = *c.punch;
   json j{{"direction", p.direction_name},
          {"direction_vector", {p.direction.x(), p.direction.y(), p.direction.z()}},
          {"speed_m_s", p.speed},
-         {"fist", p.mass_given ? std::string("fist_mass") : p.fist_preset},
-         {"fist_mass_kg", p.fist_mass},
+         {"impactor", impactor_name(p.impactor)},
+         {"fist", p.impactor != Impactor::fist ? json(nullptr)
+                  : p.mass_given               ? json("fist_mass")
+                                               : json(p.fist_preset)},
+         {"mass_kg", p.mass},
          {"momentum_kg_m_s", p.momentum()},
-         {"kinetic_energy_j", 0.5 * p.fist_mass * p.speed * p.speed},
+         {"kinetic_energy_j", 0.5 * p.mass * p.speed * p.speed},
          {"aim_m", {p.aim.x(), p.aim.y(), p.aim.z()}}};
   if (model.strike) {
     const Vec3& s = model.strike->skin_point;

@@ -11,6 +11,8 @@ namespace {
 using namespace key_builders;
 namespace d = case_defaults;
 
+constexpr std::string_view collapse_choices[] = {"stop", "erode"};
+
 constexpr ParamSpec run_specs[] = {
     number("end_time", dim::time, positive, no_default, "simulated time at which the run ends"),
     number("frame_interval", dim::time, non_negative, d::frame_interval,
@@ -29,6 +31,12 @@ constexpr ParamSpec run_specs[] = {
     reference("end_on_rebound", "part", "off",
               "a rigid part: the run ends, as completed, once it moves against its initial "
               "velocity (an impactor that has rebounded)"),
+    choice("step_collapse", collapse_choices, "stop",
+           "when the step falls below step_collapse_ratio times the first step: stop (exit 3, "
+           "naming the crushed element, its part, place and time) or erode every element whose "
+           "own step falls that low (its stored energy booked as eroded) and go on"),
+    number("step_collapse_ratio", dim::none, open_closed(0, 1), d::step_collapse_ratio,
+           "the fraction of the first step below which the step has collapsed"),
     integer("threads", closed(0, 4096), d::threads,
             "OpenMP threads; 0: OMP_NUM_THREADS when it is set, else one per 10,000 elements "
             "up to the cores"),

@@ -5,6 +5,7 @@
 // before the first step.
 #include "model/build/build_model.hpp"
 
+#include "model/build/added_masses.hpp"
 #include "model/build/assemble_parts.hpp"
 #include "model/build/build_contacts.hpp"
 #include "model/build/element_blocks.hpp"
@@ -106,6 +107,7 @@ std::shared_ptr<const Model> build_model(const Case& c, const SettledGeometry* s
   set_rebound_body(c, part_index, m);
 
   const NodeSelector selector{c, m, part_index, a.part_nodes, a.node_sets};
+  add_masses(c, selector, m);
   apply_initial_velocities(c, selector, m);
   add_constraints(c, selector, m);
   add_histories(c, part_index, m);

@@ -83,6 +83,18 @@ void strike_parts(const Case& c, const PartIndex& part_index, Assembly& a, Model
               ray_hits(s.aim, back, a.nodes[f.nodes[0]], a.nodes[f.nodes[1]], a.nodes[f.nodes[2]]))
         hits.push_back({*t, f.part});
     std::sort(hits.begin(), hits.end());
+    // A line through an edge or a vertex of a part's surface hits every triangle of that part
+    // that shares it at the same distance: one crossing, not several. Coincident faces of two
+    // parts (the liver's own copy of an interface) are two crossings and keep the parity.
+    constexpr real tolerance = 1e-9; // m
+    std::vector<std::pair<real, int>> crossings;
+    for (const auto& hit : hits) {
+      const bool repeat = std::any_of(crossings.begin(), crossings.end(), [&](const auto& c) {
+        return c.second == hit.second && std::abs(c.first - hit.first) <= tolerance;
+      });
+      if (!repeat) crossings.push_back(hit);
+    }
+    hits = std::move(crossings);
     if (hits.size() % 2 == 0)
       throw InputError(striker.where,
                        "the punch's aim point is outside the body: the line through it against "

@@ -1,5 +1,7 @@
 #include "model/build/torso_case.hpp"
 
+#include "model/anatomy/torso_image.hpp"
+
 #include <algorithm>
 
 namespace blunt {
@@ -24,6 +26,26 @@ MaterialCase with_failure(MaterialCase m, real plastic_strain) {
 Formulation formulation_of(const std::string& material) {
   return material == "liver" || material == "thoracic_organs" ? Formulation::tet4_anp
                                                               : Formulation::tet4;
+}
+
+// The free torso: the rest of the body as mass on the window's cuts, shared by physical mass over
+// every deformable node within kCutBand of the top and of the bottom cut (a fixed physical band,
+// so the same share on any mesh). The window's contents keep their own mass.
+void add_rest_of_body(const TorsoCase& t, Case& c) {
+  constexpr real kCutBand = 0.020; // m
+  constexpr real far = 10;         // m, beyond the body in x and y
+  const TorsoGeometry window;
+  const auto band = [&](const char* name, real mass, real z_lo, real z_hi) {
+    if (mass == 0) return;
+    AddedMassCase a;
+    a.by_torso = true;
+    a.name = name;
+    a.mass = mass;
+    a.nodes = {NodeSelection::Kind::box, "", Vec3(-far, -far, z_lo), Vec3(far, far, z_hi), t.where};
+    c.added_masses.push_back(a);
+  };
+  band("body_above", t.mass_above, window.z_high - kCutBand, window.z_high + far);
+  band("body_below", t.mass_below, window.z_low - far, window.z_low + kCutBand);
 }
 
 } // namespace
@@ -118,11 +140,15 @@ TorsoCacheEntry add_torso(const TorsoCase& t, Case& c) {
     p.where = t.where;
     c.parts.push_back(std::move(p));
   }
-  FixCase held;
-  held.name = kTorsoHeldGroup;
-  held.nodes = {NodeSelection::Kind::node_set, kTorsoHeldGroup, Vec3::Zero(), Vec3::Zero(),
-                t.where};
-  c.fixes.push_back(held);
+  if (t.support == "free")
+    add_rest_of_body(t, c);
+  else {
+    FixCase held;
+    held.name = kTorsoHeldGroup;
+    held.nodes = {NodeSelection::Kind::node_set, kTorsoHeldGroup, Vec3::Zero(), Vec3::Zero(),
+                  t.where};
+    c.fixes.push_back(held);
+  }
   for (const std::string& other : entry.manifest.liver_neighbours) {
     ContactCase k;
     k.name = "liver_" + other;

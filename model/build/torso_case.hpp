@@ -3,7 +3,9 @@
 // - one material per tissue, from seed 001 Table 1 (materials_seed_tables.md), unless the case
 //   already defines a material of that name (a case overrides a default by defining it);
 // - one part per torso part (the groups of the cached mesh, sharing its nodes: bonded);
-// - a fix of the held lower spine ("spine_held");
+// - with support = "held", a fix of the held lower spine ("spine_held"); with "free", no fix
+//   and the rest of the body as added masses "body_above" and "body_below" on the window's top
+//   and bottom cuts (a free body, as the PMHS of the impact tests);
 // - a frictionless contact between the liver and each part its boundary touches (seed 001: the
 //   liver slides on the organ lumps, the ribs and the soft tissue).
 #pragma once

@@ -36,6 +36,7 @@ inline constexpr int threads = 0;                     // OpenMP default
 inline constexpr long max_elements = 4000000;         // refused above this estimate, before meshing
 inline constexpr real penalty_scale = 0.1;            // LS-DYNA SLSFAC
 inline constexpr real soft_scale = 0.1;               // LS-DYNA SOFSCL
+inline constexpr real step_collapse_ratio = 0.1;      // of the first step: a collapsing step
 inline constexpr std::array<double, 3> settle_gravity{0, 0, -9.81}; // m/s^2
 inline constexpr std::array<bool, 3> free_axes{true, true, true};   // rigid body freedoms
 } // namespace case_defaults
@@ -192,6 +193,16 @@ struct FixCase { // zero velocity on the selected components
   std::string name; // for reaction-force histories
 };
 
+// [[added_mass]]: mass without stiffness on the selected nodes, shared in proportion to each
+// node's own mass (a uniform rise in density: the same on any mesh), as LS-DYNA's
+// *ELEMENT_MASS_PART. The torso's free body carries the rest of the body so (docs/torso.md).
+struct AddedMassCase {
+  std::string name;
+  NodeSelection nodes;
+  real mass = 0;         // kg
+  bool by_torso = false; // added by [torso] support = "free", not written in the case file
+};
+
 struct VelocityCase { // initial or prescribed (held for all time) velocity
   NodeSelection nodes;
   Vec3 velocity = Vec3::Zero();
@@ -252,6 +263,11 @@ struct RunCase {
   // (an impactor that has rebounded: its peak force is behind it). Empty: off.
   std::string end_on_rebound;
   InputLocation end_on_rebound_where;
+  // When the step falls below step_collapse_ratio times the first step, some element is being
+  // crushed: "stop" ends the run (exit 3) naming it; "erode" removes every element whose own step
+  // falls that low, its stored energy booked as eroded, and the run goes on.
+  enum class StepCollapse { stop, erode } step_collapse = StepCollapse::stop;
+  real step_collapse_ratio = case_defaults::step_collapse_ratio;
 };
 
 // A settling stage before the run (seed 000: the organ "was allowed to fall freely under the
@@ -277,6 +293,11 @@ struct TorsoCase {
   std::string cache;                 // folder of generated meshes
   // Method of the liver's pairs with its neighbours: "penalty", "kinematic" or "tied".
   std::string liver_contact = "kinematic";
+  // How the window meets the rest of the body: "held" (the lower spine fixed) or "free" (no
+  // fix; the rest of the body's mass on the window's top and bottom cuts).
+  std::string support = "held";
+  real mass_above = 0; // kg on the top cut with support = "free": head, neck, arms, upper trunk
+  real mass_below = 0; // kg on the bottom cut: pelvis, lower trunk, legs
   InputLocation where;
 };
 
@@ -289,6 +310,7 @@ struct Case {
   std::vector<MaterialCase> materials;
   std::vector<PartCase> parts;
   std::vector<FixCase> fixes;
+  std::vector<AddedMassCase> added_masses;
   std::vector<VelocityCase> initial_velocities;
   std::vector<VelocityCase> prescribed_velocities;
   Vec3 gravity = Vec3::Zero();

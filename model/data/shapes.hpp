@@ -11,6 +11,7 @@ struct CylinderShape {
   Vec3 axis = Vec3::UnitZ();       // from the base towards the top; any length but zero
   real radius = 0;                 // m
   real height = 0;                 // m
+  real edge_radius = 0;            // m, rounding of the top disc's edge (a hub's face); 0: sharp
 };
 
 struct BoxShape { // a rectangular plate or block, edges along x, y, z

@@ -46,6 +46,12 @@ struct ModelSummary {
     real depth_of_aim = 0;          // m, from the skin point to the aim point
   };
   std::optional<Strike> strike;
+  struct AddedMass { // an [[added_mass]] as applied
+    std::string name;
+    long nodes = 0; // deformable nodes that carry it
+    real mass = 0;  // kg
+  };
+  std::vector<AddedMass> added_masses;
 };
 
 // Wall seconds per phase of the time loop (see docs/time_loop.md); they add up to a little less

@@ -103,16 +103,49 @@ real rounded_box_volume(const Vec3& size, real r) {
          4.0 / 3.0 * std::numbers::pi * r * r * r;
 }
 
+real edge_rounded_cylinder_volume(real radius, real height, real r) {
+  // The fillet removes the corner of the (rho, z) section between the square of side r and its
+  // quarter circle: area r^2 (1 - pi/4), centroid (10 - 3 pi) / (12 - 3 pi) r in from the
+  // corner along each side; Pappus revolves it about the axis.
+  const real pi = std::numbers::pi;
+  const real removed_area = r * r * (1 - pi / 4);
+  const real centroid_radius = radius - (10 - 3 * pi) / (12 - 3 * pi) * r;
+  return pi * radius * radius * height - removed_area * 2 * pi * centroid_radius;
+}
+
 TetMesh mesh_cylinder(const CylinderShape& shape, real element_size,
                       const std::string& source_name) {
   require_positive(source_name, "radius", shape.radius);
   require_positive(source_name, "height", shape.height);
   const Vec3 axis = unit_direction(source_name, "axis", shape.axis);
+  const real r = shape.edge_radius;
+  if (!(std::isfinite(r) && r >= 0 && r < std::min(shape.radius, shape.height)))
+    fail(source_name,
+         "edge radius " + text(r) +
+             " m does not fit: it must be at least 0 and below both the "
+             "radius and the height (" +
+             text(std::min(shape.radius, shape.height)) + " m)",
+         "use a smaller edge_radius");
   const auto build = [&] {
-    gmsh::model::occ::addCylinder(0, 0, 0, 0, 0, shape.height, shape.radius);
+    const int cylinder = gmsh::model::occ::addCylinder(0, 0, 0, 0, 0, shape.height, shape.radius);
+    if (r == 0) return;
+    gmsh::model::occ::synchronize();
+    // The top disc's rim: the one curve lying wholly above mid-height (the seam runs from the
+    // base to the top, the base circle lies at z = 0).
+    gmsh::vectorpair edges;
+    gmsh::model::getEntities(edges, 1);
+    std::vector<int> rim;
+    for (const auto& [dim, tag] : edges) {
+      double x0, y0, z0, x1, y1, z1;
+      gmsh::model::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
+      (void)x0, (void)y0, (void)x1, (void)y1, (void)z1;
+      if (z0 > 0.5 * shape.height) rim.push_back(tag);
+    }
+    gmsh::vectorpair filleted;
+    gmsh::model::occ::fillet({cylinder}, rim, {r}, filleted, /*removeVolume=*/true);
   };
   return mesh_solid(build, element_size, {frame_along(axis), shape.base_center},
-                    std::numbers::pi * shape.radius * shape.radius * shape.height, source_name);
+                    edge_rounded_cylinder_volume(shape.radius, shape.height, r), source_name);
 }
 
 TetMesh mesh_sphere(const SphereShape& shape, real element_size, const std::string& source_name) {

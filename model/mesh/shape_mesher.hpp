@@ -29,5 +29,7 @@ TetMesh mesh_fist(const FistShape& shape, real element_size, const std::string& 
 // Exact volume of a box of edges a, b, c with every edge rounded at radius r (2r <= each
 // edge): the Minkowski sum of an (a-2r, b-2r, c-2r) box and a ball of radius r.
 real rounded_box_volume(const Vec3& size, real r);
+// The volume of a cylinder whose top edge is rounded with radius r.
+real edge_rounded_cylinder_volume(real radius, real height, real r);
 
 } // namespace blunt

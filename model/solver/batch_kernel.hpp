@@ -142,7 +142,10 @@ ElementPassResult batch_kernel(const Law& law, typename Law::State* states, cons
     const V rho = c.density * scale / J;
     const V q = compressing ? rho * l * (q1_sq * l * div_v * div_v - q2 * c_wave * div_v) : V{};
     const V Q = compressing ? q2 * c_wave + q1_sq * l * (-div_v) : V{};
-    min_dt = lanes_min<W>(min_dt, l / (Q + lanes_sqrt<W>(Q * Q + c_wave * c_wave)));
+    const V dt_e = l / (Q + lanes_sqrt<W>(Q * Q + c_wave * c_wave));
+    const Mask<W> collapsed = dt_e < c.collapse_dt; // crushed: it erodes and sets no step
+    min_dt = lanes_min<W>(min_dt,
+                          collapsed ? broadcast<W>(std::numeric_limits<real>::infinity()) : dt_e);
     const V q_prev = load<W>(c.bulk_q + e0);
     store<W>(c.bulk_viscous_work + e0,
              load<W>(c.bulk_viscous_work + e0) + 0.5 * (q_prev + q) * V0 * (J_prev - J));
@@ -150,7 +153,7 @@ ElementPassResult batch_kernel(const Law& law, typename Law::State* states, cons
     const V dissipated = load<W>(c.dissipated + e0);
     store<W>(c.dissipated + e0,
              out.dissipation != 0 ? dissipated + out.dissipation * V0 : dissipated);
-    const Mask<W> failed = out.plastic_strain >= c.failure_plastic_strain;
+    const Mask<W> failed = (out.plastic_strain >= c.failure_plastic_strain) | collapsed;
     if (any<W>(failed))
       for (int l = 0; l < W; ++l)
         if (failed[l]) {

@@ -51,6 +51,8 @@ struct BatchChunk {
   real dt = 0;                                         // the step, for rate-dependent laws
   // Effective plastic strain at which an element fails (+inf: no failure criterion).
   real failure_plastic_strain = std::numeric_limits<real>::infinity();
+  // An element whose stable step falls below this erodes (0: never; ElementPassSettings).
+  real collapse_dt = 0;
   bool averaged_pressure = false, store_outputs = false;
 };
 

@@ -168,17 +168,19 @@ ElementPassResult chunk_kernel(const Law& law, std::vector<typename Law::State>&
       q = rho * l * (q1_sq * l * div_v * div_v - q2 * c * div_v);
       Q = q2 * c + q1_sq * l * (-div_v);
     }
-    min_dt = std::min(min_dt, l / (Q + std::sqrt(Q * Q + c * c)));
+    const real dt_e = l / (Q + std::sqrt(Q * Q + c * c));
+    const bool collapsed = dt_e < set.collapse_dt; // crushed: it erodes and sets no step
+    if (!collapsed) min_dt = std::min(min_dt, dt_e);
     // Work of the viscous pressure over the step, by the trapezoid rule like the nodal work.
     s.bulk_viscous_work[e] += 0.5 * (s.bulk_q[e] + q) * V0 * (J_prev - J);
     s.bulk_q[e] = q;
     if (out.dissipation_increment != 0) s.dissipated[e] += out.dissipation_increment * V0;
 
-    if (failure.active()) {
+    if (failure.active() || collapsed) {
       const real mps = failure.kind == FailureCriterion::Kind::max_principal_strain
                            ? max_principal_log_strain(F)
                            : 0;
-      if (failure.failed(out, mps)) {
+      if (collapsed || failure.failed(out, mps)) {
         s.alive[e] = 0;
         s.failed_now[e] = 1;
         s.eroded_energy[e] = out.stored_energy * V0;
@@ -280,6 +282,7 @@ ElementPassResult batch_chunk(const Law& law, std::vector<typename Law::State>& 
   c.q1_sq = set.bulk_quadratic * set.bulk_quadratic;
   c.q2 = set.bulk_linear;
   c.dt = set.dt;
+  c.collapse_dt = set.collapse_dt;
   if (mat.failure.kind == FailureCriterion::Kind::plastic_strain)
     c.failure_plastic_strain = mat.failure.threshold;
   c.averaged_pressure = averaged;

@@ -21,6 +21,9 @@ struct ElementPassSettings {
   real bulk_linear;           // LS-DYNA Q2, likewise
   bool store_outputs = false; // write stress and plastic strain for a frame
   ElementKernel kernel = ElementKernel::batch;
+  // An element whose own stable step (before the safety factor) falls below this erodes, its
+  // stored energy booked ([run] step_collapse = "erode"); 0: never.
+  real collapse_dt = 0;
 };
 
 // Elements per chunk: fixed (never derived from the thread count), a multiple of any batch

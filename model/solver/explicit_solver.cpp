@@ -113,10 +113,17 @@ public:
     if (s_.step == 0 && stats_.assembled_step)
       stats_.step_factor = assembled_step_factor(stats_.assembled_step->critical_dt, pass_.min_dt);
     const real dt_stable = m_.run.dt_safety * pass_.min_dt * stats_.step_factor;
-    if (s_.step == 0) first_dt_ = dt_stable;
-    // A step that has collapsed by six orders of magnitude would never reach the end time: some
-    // element is being crushed (Laghos stops the same way when its step "crashes").
-    if (failure_.empty() && s_.step > 0 && dt_stable < 1e-6 * first_dt_)
+    const real ratio = m_.run.step_collapse_ratio;
+    const bool erode = m_.run.step_collapse == RunCase::StepCollapse::erode;
+    if (s_.step == 0) {
+      first_dt_ = dt_stable;
+      // Erosion acts on each element's own step, before the safety and assembled factors.
+      if (erode && std::isfinite(pass_.min_dt)) settings_.collapse_dt = ratio * pass_.min_dt;
+    }
+    // A collapsing step is an event, never a silent slow-down: some element is being crushed
+    // (Laghos stops the same way when its step "crashes"). With erosion the crushed elements
+    // have gone at the pass; a step that still falls a thousand times lower stops the run.
+    if (failure_.empty() && s_.step > 0 && dt_stable < (erode ? 1e-3 : 1) * ratio * first_dt_)
       failure_ = describe_collapse(m_, s_, first_dt_, dt_stable);
     // Without deformable elements nothing limits the step: take a thousandth of the run, so
     // that rigid bodies rotate accurately and every output interval gets its rows and frames.

@@ -28,26 +28,35 @@ std::string describe_inversion(const Model& m, const SolverState& s, index_t glo
   return "an element inverted";
 }
 
-// The element with the smallest altitude: the one a collapsing time step points at.
+// The element crushed most, its smallest altitude against the one it started with: the one a
+// collapsing time step points at.
 std::string describe_collapse(const Model& m, const SolverState& s, real first_dt, real dt) {
-  real smallest = std::numeric_limits<real>::infinity();
+  real worst = std::numeric_limits<real>::infinity(), smallest = 0, initial = 0;
   index_t which = 0, topo = 0;
   int part = -1;
+  Vec3 place = Vec3::Zero();
+  const std::vector<Vec3>& x0 = m.topology.reference_positions;
   for (size_t b = 0; b < m.blocks.size(); ++b) {
     const TetBlock& block = m.blocks[b];
     for (index_t e = 0; e < block.size(); ++e, ++topo) {
       if (!s.blocks[b].alive[e]) continue;
       const auto& c = block.nodes[e];
       const std::array<Vec3, 4> x{s.x[c[0]], s.x[c[1]], s.x[c[2]], s.x[c[3]]};
+      const std::array<Vec3, 4> r{x0[c[0]], x0[c[1]], x0[c[2]], x0[c[3]]};
       const real h = tet4::min_altitude(x, std::abs(tet4::signed_volume(x[0], x[1], x[2], x[3])));
-      if (h < smallest) smallest = h, which = topo, part = block.part;
+      const real h0 = tet4::min_altitude(r, std::abs(tet4::signed_volume(r[0], r[1], r[2], r[3])));
+      if (!(h0 > 0) || !(h / h0 < worst)) continue;
+      worst = h / h0, smallest = h, initial = h0, which = topo, part = block.part;
+      place = 0.25 * (x[0] + x[1] + x[2] + x[3]);
     }
   }
   std::ostringstream msg;
   msg << "the time step collapsed from " << first_dt << " s to " << dt << " s at t = " << s.time
       << " s: element " << which << " of part '" << (part >= 0 ? m.parts[part].name : "?")
-      << "' is crushed to an altitude of " << smallest
-      << " m; refine the mesh there, use formulation = \"tet4_anp\" or reduce the loading rate";
+      << "' at (" << place.x() << ", " << place.y() << ", " << place.z()
+      << ") m is crushed to an altitude of " << smallest << " m from " << initial
+      << " m; refine the mesh there, use formulation = \"tet4_anp\", reduce the loading rate, "
+         "or erode such elements with [run] step_collapse = \"erode\"";
   return msg.str();
 }
 

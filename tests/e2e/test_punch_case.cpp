@@ -60,7 +60,7 @@ fracture_parts = []
 TEST(PunchCase, FistStartsOnTheSkinOverTheAimPointWithThePresetMassAndSpeed) {
   const Case c = parse_case_text(slab_punch(good_punch), "punch.toml");
   ASSERT_TRUE(c.punch);
-  EXPECT_DOUBLE_EQ(c.punch->fist_mass, 1.33);
+  EXPECT_DOUBLE_EQ(c.punch->mass, 1.33);
   EXPECT_DOUBLE_EQ(c.punch->momentum(), 1.33 * 8);
   const auto model = build_model(c, nullptr);
   const ModelSummary& s = summarize(*model);

@@ -148,6 +148,37 @@ TEST(Torso, TheSecondBuildFindsTheMeshInTheCacheAndDoesNotMeshAgain) {
   fs::remove_all(cache);
 }
 
+// support = "free": nothing holds the window, and the rest of the body's mass rides on its two
+// cuts: the model's nodal masses exceed the parts' own by exactly mass_above + mass_below, every
+// node that gained mass lies within 20 mm of a cut, and each cut's gain is its own mass.
+TEST(Torso, AFreeTorsoHoldsNoNodeAndCarriesTheRestOfTheBodyOnItsCuts) {
+  if (!have_anatomy()) GTEST_SKIP() << "no anatomy data at " << BLUNT_ANATOMY_DATA_DIR;
+  const Case held = parse_case_text(torso_case_text(), "torso.toml");
+  const Case free = parse_case_text(
+      torso_case_text("support = \"free\"\nmass_above = \"10 kg\"\nmass_below = \"30 kg\"\n"),
+      "torso.toml");
+  EXPECT_TRUE(free.fixes.empty());
+  ASSERT_EQ(free.added_masses.size(), 2u);
+  const auto a = build_model(held, nullptr), b = build_model(free, nullptr);
+  ASSERT_EQ(a->mass.size(), b->mass.size());
+  EXPECT_TRUE(b->constraints.empty());
+  real above = 0, below = 0;
+  for (size_t n = 0; n < a->mass.size(); ++n) {
+    const real gain = b->mass[n] - a->mass[n];
+    if (std::abs(gain) < 1e-15) continue;
+    EXPECT_GT(gain, 0) << "node " << n;
+    const real z = a->x0[n].z();
+    if (z > 1.245 - 1e-9)
+      above += gain;
+    else if (z < 1.005 + 1e-9)
+      below += gain;
+    else
+      ADD_FAILURE() << "node " << n << " at z = " << z << " gained " << gain << " kg";
+  }
+  EXPECT_NEAR(above, 10, 1e-9);
+  EXPECT_NEAR(below, 30, 1e-9);
+}
+
 TEST(Torso, ACaseOverridesATorsoMaterialAndAddsAPartAndAContactByName) {
   if (!have_anatomy()) GTEST_SKIP() << "no anatomy data at " << BLUNT_ANATOMY_DATA_DIR;
   const Case c = parse_case_text(

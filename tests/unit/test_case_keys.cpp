@@ -325,10 +325,10 @@ TEST(CaseKeys, EveryDeclarationIsCompleteAndConsistent) {
     }
   }
   EXPECT_EQ(top_level_sections(),
-            (std::vector<std::string_view>{"run", "material", "part", "fix", "initial_velocity",
-                                           "prescribed_velocity", "gravity", "contact", "settle",
-                                           "history", "perfusion", "capsule", "torso", "punch",
-                                           "injury"}));
+            (std::vector<std::string_view>{"run", "material", "part", "fix", "added_mass",
+                                           "initial_velocity", "prescribed_velocity", "gravity",
+                                           "contact", "settle", "history", "perfusion", "capsule",
+                                           "torso", "punch", "injury"}));
 }
 
 TEST(CaseKeys, StructDefaultsAreTheDeclaredDefaults) {
