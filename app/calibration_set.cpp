@@ -293,11 +293,15 @@ CalibrationSet read_calibration_set(const std::string& path, const std::string& 
         root.fail("targets", "the validation set has no comparison '" + name + "'",
                   "use one of " + names);
       }
+      if (it->kind == Comparison::Kind::curve)
+        root.fail("targets",
+                  "'" + name + "' is a curve comparison, which is no calibration target yet",
+                  "name scalar comparisons (peak, at_strain, ...) as targets");
       set.targets.push_back(static_cast<size_t>(it - comparisons.begin()));
     }
   } else {
-    for (size_t k = 0; k < comparisons.size(); ++k)
-      set.targets.push_back(k);
+    for (size_t k = 0; k < comparisons.size(); ++k) // curve comparisons are not targets (yet)
+      if (comparisons[k].kind != Comparison::Kind::curve) set.targets.push_back(k);
   }
   const std::string compare = root.string("compare").value_or("all");
   if (compare == "consistent")

@@ -28,11 +28,30 @@ std::optional<double> cell(const ValidationSet& set, size_t row, const std::stri
   return parse_number(set.data.rows[row][set.data.column(column)]);
 }
 
+ComparisonRow compare_curve(const Comparison& c, const CaseRun& r, const RunResults& results) {
+  ComparisonRow row;
+  row.id = r.id;
+  row.comparison = c.name;
+  const MeasuredCurves& m = *c.curve.measured.at(r.row);
+  row.measured = calibrate::peak(m.mean);
+  if (r.exit_status != 0) {
+    row.note =
+        "run failed (exit " + std::to_string(r.exit_status) + ", see cases/" + r.id + ".log)";
+  } else if (results.histories) {
+    const CurveEvaluation e = evaluate_curve(c.curve, m, *results.histories);
+    row.note = e.note;
+    row.curve = e.outcome;
+    if (e.outcome) row.simulated = e.outcome->simulated_peak;
+  }
+  return row;
+}
+
 ComparisonRow compare(const ValidationSet& set, const CaseRun& r, const RunResults& results,
                       const Comparison& c) {
   ComparisonRow row;
   row.id = r.id;
   row.comparison = c.name;
+  if (c.kind == Comparison::Kind::curve) return compare_curve(c, r, results);
   row.measured = c.measured_scale * *cell(set, r.row, c.measured_column);
   if (!c.seed_column.empty()) row.seed = cell(set, r.row, c.seed_column);
   if (r.exit_status != 0) {

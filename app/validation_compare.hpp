@@ -2,6 +2,7 @@
 // comparison, from each run's histories.csv and report.json.
 #pragma once
 
+#include "app/validation_curves.hpp"
 #include "app/validation_runner.hpp"
 #include "app/validation_set.hpp"
 
@@ -15,6 +16,9 @@ struct ComparisonRow {
   std::string id, comparison, note;
   double measured = 0;
   std::optional<double> simulated, seed;
+  // A curve comparison: the rating and what its plot needs (measured and simulated above are
+  // the peaks of the test mean and of the simulated curve).
+  std::optional<CurveOutcome> curve = std::nullopt;
 };
 
 // Per run (in order), one row per comparison of the set. A failed run gets rows without a

@@ -7,6 +7,51 @@
 
 namespace blunt {
 
+namespace {
+
+std::vector<double> scaled(const std::vector<double>& v, double factor) {
+  std::vector<double> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i)
+    out[i] = factor * v[i];
+  return out;
+}
+
+// Per case, the simulated curve over the test mean and its corridor (ms or mm, kN).
+template <class Plot>
+void plot_curves(const ValidationSet& set, const Comparison& c,
+                 const std::vector<ComparisonRow>& rows, Plot& plot) {
+  const double x_ms = 1e3, y_kn = 1e-3; // s -> ms, m -> mm; N -> kN
+  for (const ComparisonRow& r : rows) {
+    if (r.comparison != c.name || !r.curve) continue;
+    const size_t data_row = row_of(set, r.id);
+    if (data_row >= c.curve.measured.size() || !c.curve.measured[data_row]) continue;
+    const MeasuredCurves& m = *c.curve.measured[data_row];
+    PlotSpec s;
+    s.title = set.title + ": " + c.name + ", " + r.id +
+              " (ISO/TS 18571 R = " + std::to_string(r.curve->rating.overall).substr(0, 5) + ", " +
+              calibrate::iso18571_grade(r.curve->rating.overall) + ")";
+    s.xlabel = c.curve.deflection ? "deflection (mm)" : "time (ms)";
+    s.ylabel = "force (kN)";
+    s.series.push_back(
+        {m.runs > 0 ? "test mean of " + std::to_string(m.runs) + " runs" : "test mean",
+         scaled(m.mean.x, x_ms), scaled(m.mean.y, y_kn)});
+    if (m.corridor) {
+      s.series.push_back({"test corridor, lower", scaled(m.corridor->lower.x, x_ms),
+                          scaled(m.corridor->lower.y, y_kn)});
+      s.series.push_back({"test corridor, upper", scaled(m.corridor->upper.x, x_ms),
+                          scaled(m.corridor->upper.y, y_kn)});
+    }
+    s.series.push_back(
+        {"blunt" + std::string(c.curve.cfc > 0
+                                   ? " (CFC " + std::to_string(static_cast<int>(c.curve.cfc)) + ")"
+                                   : ""),
+         scaled(r.curve->simulated.x, x_ms), scaled(r.curve->simulated.y, y_kn)});
+    plot(s, "curve_" + c.name + "_" + r.id);
+  }
+}
+
+} // namespace
+
 std::vector<std::string> write_validation_plots(const std::filesystem::path& dir,
                                                 const ValidationSet& set,
                                                 const std::vector<CaseRun>& runs,
@@ -32,6 +77,7 @@ std::vector<std::string> write_validation_plots(const std::filesystem::path& dir
     }
   };
   for (const Comparison& c : set.comparisons) {
+    if (c.kind == Comparison::Kind::curve) plot_curves(set, c, rows, plot);
     PlotSeries simulated{"blunt", {}, {}, true}, seed{"seed study", {}, {}, true};
     double lo = 0, hi = 0;
     bool any = false;

@@ -46,6 +46,75 @@ int digits_of(double measured) {
   return std::abs(measured) < 10 ? 3 : 0;
 }
 
+// The ISO/TS 18571 columns of validation.csv: empty for a scalar comparison.
+std::string curve_csv(const ComparisonRow& row) {
+  if (!row.curve) return ",,,,,,,";
+  const calibrate::IsoRating& r = row.curve->rating;
+  std::ostringstream o;
+  o << ',' << fixed(r.overall, 4) << ',' << fixed(r.corridor, 4) << ',' << fixed(r.phase, 4) << ','
+    << fixed(r.magnitude, 4) << ',' << fixed(r.slope, 4) << ','
+    << calibrate::iso18571_grade(r.overall) << ',' << fixed(row.curve->share_inside, 4);
+  return o.str();
+}
+
+// summary.md's table of curve ratings and report.json's "curves"; nothing without curve rows.
+nlohmann::ordered_json write_curve_table(const ValidationSet& set,
+                                         const std::vector<ComparisonRow>& rows, std::ostream& md) {
+  nlohmann::ordered_json curves = nlohmann::ordered_json::array();
+  bool header = false;
+  for (const Comparison& c : set.comparisons) {
+    if (c.kind != Comparison::Kind::curve) continue;
+    const bool deflection = c.curve.deflection;
+    for (const ComparisonRow& row : rows) {
+      if (row.comparison != c.name) continue;
+      if (!header) {
+        md << "\n## Curves (ISO/TS 18571)\n\nR = 0.4 corridor + 0.2 phase + 0.2 magnitude + 0.2 "
+              "slope against the test mean; grades: excellent > 0.94, good > 0.80, fair > 0.58, "
+              "poor. Shift > 0: blunt lags the test.\n\n"
+              "| case | comparison | R | grade | corridor | phase | magnitude | slope | shift | "
+              "peak measured N | peak blunt N | inside test corridor | plot |\n"
+              "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+        header = true;
+      }
+      nlohmann::ordered_json j{{"id", row.id}, {"comparison", c.name}, {"note", row.note}};
+      if (!row.curve) {
+        md << "| " << row.id << " | " << c.name << " | - | - | - | - | - | - | - | "
+           << fixed(row.measured, 0) << " | - | - | " << row.note << " |\n";
+        curves.push_back(j);
+        continue;
+      }
+      const CurveOutcome& o = *row.curve;
+      const calibrate::IsoRating& r = o.rating;
+      const std::string share =
+          o.share_inside ? fixed(100 * *o.share_inside, 1) + " %" : std::string("-");
+      md << "| " << row.id << " | " << c.name << " | " << fixed(r.overall, 3) << " | "
+         << calibrate::iso18571_grade(r.overall) << " | " << fixed(r.corridor, 3) << " | "
+         << fixed(r.phase, 3) << " | " << fixed(r.magnitude, 3) << " | " << fixed(r.slope, 3)
+         << " | " << fixed(1e3 * o.shift, 2) << (deflection ? " mm" : " ms") << " | "
+         << fixed(o.measured_peak, 0) << " | " << fixed(o.simulated_peak, 0) << " | " << share
+         << " | figures/curve_" << c.name << "_" << row.id << ".png |\n";
+      j["iso_rating"] = r.overall;
+      j["grade"] = calibrate::iso18571_grade(r.overall);
+      j["corridor"] = r.corridor;
+      j["phase"] = r.phase;
+      j["magnitude"] = r.magnitude;
+      j["slope"] = r.slope;
+      j["shift_samples"] = r.shift;
+      j["shift"] = o.shift; // s or m
+      j["magnitude_error"] = r.magnitude_error;
+      j["slope_error"] = r.slope_error;
+      j["samples"] = r.samples;
+      j["interval"] = {o.start, o.end};
+      j["abscissa"] = deflection ? "deflection" : "time";
+      j["measured_peak_N"] = o.measured_peak;
+      j["simulated_peak_N"] = o.simulated_peak;
+      if (o.share_inside) j["share_inside_corridor"] = *o.share_inside;
+      curves.push_back(j);
+    }
+  }
+  return curves;
+}
+
 // The rows of every comparison in the CSV and the markdown table; returns the statistics per
 // comparison (ours and the seed's) as report.json's "summary".
 nlohmann::ordered_json write_rows(const ValidationSet& set, const std::vector<ComparisonRow>& rows,
@@ -61,13 +130,16 @@ nlohmann::ordered_json write_rows(const ValidationSet& set, const std::vector<Co
       if (se) seeds.push_back(*se);
       csv << row.id << ',' << c.name << ',' << row.measured << ',' << fixed(row.simulated, 3) << ','
           << fixed(e, 2) << ',' << fixed(row.seed, 3) << ',' << fixed(se, 2) << ",\"" << row.note
-          << "\"\n";
+          << "\"" << curve_csv(row) << "\n";
       const int digits = digits_of(row.measured);
       md << "| " << row.id << " | " << c.name << " | " << fixed(row.measured, digits) << " | "
          << fixed(row.simulated, digits) << " | " << fixed(e, 1) << " | " << fixed(row.seed, 0)
          << " | " << fixed(se, 1) << " | " << row.note << " |\n";
     }
     const Stats s = stats_of(ours), ss = stats_of(seeds);
+    std::vector<double> ratings;
+    for (const ComparisonRow& row : rows)
+      if (row.comparison == c.name && row.curve) ratings.push_back(row.curve->rating.overall);
     summary.push_back({{"comparison", c.name},
                        {"cases", s.n},
                        {"mean_signed_error_pct", s.mean_signed},
@@ -77,6 +149,13 @@ nlohmann::ordered_json write_rows(const ValidationSet& set, const std::vector<Co
                        {"seed_mean_signed_error_pct", ss.mean_signed},
                        {"seed_mean_absolute_error_pct", ss.mean_abs},
                        {"seed_rms_error_pct", ss.rms}});
+    if (c.kind == Comparison::Kind::curve) {
+      double mean = 0;
+      for (const double r : ratings)
+        mean += r / static_cast<double>(ratings.size());
+      summary.back()["rated_cases"] = ratings.size();
+      summary.back()["mean_iso_rating"] = ratings.empty() ? 0.0 : mean;
+    }
   }
   return summary;
 }
@@ -168,7 +247,8 @@ std::string write_validation_results(const std::filesystem::path& dir, const Val
                                      const std::vector<ComparisonRow>& rows,
                                      const SetTiming& timing) {
   std::ostringstream md, csv;
-  csv << "case,comparison,measured,simulated,error_pct,seed_simulated,seed_error_pct,note\n";
+  csv << "case,comparison,measured,simulated,error_pct,seed_simulated,seed_error_pct,note,"
+         "iso_rating,iso_corridor,iso_phase,iso_magnitude,iso_slope,iso_grade,share_in_corridor\n";
   md << "# " << set.title << "\n\n";
   if (!set.source.empty()) md << "Measurements: " << set.source << "\n\n";
   md << "| case | comparison | measured | blunt | error % | seed LS-DYNA | seed error % | note "
@@ -177,6 +257,7 @@ std::string write_validation_results(const std::filesystem::path& dir, const Val
   nlohmann::ordered_json summary = write_rows(set, rows, csv, md);
   write_summary_table(summary, md);
   md << write_replicates(set, rows, summary);
+  const nlohmann::ordered_json curves = write_curve_table(set, rows, md);
   if (!set.seed_reported.empty()) {
     md << "\nThe seed study's own figures, as published:\n\n";
     for (const std::string& line : set.seed_reported)
@@ -186,7 +267,9 @@ std::string write_validation_results(const std::filesystem::path& dir, const Val
      << " processes, 1 thread each).\n";
   std::ofstream(dir / "validation.csv") << csv.str();
   std::ofstream(dir / "summary.md") << md.str();
-  write_json_file((dir / "report.json").string(), set_report(set, runs, summary, timing));
+  nlohmann::ordered_json report = set_report(set, runs, summary, timing);
+  if (!curves.empty()) report["curves"] = curves;
+  write_json_file((dir / "report.json").string(), report);
   return md.str();
 }
 

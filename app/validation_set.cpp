@@ -2,6 +2,7 @@
 
 #include "app/toml_reader.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -33,6 +34,11 @@ std::string value_text(double v) {
 Comparison read_comparison(TableReader& t, const CsvTable& data) {
   Comparison c;
   c.name = t.required_string("name", "peak_force");
+  if (t.string("kind").value_or("") == "curve") {
+    c.kind = Comparison::Kind::curve;
+    c.curve = read_curve_comparison(t, data);
+    return c;
+  }
   c.measured_column = t.required_string("measured", "peak_force_N");
   c.seed_column = t.string("seed").value_or("");
   c.value = t.required_string("value", "impactor_kidney.fz");
@@ -62,8 +68,9 @@ Comparison read_comparison(TableReader& t, const CsvTable& data) {
   } else {
     t.fail("kind", "unknown comparison kind '" + kind + "'",
            "use \"peak\" (largest value over the run), \"at_strain\" (value at the measured "
-           "strain), \"peak_strain\" (the largest compression) or \"at_peak_compression\" "
-           "(value at the largest compression)");
+           "strain), \"peak_strain\" (the largest compression), \"at_peak_compression\" "
+           "(value at the largest compression) or \"curve\" (a force curve rated by ISO/TS "
+           "18571)");
   }
   t.check_unknown_keys();
   return c;
@@ -126,6 +133,15 @@ ValidationSet read_validation_set(const std::string& path) {
   if (set.comparisons.empty())
     root.fail_missing("compare", "no [[compare]] table", "say what is compared with what");
   root.check_unknown_keys();
+  // The measured curves of the rows that will run, read and checked now.
+  for (Comparison& c : set.comparisons)
+    if (c.kind == Comparison::Kind::curve)
+      for (size_t r = 0; r < set.data.rows.size(); ++r) {
+        const std::string& id = set.data.rows[r][set.data.column(set.id_column)];
+        if (set.cases.empty() ||
+            std::find(set.cases.begin(), set.cases.end(), id) != set.cases.end())
+          load_measured_curves(c.curve, set.data, r, dir);
+      }
 
   // Every placeholder of the template must have a value.
   const std::regex placeholder(R"(\{\{([A-Za-z0-9_]+)\}\})");
@@ -168,8 +184,11 @@ std::string expand_template(const ValidationSet& set, size_t row) {
                 "\"" + value_text(p.scale * *v) + (p.unit.empty() ? "" : " " + p.unit) + "\"");
   }
   replace_all("{{id}}", set.data.rows[row][set.data.column(set.id_column)]);
-  replace_all("{{template_dir}}",
-              fs::absolute(fs::path(set.template_path).parent_path()).lexically_normal().string());
+  // A template beside a set in the working directory has an empty parent path.
+  const fs::path template_dir = fs::path(set.template_path).parent_path();
+  replace_all("{{template_dir}}", fs::absolute(template_dir.empty() ? fs::path(".") : template_dir)
+                                      .lexically_normal()
+                                      .string());
   return text;
 }
 

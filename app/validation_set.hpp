@@ -3,6 +3,7 @@
 #pragma once
 
 #include "app/csv_table.hpp"
+#include "app/validation_curve_set.hpp"
 
 #include <string>
 #include <vector>
@@ -22,7 +23,11 @@ struct Comparison {
     // `value` at the time of the largest compression: Sparks et al. 2007 define the peak
     // force so ("at the time of maximum liver compression", seed 000), which is below the
     // largest force where a rate-dependent force has fallen by the time the impactor stops
-    at_peak_compression
+    at_peak_compression,
+    // a whole curve (force against time or deflection) against the test mean and its corridor,
+    // rated by ISO/TS 18571 (`curve`, app/validation_curve_set.hpp); its row's measured and
+    // simulated values are the two curves' peaks
+    curve
   } kind = Kind::peak;
   std::string name;
   std::string measured_column; // measured value in the data table
@@ -36,6 +41,7 @@ struct Comparison {
   // strain_column times strain_scale (0.01 for a column in per cent).
   std::string travel, strain_column, height_part;
   double strain_scale = 1;
+  CurveComparison curve; // kind == curve
 };
 
 struct ValidationSet {
