@@ -5,6 +5,8 @@
 //   organ = "liver"
 //   strain_threshold = 0.3                 # default, seed 001
 //   strain_measure = "log"                 # log | green | engineering
+//   averaging_radius = "10 mm"             # default; 0: each element's own strain
+//   averaging_weight = "sphere"            # sphere | bell
 //   min_injured_volume = "100 mm^3"        # guarded criterion; default 0
 //   fracture_parts = ["rib_*_cortical"]    # default: parts failing by plastic strain
 //   nearest_parts = ["rib_*"]              # default: the fracture parts
@@ -62,6 +64,10 @@ InjuryCase read_injury(TableReader& t, const Case& so_far) {
   s.measure = measure == "green"         ? StrainMeasure::green
               : measure == "engineering" ? StrainMeasure::engineering
                                          : StrainMeasure::log;
+  s.averaging_radius = t.number("averaging_radius");
+  s.averaging_weight = t.choice("averaging_weight", "averaging weight") == "bell"
+                           ? AveragingWeight::bell
+                           : AveragingWeight::sphere;
   s.min_injured_volume = t.number("min_injured_volume");
   if (const auto listed = t.string_list("fracture_parts"))
     s.fracture_parts = selected_parts(t, "fracture_parts", *listed, so_far, s.organ);

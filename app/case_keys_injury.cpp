@@ -12,6 +12,7 @@ constexpr Dimension volume{3, 0, 0};
 constexpr Dimension per_pressure{1, -1, 2}; // 1/Pa
 
 constexpr std::string_view measure_choices[] = {"log", "green", "engineering"};
+constexpr std::string_view weight_choices[] = {"sphere", "bell"};
 
 constexpr ParamSpec injury_specs[] = {
     reference("organ", "part", "",
@@ -23,6 +24,14 @@ constexpr ParamSpec injury_specs[] = {
     choice("strain_measure", measure_choices, "log",
            "log: ln(stretch), as the solver's erosion; green: (C - I) / 2; engineering: "
            "stretch - 1 (the threshold must be in the measure it was published in)"),
+    number("averaging_radius", dim::length, closed(0, 1), 0.010,
+           "the strain compared with the threshold is each element's averaged over this radius "
+           "around its centroid (a nonlocal average over a fixed volume of tissue, which does not "
+           "sharpen as the mesh is refined); 10 mm: a 2 cm ball, the depth of a grade II liver "
+           "laceration and a few coarse liver elements; 0: each element's own strain"),
+    choice("averaging_weight", weight_choices, "sphere",
+           "sphere: the mean over the tissue within the radius; bell: weight (1 - r^2/R^2)^2 "
+           "(Bazant & Jirasek 2002), smoother, the tissue of a ball of 0.61 R"),
     number("min_injured_volume", volume, non_negative, 0.0,
            "the guarded criterion needs this much of the organ over the threshold, against "
            "single-element spikes (both criteria are reported)"),

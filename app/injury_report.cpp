@@ -26,6 +26,18 @@ json time_or_null(bool happened, real t) {
   return happened ? json(t) : json(nullptr);
 }
 
+// The unaveraged element strain's criteria, beside the averaged ones that decide.
+json element_wise_json(const ElementStrainOutcome& e) {
+  return {{"peak_strain", e.peak_strain},
+          {"peak_strain_time_s", e.peak_strain_time},
+          {"peak_strain_element", e.peak_element >= 0 ? json(e.peak_element) : json(nullptr)},
+          {"injured", e.injured},
+          {"injury_time_s", time_or_null(e.injured, e.injury_time)},
+          {"guarded_injured", e.guarded_injured},
+          {"guarded_injury_time_s", time_or_null(e.guarded_injured, e.guarded_injury_time)},
+          {"peak_injured_volume_m3", e.peak_injured_volume}};
+}
+
 } // namespace
 
 json injury_json(const InjuryOutcome& outcome) {
@@ -33,6 +45,13 @@ json injury_json(const InjuryOutcome& outcome) {
   json organ{{"part", o.organ},
              {"strain_measure", std::string(strain_measure_name(o.measure))},
              {"strain_threshold", o.threshold},
+             {"strain_averaging",
+              {{"radius_m", o.averaging_radius},
+               {"weight", o.averaging_weight == AveragingWeight::bell ? "bell" : "sphere"},
+               {"note", o.averaging_radius > 0
+                            ? "injured, injury time, site, volumes and peak use the element "
+                              "strain averaged over the radius; element_wise: unaveraged"
+                            : "no averaging: each element's own strain"}}},
              {"organ_volume_m3", o.organ_volume},
              {"injured", o.injured},
              {"injury_time_s", time_or_null(o.injured, o.injury_time)},
@@ -55,7 +74,8 @@ json injury_json(const InjuryOutcome& outcome) {
              {"peak_pressure_site", site_json(o.pressure_site)},
              {"pressure_p50_pa", o.pressure_p50},
              {"pressure_over_p50", o.peak_pressure >= o.pressure_p50},
-             {"pressure_risk_ais3", o.pressure_risk ? json(*o.pressure_risk) : json(nullptr)}};
+             {"pressure_risk_ais3", o.pressure_risk ? json(*o.pressure_risk) : json(nullptr)},
+             {"element_wise", element_wise_json(o.element_wise)}};
   json fractures = json::array();
   for (const FractureEvent& f : outcome.fractures)
     fractures.push_back({{"part", f.part},
@@ -83,10 +103,11 @@ void write_injury_csv(const std::string& path, const InjuryOutcome& outcome) {
   std::ofstream f(path);
   f.precision(9);
   f << "time,organ_peak_strain,injured_volume_fraction,organ_peak_pressure,"
-       "eroded_fracture_elements\n";
+       "eroded_fracture_elements,organ_peak_element_strain\n";
   for (const InjurySample& s : outcome.series)
     f << s.time << ',' << s.organ_peak_strain << ',' << s.injured_fraction << ','
-      << s.organ_peak_pressure << ',' << s.eroded_fracture_elements << '\n';
+      << s.organ_peak_pressure << ',' << s.eroded_fracture_elements << ','
+      << s.organ_peak_element_strain << '\n';
   if (!f) throw std::runtime_error("cannot write " + path);
 }
 

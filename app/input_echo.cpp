@@ -327,6 +327,8 @@ json injury_echo(const std::optional<InjuryCase>& i) {
       .set("organ", i->organ)
       .set("strain_threshold", i->strain_threshold)
       .set("strain_measure", measures[static_cast<int>(i->measure)])
+      .set("averaging_radius", i->averaging_radius)
+      .set("averaging_weight", i->averaging_weight == AveragingWeight::bell ? "bell" : "sphere")
       .set("min_injured_volume", i->min_injured_volume)
       .set("fracture_parts", i->fracture_parts)
       .set("nearest_parts", i->nearest_parts)

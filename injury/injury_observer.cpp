@@ -58,17 +58,24 @@ void InjuryObserver::on_start(const FrameTopology& topology,
   o.threshold = spec_.strain_threshold;
   o.min_injured_volume = spec_.min_injured_volume;
   o.pressure_p50 = spec_.pressure_p50;
+  o.averaging_radius = spec_.averaging_radius;
+  o.averaging_weight = spec_.averaging_weight;
   const auto& x0 = topology.reference_positions;
+  std::vector<Vec3> organ_centroids;
   for (std::size_t t = 0; t < topology.tets.size(); ++t) {
     if (topology.tet_part[t] != organ) continue;
     const Mat3 D = edge_matrix(x0, topology.tets[t]);
     organ_tets_.push_back(static_cast<index_t>(t));
     organ_reference_inverse_.push_back(D.inverse());
     organ_volume0_.push_back(std::abs(D.determinant()) / 6);
+    organ_centroids.push_back(centroid(x0, topology.tets[t]));
     o.organ_volume += organ_volume0_.back();
     for (const index_t n : topology.tets[t])
       organ_box_.add(x0[static_cast<std::size_t>(n)]);
   }
+  // Built once, in the reference configuration (nonlocal_average.hpp says why).
+  average_ = NonlocalAverage(organ_centroids, organ_centroids, organ_volume0_,
+                             spec_.averaging_radius, spec_.averaging_weight);
   for (const std::string& p : spec_.nearest_parts)
     nearest_parts_.push_back(part_index(topology, p));
   std::vector<int> fracture_parts;
@@ -117,16 +124,32 @@ InjuryObserver::OrganFrame InjuryObserver::evaluate_organ(const Frame& frame) co
   of.time = frame.time;
   const std::vector<real>* alive = field(frame, "alive");
   const std::vector<real>* pressure = field(frame, "pressure");
-  for (std::size_t k = 0; k < organ_tets_.size(); ++k) {
+  const std::size_t n = organ_tets_.size();
+  std::vector<real> strain(n, 0), averaged(n, 0);
+  std::vector<char> active(n, 1);
+  for (std::size_t k = 0; k < n; ++k) {
     const auto t = static_cast<std::size_t>(organ_tets_[k]);
-    if (alive && (*alive)[t] == 0) continue; // eroded: no strain, not drawn, not injured again
+    if (alive && (*alive)[t] == 0) { // eroded: no strain, not averaged, not injured again
+      active[k] = 0;
+      continue;
+    }
     const Mat3 F = edge_matrix(frame.positions, topology_.tets[t]) * organ_reference_inverse_[k];
-    const real s = max_principal_strain(F, spec_.measure);
-    if (s > of.peak_strain || of.peak_element < 0) {
-      of.peak_strain = s;
+    strain[k] = max_principal_strain(F, spec_.measure);
+  }
+  average_.apply(strain, active, averaged);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!active[k]) continue;
+    const auto t = static_cast<std::size_t>(organ_tets_[k]);
+    if (averaged[k] > of.peak_strain || of.peak_element < 0) {
+      of.peak_strain = averaged[k];
       of.peak_element = organ_tets_[k];
     }
-    if (s >= spec_.strain_threshold) of.injured_volume += organ_volume0_[k];
+    if (averaged[k] >= spec_.strain_threshold) of.injured_volume += organ_volume0_[k];
+    if (strain[k] > of.element_peak_strain || of.element_peak_element < 0) {
+      of.element_peak_strain = strain[k];
+      of.element_peak_element = organ_tets_[k];
+    }
+    if (strain[k] >= spec_.strain_threshold) of.element_injured_volume += organ_volume0_[k];
     if (pressure && ((*pressure)[t] > of.peak_pressure || of.pressure_element < 0)) {
       of.peak_pressure = (*pressure)[t];
       of.pressure_element = organ_tets_[k];
@@ -148,7 +171,10 @@ InjurySite InjuryObserver::site(index_t tet, const Frame& frame) const {
 
 void InjuryObserver::record_crossings(const OrganFrame& now, const Frame& frame) {
   OrganOutcome& o = out_.organ;
-  const OrganFrame before = previous_.value_or(OrganFrame{now.time, 0, 0, 0, -1, -1});
+  OrganFrame before;
+  before.time = now.time;
+  if (previous_) before = *previous_;
+  record_element_crossings(before, now);
   if (!o.injured && now.peak_strain >= o.threshold) {
     o.injured = true;
     o.injury_time =
@@ -178,6 +204,32 @@ void InjuryObserver::record_crossings(const OrganFrame& now, const Frame& frame)
     o.peak_pressure_time = now.time;
     o.pressure_site = site(now.pressure_element, frame);
   }
+}
+
+// The same crossings as record_crossings on the unaveraged element strain.
+void InjuryObserver::record_element_crossings(const OrganFrame& before, const OrganFrame& now) {
+  ElementStrainOutcome& e = out_.organ.element_wise;
+  const real threshold = out_.organ.threshold;
+  if (!e.injured && now.element_peak_strain >= threshold) {
+    e.injured = true;
+    e.injury_time = crossing_time(before.time, before.element_peak_strain, now.time,
+                                  now.element_peak_strain, threshold);
+  }
+  const real needed = std::max(out_.organ.min_injured_volume, real(0));
+  if (!e.guarded_injured && now.element_injured_volume > 0 &&
+      now.element_injured_volume >= needed) {
+    e.guarded_injured = true;
+    e.guarded_injury_time = needed > 0 ? crossing_time(before.time, before.element_injured_volume,
+                                                       now.time, now.element_injured_volume, needed)
+                                       : e.injury_time;
+  }
+  if (now.element_peak_element >= 0 &&
+      (now.element_peak_strain > e.peak_strain || e.peak_element < 0)) {
+    e.peak_strain = now.element_peak_strain;
+    e.peak_strain_time = now.time;
+    e.peak_element = now.element_peak_element;
+  }
+  e.peak_injured_volume = std::max(e.peak_injured_volume, now.element_injured_volume);
 }
 
 void InjuryObserver::record_fractures(const Frame& frame) {
@@ -213,7 +265,7 @@ void InjuryObserver::on_frame(const Frame& frame) {
   out_.series.push_back(
       {now.time, now.peak_strain,
        out_.organ.organ_volume > 0 ? now.injured_volume / out_.organ.organ_volume : 0,
-       now.peak_pressure, out_.eroded_fracture_elements});
+       now.peak_pressure, out_.eroded_fracture_elements, now.element_peak_strain});
 }
 
 // The peak of the filtered resultant. The history rows are evenly spaced (run.history_interval)

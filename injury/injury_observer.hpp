@@ -3,10 +3,14 @@
 // the same during a run and on frames read back from disk.
 //
 // Strain is evaluated at frame times (report.json run.frame_interval; seed 001 wrote every
-// 0.1 ms), and the injury time is interpolated between the two frames around the crossing.
+// 0.1 ms), and the injury time is interpolated between the two frames around the crossing. The
+// strain compared with the threshold is each organ element's strain averaged over
+// InjuryCase::averaging_radius around its centroid (injury/nonlocal_average.hpp); the same
+// criteria on the unaveraged element strain are kept beside it (OrganOutcome::element_wise).
 #pragma once
 
 #include "injury/injury_outcome.hpp"
+#include "injury/nonlocal_average.hpp"
 #include "model/data/observer.hpp"
 
 namespace blunt {
@@ -26,9 +30,13 @@ private:
   struct OrganFrame {
     real time = 0, peak_strain = 0, injured_volume = 0, peak_pressure = 0;
     index_t peak_element = -1, pressure_element = -1;
+    // The same on the unaveraged element strain.
+    real element_peak_strain = 0, element_injured_volume = 0;
+    index_t element_peak_element = -1;
   };
   OrganFrame evaluate_organ(const Frame& frame) const;
   void record_crossings(const OrganFrame& now, const Frame& frame);
+  void record_element_crossings(const OrganFrame& before, const OrganFrame& now);
   void record_fractures(const Frame& frame);
   InjurySite site(index_t tet, const Frame& frame) const;
 
@@ -37,6 +45,7 @@ private:
   std::vector<index_t> organ_tets_;
   std::vector<Mat3> organ_reference_inverse_; // inverse of each organ tet's reference edge matrix
   std::vector<real> organ_volume0_;
+  NonlocalAverage average_; // over the organ's elements, at their reference centroids
   Box3 organ_box_;
   std::vector<int> nearest_parts_;
   std::vector<index_t> fracture_tets_;

@@ -18,12 +18,30 @@ struct InjurySite {
   NearestPart nearest;          // among InjuryCase::nearest_parts, in the current positions
 };
 
+// The criteria on each element's own strain (no averaging), reported beside the averaged ones
+// that decide: the element strain sharpens as the mesh is refined (docs/injury.md).
+struct ElementStrainOutcome {
+  real peak_strain = 0; // the largest element strain over the run
+  real peak_strain_time = 0;
+  index_t peak_element = -1;
+  bool injured = false; // some element reached the threshold
+  real injury_time = 0;
+  bool guarded_injured = false; // min_injured_volume of elements over the threshold
+  real guarded_injury_time = 0;
+  real peak_injured_volume = 0; // m^3
+};
+
 struct OrganOutcome {
   std::string organ;
   StrainMeasure measure = StrainMeasure::log;
   real threshold = 0;
   real organ_volume = 0; // m^3, reference
-  // Unguarded criterion: the first time any element of the organ reaches the threshold,
+  // The strain every criterion below compares with the threshold: at each element's centroid,
+  // the element strains averaged over averaging_radius (injury/nonlocal_average.hpp); radius 0:
+  // the element's own strain. "Element" below means the element at whose centroid it is taken.
+  real averaging_radius = 0; // m
+  AveragingWeight averaging_weight = AveragingWeight::sphere;
+  // Unguarded criterion: the first time the organ's strain reaches the threshold anywhere,
   // interpolated linearly in the organ's peak strain between the frames around the crossing.
   bool injured = false;
   real injury_time = 0;
@@ -45,6 +63,7 @@ struct OrganOutcome {
   InjurySite pressure_site;
   real pressure_p50 = 0;
   std::optional<real> pressure_risk; // logistic risk of AIS >= 3, when a slope was given
+  ElementStrainOutcome element_wise; // the same criteria on the unaveraged element strain
 };
 
 struct FractureEvent {
@@ -68,10 +87,11 @@ struct ContactPeak {
 
 struct InjurySample { // one per frame, for injury.csv
   real time = 0;
-  real organ_peak_strain = 0;
+  real organ_peak_strain = 0; // averaged (OrganOutcome::averaging_radius)
   real injured_fraction = 0;
   real organ_peak_pressure = 0;
   long eroded_fracture_elements = 0;
+  real organ_peak_element_strain = 0; // the largest unaveraged element strain
 };
 
 struct InjuryOutcome {

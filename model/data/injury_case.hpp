@@ -20,10 +20,20 @@ namespace blunt {
 // meaningful in the measure it was published in.
 enum class StrainMeasure { log, green, engineering };
 
+// The weight of distance r in the nonlocal average of the strain (injury/nonlocal_average.hpp):
+//   sphere: 1 for r < R (the mean over the tissue within R)
+//   bell:   (1 - r^2 / R^2)^2 for r < R (Bazant & Jirasek 2002), smooth at R, so an element
+//           whose centroid moves across R between two meshes changes the average little
+enum class AveragingWeight { sphere, bell };
+
 struct InjuryCase {
   std::string organ;           // part whose strain and pressure are assessed
   real strain_threshold = 0.3; // seed 001 (Shigeta et al. 2009, after Melvin 1973)
   StrainMeasure measure = StrainMeasure::log;
+  // m; the strain the criteria compare is averaged over this radius around each point (0: each
+  // element's own strain, which sharpens as the mesh is refined; docs/injury.md)
+  real averaging_radius = 0.010;
+  AveragingWeight averaging_weight = AveragingWeight::sphere;
   real min_injured_volume = 0; // m^3; the guarded criterion needs this much over threshold
   std::vector<std::string> fracture_parts; // parts whose eroded elements are fractures
   std::vector<std::string> nearest_parts;  // parts named as nearest to the injury site

@@ -79,9 +79,12 @@ Scene liver_scene() {
   return s;
 }
 
+// The criteria on each element's own strain (averaging_radius 0): the cubes' crossings are
+// known exactly. The average over a radius is tested in test_nonlocal_strain.cpp.
 InjuryCase liver_case() {
   InjuryCase c;
   c.organ = "liver";
+  c.averaging_radius = 0;
   c.fracture_parts = {"rib_R", "rib_L"};
   c.nearest_parts = {"rib_R", "rib_L"};
   return c;
@@ -120,6 +123,9 @@ TEST(InjuryOutcome, InjuryTimeIsWhenTheFirstElementReachesTheThreshold) {
   EXPECT_NEAR(o.organ.strain_at_injury, 0.3 * 1.6e-3 / crossing_A1, 1e-12); // frame at 1.6 ms
   EXPECT_NEAR(o.organ.peak_strain, 0.3 * 4e-3 / crossing_A1, 1e-12);
   EXPECT_NEAR(o.organ.peak_strain_time, 4e-3, 1e-15);
+  // Without averaging, the element-wise figures are the same criteria.
+  EXPECT_EQ(o.organ.element_wise.injury_time, o.organ.injury_time);
+  EXPECT_EQ(o.organ.element_wise.peak_strain, o.organ.peak_strain);
 }
 
 TEST(InjuryOutcome, InjuredVolumeFractionCountsTheElementsOverTheThreshold) {
