@@ -62,6 +62,9 @@ int run_parsed(const std::vector<std::string>& args, std::ostream& out, std::ost
       ->check(CLI::NonNegativeNumber);
   validate->add_option("--blunt", validate_options.executable,
                        "blunt binary that runs the cases (default: this one)");
+  validate->add_option("--set", validate_options.overrides,
+                       "KEY=VALUE, as for run, on every case of the set: a model variant, e.g. "
+                       "material[abdominal_organs].E=\"75 kPa\" (repeatable)");
 
   SweepOptions sweep_options;
   CLI::App* sweep = app.add_subcommand(

@@ -3,6 +3,7 @@
 #include "app/validate_command.hpp"
 
 #include "app/case_file.hpp"
+#include "app/case_overrides.hpp"
 #include "app/cli.hpp"
 #include "app/command_errors.hpp"
 #include "app/output_dir.hpp"
@@ -25,16 +26,24 @@ namespace {
 
 // One run per selected row of the data table. Every expanded case is parsed before anything
 // runs, so that a template error stops the set at once and names the template's line.
-std::vector<CaseRun> expand_cases(const ValidationSet& set) {
+std::vector<CaseRun> expand_cases(const ValidationSet& set,
+                                  const std::vector<std::string>& overrides) {
+  std::vector<CaseOverride> parsed;
+  std::vector<std::string> extra_args;
+  for (const std::string& o : overrides) {
+    parsed.push_back(parse_override(o));
+    extra_args.insert(extra_args.end(), {"--set", o});
+  }
   std::vector<CaseRun> runs;
   for (size_t r = 0; r < set.data.rows.size(); ++r) {
     const std::string id = set.data.rows[r][set.data.column(set.id_column)];
     if (!set.cases.empty() && std::find(set.cases.begin(), set.cases.end(), id) == set.cases.end())
       continue;
-    parse_case_text(expand_template(set, r), set.template_path);
+    parse_case_text(expand_template(set, r), set.template_path, parsed);
     CaseRun run;
     run.id = id;
     run.row = r;
+    run.extra_args = extra_args;
     runs.push_back(run);
   }
   return runs;
@@ -66,14 +75,18 @@ int validate_command(const ValidateOptions& options, std::ostream& out, std::ost
                             ? fs::path("out") / fs::path(options.set_path).stem()
                             : fs::path(options.output_dir));
     dir.check_replaceable();
-    std::vector<CaseRun> runs = expand_cases(set);
+    std::vector<CaseRun> runs = expand_cases(set, options.overrides);
     const fs::path stage = dir.begin();
     stage_inputs(set, stage, runs);
     // /proc/self/exe names this process's own binary even if it was rebuilt meanwhile.
     const std::string exe = options.executable.empty() ? "/proc/self/exe" : options.executable;
     SetTiming timing;
     timing.jobs = job_count(options);
-    out << set.title << ": " << runs.size() << " cases, " << timing.jobs << " at a time\n";
+    timing.overrides = options.overrides;
+    out << set.title << ": " << runs.size() << " cases, " << timing.jobs << " at a time";
+    for (const std::string& o : options.overrides)
+      out << ", --set " << o;
+    out << '\n';
     const auto start = std::chrono::steady_clock::now();
     run_all(exe, runs, timing.jobs, out);
     timing.wall_seconds =

@@ -5,6 +5,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace blunt {
 
@@ -13,6 +14,7 @@ struct ValidateOptions {
   std::string output_dir; // empty: out/<set name>
   int jobs = 0;           // processes at a time; 0: one per core
   std::string executable; // the blunt binary to run the cases with; empty: this process's
+  std::vector<std::string> overrides; // KEY=VALUE on every case (a model variant of the set)
 };
 
 int validate_command(const ValidateOptions& options, std::ostream& out, std::ostream& err);

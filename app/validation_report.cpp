@@ -230,6 +230,7 @@ nlohmann::ordered_json set_report(const ValidationSet& set, const std::vector<Ca
                                 {"cases", runs.size()},
                                 {"wall_seconds", timing.wall_seconds},
                                 {"jobs", timing.jobs},
+                                {"overrides", timing.overrides},
                                 {"summary", summary},
                                 {"provenance", {{"version", version_string}, {"git", git_hash}}}};
   nlohmann::ordered_json per_case = nlohmann::ordered_json::array();
@@ -262,6 +263,12 @@ std::string write_validation_results(const std::filesystem::path& dir, const Val
     md << "\nThe seed study's own figures, as published:\n\n";
     for (const std::string& line : set.seed_reported)
       md << "- " << line << "\n";
+  }
+  if (!timing.overrides.empty()) {
+    md << "\nEvery case was run with:";
+    for (const std::string& o : timing.overrides)
+      md << " `--set " << o << "`";
+    md << "\n";
   }
   md << "\nWall time for the set: " << fixed(timing.wall_seconds, 1) << " s (" << timing.jobs
      << " processes, 1 thread each).\n";

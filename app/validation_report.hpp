@@ -12,8 +12,9 @@
 namespace blunt {
 
 struct SetTiming {
-  double wall_seconds = 0; // the whole set
-  int jobs = 1;            // processes at a time
+  double wall_seconds = 0;            // the whole set
+  int jobs = 1;                       // processes at a time
+  std::vector<std::string> overrides; // --set KEY=VALUE on every case (a variant of the model)
 };
 
 // Writes the three files into `dir` and returns summary.md's text.
