@@ -390,6 +390,20 @@ corrections_of(const CalibrationOutcome& o) {
   return c;
 }
 
+bool has_curves(const ValidationSet& v) {
+  return std::any_of(v.comparisons.begin(), v.comparisons.end(),
+                     [](const Comparison& c) { return c.kind == Comparison::Kind::curve; });
+}
+
+// A solver run's relative error per target against the case's measurements (NaN where the run
+// gave no value).
+std::vector<double> solver_errors(const CalibrationRun& r, const CalibrationCase& k) {
+  std::vector<double> e;
+  for (size_t t = 0; t < k.measured.size(); ++t)
+    e.push_back(r.targets[t] ? (*r.targets[t] - k.measured[t]) / k.measured[t] : NAN);
+  return e;
+}
+
 int job_count(const CalibrateOptions& o) {
   return o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
@@ -425,8 +439,8 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
     CalibrationOutcome o;
     o.command = options.command_line;
     o.alpha = set.alpha;
-    for (const size_t t : set.targets)
-      o.targets.push_back(set.validation.comparisons[t].name);
+    for (const CalibrationTarget& t : set.targets)
+      o.targets.push_back(t.name);
     describe_covariates(set, o);
     const std::vector<size_t> rows = selected_rows(set);
     CalibrationRuns runs(set, cache);
@@ -438,10 +452,8 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
       k.row = rows[s];
       k.slot = s;
       k.id = set.validation.data.rows[k.row][set.validation.data.column(set.validation.id_column)];
-      for (const size_t t : set.targets) {
-        const Comparison& c = set.validation.comparisons[t];
-        k.measured.push_back(c.measured_scale * column_value(set, k.row, {c.measured_column, 1}));
-      }
+      for (const CalibrationTarget& t : set.targets) // checked when the set was read
+        k.measured.push_back(measured_value(set.validation, t, k.row).value_or(NAN));
       o.cases.push_back(k);
       const std::vector<CaseOverride> start =
           effect_overrides(set.baseline, start_values(set.baseline));
@@ -471,6 +483,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
       const CalibrationRun& r = runs[before[k.slot]];
       const CalibrationRun& coarse = runs[design_before[k.slot]];
       fill_covariates(set, k, r.height);
+      k.before_curves = r.curves;
       for (size_t t = 0; t < o.targets.size(); ++t) {
         const double sim = r.targets[t].value_or(NAN);
         k.before_simulated.push_back(sim);
@@ -557,17 +570,26 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
         for (const size_t u : o.used)
           m.verify_runs.push_back(runs.add(o.cases[u].row, ov));
       }
+      // With curves, the final model also at each case's held-out fit: its curve rated on a run
+      // whose parameters never saw it.
+      const bool curves = has_curves(set.validation);
+      if (curves && verify >= 0) {
+        CalibrationModel& m = o.models[static_cast<size_t>(verify)];
+        for (size_t i = 0; i < o.used.size(); ++i)
+          m.held_out_runs.push_back(runs.add(
+              o.cases[o.used[i]].row, model_overrides(m, parameter_values(m, m.cv.u_without[i]))));
+      }
       if (!to_verify.empty()) o.tallies.push_back(runs.run(exe, jobs, out));
       for (const size_t k : to_verify) {
         CalibrationModel& m = o.models[k];
         for (size_t i = 0; i < o.used.size(); ++i) {
-          const CalibrationRun& r = runs[m.verify_runs[i]];
-          std::vector<double> e;
-          for (size_t t = 0; t < o.targets.size(); ++t) {
-            const double mt = o.cases[o.used[i]].measured[t];
-            e.push_back(r.targets[t] ? (*r.targets[t] - mt) / mt : NAN);
-          }
-          m.verified_errors.push_back(e);
+          m.verified_errors.push_back(solver_errors(runs[m.verify_runs[i]], o.cases[o.used[i]]));
+          m.verified_curves.push_back(runs[m.verify_runs[i]].curves);
+        }
+        for (size_t i = 0; i < m.held_out_runs.size(); ++i) {
+          const CalibrationRun& r = runs[m.held_out_runs[i]];
+          m.held_out_solver_errors.push_back(solver_errors(r, o.cases[o.used[i]]));
+          m.held_out_curves.push_back(r.curves);
         }
       }
       const size_t after = verify >= 0 ? static_cast<size_t>(verify) : 0;

@@ -37,8 +37,15 @@ struct CalibrationModel {
   double surrogate_error = 0, other_surrogate_error = 0;
   calibrate::ImprovementTest improvement; // against the model it extends
   calibrate::BiasTest bias;
-  std::vector<size_t> verify_runs;                  // [case slot] solver runs at `fitted`
-  std::vector<std::vector<double>> verified_errors; // [case][target] from those runs
+  std::vector<size_t> verify_runs;                    // [case slot] solver runs at `fitted`
+  std::vector<std::vector<double>> verified_errors;   // [case][target] from those runs
+  std::vector<std::vector<RunCurve>> verified_curves; // [case] the curves rated on those runs
+  // With curve comparisons in the set: per case slot, the solver run at the parameters fitted
+  // without that case (cv.u_without), its curves and target errors: a case's curve rated on a
+  // run whose fit never saw it.
+  std::vector<size_t> held_out_runs;
+  std::vector<std::vector<RunCurve>> held_out_curves;
+  std::vector<std::vector<double>> held_out_solver_errors;
 };
 
 // The baseline alone or with `effects`; parameters in the order of the parts.

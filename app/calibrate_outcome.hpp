@@ -26,6 +26,7 @@ struct CalibrationCase {
   std::vector<double> design_simulated;
   std::vector<calibrate::FidelityCorrection> correction;
   std::optional<calibrate::WorkBoundCheck> check;
+  std::vector<RunCurve> before_curves; // the set's curve comparisons rated on the baseline run
 };
 
 struct CalibrationOutcome {

@@ -1,5 +1,6 @@
 #include "app/calibrate_report.hpp"
 
+#include "app/calibrate_curve_report.hpp"
 #include "app/calibrate_plots.hpp"
 #include "app/report.hpp"
 #include "blunt_version.hpp"
@@ -197,6 +198,8 @@ ordered_json model_json(const CalibrationOutcome& o, size_t k) {
                           {"p_value", m.bias.p_value[t]}};
   j["bias"] = {{"biased", m.bias.biased}, {"per_target", bias}};
   if (!m.verified_errors.empty()) j["solver_at_fit_summary"] = summaries_json(o, m.verified_errors);
+  if (!m.held_out_solver_errors.empty())
+    j["solver_held_out_summary"] = summaries_json(o, m.held_out_solver_errors);
   return j;
 }
 
@@ -484,6 +487,8 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
     md_summary_rows(md, o, m.name + ", held out", m.cv.held_out);
     if (!m.verified_errors.empty())
       md_summary_rows(md, o, m.name + ", solver at the full fit", m.verified_errors);
+    if (!m.held_out_solver_errors.empty())
+      md_summary_rows(md, o, m.name + ", solver at each held-out fit", m.held_out_solver_errors);
   }
   if (!o.replicates.pairs.empty())
     for (size_t t = 0; t < o.targets.size(); ++t)
@@ -507,6 +512,7 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
       md << "\n";
     }
   }
+  md_curves(md, set, o);
   md << "\n### What the held-out residual of " << o.after_model << " follows\n";
   md_ranking(md, o, o.ranking_after);
   md_scaling(md, o);
@@ -616,6 +622,7 @@ std::string write_calibration_results(const fs::path& dir, const CalibrationSet&
             {{"name", o.models[k].name}, {"analysed", false}, {"why", o.models[k].not_analysed}});
     j["models"] = models;
     j["ranking_after"] = {{"model", o.after_model}, {"ranking", ranking_json(o, o.ranking_after)}};
+    if (const ordered_json curves = curves_json(set, o); !curves.is_null()) j["curves"] = curves;
   }
   j["provenance"] = {{"version", version_string}, {"git", git_hash}};
   write_json_file((dir / "calibration.json").string(), j);

@@ -1,7 +1,6 @@
 #include "app/calibrate_runs.hpp"
 
 #include "app/case_file.hpp"
-#include "app/validation_metrics.hpp"
 #include "app/validation_runner.hpp"
 #include "model/core/sha256.hpp"
 
@@ -37,6 +36,7 @@ void CalibrationRuns::read_result(CalibrationRun& r) const {
   r.finished = r.ok = false;
   r.note.clear();
   r.height.reset();
+  r.curves.clear();
   r.targets.assign(set_.targets.size(), std::nullopt);
   std::ifstream f(dir / "report.json");
   if (!f) {
@@ -65,19 +65,14 @@ void CalibrationRuns::read_result(CalibrationRun& r) const {
   const ValidationSet& v = set_.validation;
   r.ok = true;
   for (size_t t = 0; t < set_.targets.size(); ++t) {
-    const Comparison& c = v.comparisons[set_.targets[t]];
-    const double strain =
-        c.kind == Comparison::Kind::at_strain
-            ? c.strain_scale *
-                  parse_number(v.data.rows[r.row][v.data.column(c.strain_column)]).value_or(0)
-            : 0;
-    const Simulated s = evaluate(c, histories, report, strain);
+    const Simulated s = simulated_value(v, set_.targets[t], r.row, histories, report);
     r.targets[t] = s.value;
     if (!s.value) {
       r.ok = false;
-      r.note = c.name + ": " + s.note;
+      r.note = set_.targets[t].name + ": " + s.note;
     }
   }
+  r.curves = rate_run_curves(v, r.row, histories);
 }
 
 RunTally CalibrationRuns::run(const std::string& executable, int jobs, std::ostream& out) {

@@ -28,6 +28,7 @@ struct CalibrationRun {
   bool cached = false;                        // found in the cache, not run now
   std::vector<std::optional<double>> targets; // per set.targets
   std::optional<double> height;               // of covariates.height_part, m
+  std::vector<RunCurve> curves;               // every curve comparison of the set, rated
   std::string note;                           // why not ok
   double wall_seconds = 0;
 };

@@ -216,10 +216,11 @@ void check_table(const CalibrationSet& set) {
   std::vector<std::pair<std::string, bool>> columns{{v.id_column, false}}; // name, numeric
   for (const TemplateParameter& p : v.parameters)
     columns.push_back({p.column, true});
-  for (const size_t t : set.targets) {
-    columns.push_back({v.comparisons[t].measured_column, true});
-    if (v.comparisons[t].kind == Comparison::Kind::at_strain)
-      columns.push_back({v.comparisons[t].strain_column, true});
+  for (const CalibrationTarget& t : set.targets) {
+    const Comparison& c = v.comparisons[t.comparison];
+    if (t.feature != CurveFeature::none) continue; // measured on the row's test mean
+    columns.push_back({c.measured_column, true});
+    if (c.kind == Comparison::Kind::at_strain) columns.push_back({c.strain_column, true});
   }
   const CalibrationCovariates& c = set.covariates;
   for (const auto* col : {&c.speed, &c.organ_mass, &c.peak_strain, &c.peak_force})
@@ -265,6 +266,56 @@ void check_table(const CalibrationSet& set) {
                        "add its row, or remove it from `cases` of " + v.file);
 }
 
+bool selected(const ValidationSet& v, size_t row) {
+  const std::string& id = v.data.rows[row][v.data.column(v.id_column)];
+  return v.cases.empty() || std::find(v.cases.begin(), v.cases.end(), id) != v.cases.end();
+}
+
+// `--data`: the curve comparisons' test means and corridors read again from the files the new
+// table names (relative to the validation set's directory, as `blunt validate` reads them).
+void reload_measured_curves(ValidationSet& v) {
+  const int header_line = v.data.row_lines.empty() ? 1 : v.data.row_lines.front() - 1;
+  for (Comparison& c : v.comparisons) {
+    if (c.kind != Comparison::Kind::curve) continue;
+    c.curve.measured.clear();
+    for (const auto* columns :
+         {&c.curve.mean, &c.curve.runs, &c.curve.corridor, &c.curve.lower, &c.curve.upper})
+      if (*columns && v.data.column((*columns)->file_column) < 0)
+        throw InputError({v.data.file, header_line, (*columns)->file_column},
+                         "the data table has no column '" + (*columns)->file_column +
+                             "' (the curve files of comparison '" + c.name + "')",
+                         "give the new table the columns of the set's own");
+    for (size_t r = 0; r < v.data.rows.size(); ++r)
+      if (selected(v, r)) load_measured_curves(c.curve, v.data, r, fs::path(v.file).parent_path());
+  }
+}
+
+// Every curve target measured on every selected row's test mean, positive (the fit weighs
+// relative errors), before anything runs.
+void check_curve_targets(const CalibrationSet& set, TableReader& root) {
+  const ValidationSet& v = set.validation;
+  for (const CalibrationTarget& t : set.targets) {
+    if (t.feature == CurveFeature::none) continue;
+    for (size_t r = 0; r < v.data.rows.size(); ++r) {
+      if (!selected(v, r)) continue;
+      const std::optional<double> value = measured_value(v, t, r);
+      const std::string& id = v.data.rows[r][v.data.column(v.id_column)];
+      const std::string source = v.comparisons[t.comparison].curve.measured[r]->source;
+      if (!value)
+        root.fail("targets",
+                  "target '" + t.name + "': the test mean of case '" + id + "' (" + source +
+                      ") does not cover a step of the comparison's interval",
+                  "give the comparison a start and end within the curve, or leave them out");
+      if (!(*value > 0))
+        root.fail("targets",
+                  "target '" + t.name + "' of case '" + id + "' is " + std::to_string(*value) +
+                      " on its test mean (" + source +
+                      "): a target is fitted by its relative error and must be positive",
+                  "use another feature, or an interval where the force pushes (start, end)");
+    }
+  }
+}
+
 } // namespace
 
 CalibrationSet read_calibration_set(const std::string& path, const std::string& data_file) {
@@ -280,29 +331,9 @@ CalibrationSet read_calibration_set(const std::string& path, const std::string& 
     set.validation.data = read_csv(data_file);
     for (Comparison& c : set.validation.comparisons)
       if (set.validation.data.column(c.seed_column) < 0) c.seed_column.clear();
+    reload_measured_curves(set.validation);
   }
-  const std::vector<Comparison>& comparisons = set.validation.comparisons;
-  if (const auto targets = root.string_list("targets")) {
-    for (const std::string& name : *targets) {
-      const auto it = std::find_if(comparisons.begin(), comparisons.end(),
-                                   [&](const Comparison& c) { return c.name == name; });
-      if (it == comparisons.end()) {
-        std::string names;
-        for (const Comparison& c : comparisons)
-          names += (names.empty() ? "" : ", ") + c.name;
-        root.fail("targets", "the validation set has no comparison '" + name + "'",
-                  "use one of " + names);
-      }
-      if (it->kind == Comparison::Kind::curve)
-        root.fail("targets",
-                  "'" + name + "' is a curve comparison, which is no calibration target yet",
-                  "name scalar comparisons (peak, at_strain, ...) as targets");
-      set.targets.push_back(static_cast<size_t>(it - comparisons.begin()));
-    }
-  } else {
-    for (size_t k = 0; k < comparisons.size(); ++k) // curve comparisons are not targets (yet)
-      if (comparisons[k].kind != Comparison::Kind::curve) set.targets.push_back(k);
-  }
+  set.targets = read_targets(root, set.validation);
   const std::string compare = root.string("compare").value_or("all");
   if (compare == "consistent")
     set.compare = CalibrationSet::Compare::consistent;
@@ -354,6 +385,7 @@ CalibrationSet read_calibration_set(const std::string& path, const std::string& 
   }
   root.check_unknown_keys();
   check_table(set);
+  check_curve_targets(set, root);
   return set;
 }
 

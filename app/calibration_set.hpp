@@ -5,6 +5,7 @@
 // every key is described in docs/calibration.md.
 #pragma once
 
+#include "app/calibration_targets.hpp"
 #include "app/case_overrides.hpp"
 #include "app/validation_set.hpp"
 #include "calibrate/fidelity_correction.hpp"
@@ -51,7 +52,7 @@ struct DesignResolution {
 struct CalibrationSet {
   std::string file, title;
   ValidationSet validation;
-  std::vector<size_t> targets; // indices into validation.comparisons
+  std::vector<CalibrationTarget> targets; // scalar comparisons and curve features
   // How the set is compared, given the physics check of the data (app/calibrate_checks.hpp):
   // every case, or only those consistent with the set-up as modelled.
   enum class Compare { all, consistent } compare = Compare::all;

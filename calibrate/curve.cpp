@@ -43,6 +43,7 @@ std::vector<double> uniform_grid(double start, double end, double step) {
   std::vector<double> grid(n);
   for (std::size_t i = 0; i < n; ++i)
     grid[i] = start + static_cast<double>(i) * step; // no accumulated rounding
+  grid.back() = std::min(grid.back(), end);          // never past `end`, where a curve may stop
   return grid;
 }
 

@@ -24,7 +24,8 @@ Curve loading_branch(const Curve& c);
 // Linear interpolation at `x`; NaN outside [x.front(), x.back()] (nothing is extrapolated).
 double interpolate(const Curve& c, double x);
 
-// start, start + step, ... up to `end` (included when it falls on the grid within 1e-9 steps).
+// start, start + step, ... up to `end` (included when it falls on the grid within 1e-9 steps;
+// the last point never passes `end`, so a grid up to a curve's last x stays on the curve).
 // Throws std::invalid_argument unless step > 0 and end >= start.
 std::vector<double> uniform_grid(double start, double end, double step);
 

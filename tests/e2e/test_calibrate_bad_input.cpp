@@ -26,10 +26,11 @@ const std::string good_table = "id,velocity_m_s,peak_force_N,peak_strain_pct\n"
 
 struct BadInput {
   std::string name;
-  std::string table;                   // data.csv
-  std::string set;                     // set.toml
-  std::vector<std::string> extra_args; // after the standard ones
-  std::vector<std::string> expected;   // in the message
+  std::string table;                                           // data.csv
+  std::string set;                                             // set.toml
+  std::vector<std::string> extra_args;                         // after the standard ones
+  std::vector<std::string> expected;                           // in the message
+  std::vector<std::pair<std::string, std::string>> files = {}; // more files: name, text
 };
 
 void PrintTo(const BadInput& b, std::ostream* os) {
@@ -52,6 +53,9 @@ TEST_P(CalibrateBadInput, IsAnErrorNamingThePlaceAndWritesNothing) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   testing::write_crushed_block_set(dir);
+  testing::write_crushed_block_curve_set(dir);
+  for (const auto& [name, text] : b.files)
+    std::ofstream(dir / name) << text;
   std::ofstream(dir / "data.csv") << b.table;
   std::ofstream(dir / "set.toml") << b.set;
   std::vector<std::string> args{
@@ -68,6 +72,15 @@ TEST_P(CalibrateBadInput, IsAnErrorNamingThePlaceAndWritesNothing) {
 }
 
 const std::string set = testing::crushed_block_calibration("", true);
+
+// The curve set (crushed_block_set.hpp): a force pulse per row, or one that never pushes.
+const std::string curve_table = "id,velocity_m_s,mean_file\n"
+                                "B1,0.5,pulse.csv\n"
+                                "B2,1.0,pulse.csv\n"
+                                "B3,1.5,flat.csv\n";
+const std::vector<std::pair<std::string, std::string>> curve_files = {
+    {"pulse.csv", "Time [ms];Force [kN]\n0;0\n4;0.01\n8;0\n"},
+    {"flat.csv", "Time [ms];Force [kN]\n0;0\n4;0\n8;0\n"}};
 
 INSTANTIATE_TEST_SUITE_P(
     Calibrate, CalibrateBadInput,
@@ -160,7 +173,28 @@ INSTANTIATE_TEST_SUITE_P(
                  set + "\n[design]\nset = { \"part[block].block.divisions\" = \"[2, 2, 1]\" }\n"
                        "correction = \"linear\"\n",
                  {},
-                 {"set.toml", "correction", "unknown correction 'linear'", "ratio"}}),
+                 {"set.toml", "correction", "unknown correction 'linear'", "ratio"}},
+        BadInput{"curve_without_feature",
+                 curve_table,
+                 testing::crushed_block_curve_calibration(R"(["force"])"),
+                 {},
+                 {"set.toml", "targets", "'force' is a curve comparison", "force.peak",
+                  "force.time_of_peak", "force.impulse"},
+                 curve_files},
+        BadInput{
+            "unknown_curve_feature",
+            curve_table,
+            testing::crushed_block_curve_calibration(R"(["force.work"])"),
+            {},
+            {"set.toml", "targets", "force against time", "no feature 'work'", "force.impulse"},
+            curve_files},
+        BadInput{"curve_target_that_is_zero",
+                 curve_table,
+                 testing::crushed_block_curve_calibration(R"(["force.peak"])"),
+                 {},
+                 {"set.toml", "targets", "'force.peak' of case 'B3' is 0", "flat.csv",
+                  "must be positive"},
+                 curve_files}),
     [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
 
 } // namespace

@@ -150,4 +150,48 @@ inline void write_crushed_block_set(const std::filesystem::path& dir) {
   std::ofstream(dir / "block.toml") << crushed_block_validation;
 }
 
+// The block's force curve as a calibration target (`[[compare]] kind = "curve"`): the template
+// runs the whole pulse, loading and unloading (15 ms, no end at the rebound), and the validation
+// set compares the plate's force, filtered at CFC 180 (the block rings at about 800 Hz), with each
+// row's test mean (a ';'-separated file in ms and kN named by the column mean_file).
+inline std::string crushed_block_curve_template() {
+  std::string t = crushed_block_template;
+  t.replace(t.find("end_time = \"40 ms\""), 18, "end_time = \"15 ms\"");
+  const std::string rebound = "end_on_rebound = \"plate\"\n";
+  t.erase(t.find(rebound), rebound.size());
+  return t;
+}
+
+inline const char* crushed_block_curve_validation = R"(title = "crushed block curves"
+data = "data.csv"
+template = "curves.case.toml"
+id = "id"
+[parameters]
+velocity = { column = "velocity_m_s", unit = "m/s", scale = -1 }
+[[compare]]
+kind = "curve"
+name = "force"
+force = "plate_block.fz"
+cfc = 180
+step = "0.05 ms"
+mean = { file = "mean_file", x = "Time [ms]", x_unit = "ms", y = "Force [kN]", y_unit = "kN" }
+)";
+
+// The calibration set on the curve set, fitting `targets` (TOML array text).
+inline std::string crushed_block_curve_calibration(const std::string& targets) {
+  std::string s = crushed_block_calibration("", true);
+  const std::string validation = "validation = \"block.toml\"\n";
+  s.replace(s.find(validation), validation.size(),
+            "validation = \"curves.toml\"\ntargets = " + targets + "\n");
+  for (const std::string line : {"peak_force = { column = \"peak_force_N\", unit = \"N\" }\n",
+                                 "peak_strain = { column = \"peak_strain_pct\", scale = 0.01 }\n"})
+    s.erase(s.find(line), line.size());
+  return s;
+}
+
+inline void write_crushed_block_curve_set(const std::filesystem::path& dir) {
+  std::ofstream(dir / "curves.case.toml") << crushed_block_curve_template();
+  std::ofstream(dir / "curves.toml") << crushed_block_curve_validation;
+}
+
 } // namespace blunt::testing
