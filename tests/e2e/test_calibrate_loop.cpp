@@ -372,5 +372,42 @@ neutral = -0.5
       << j["verdict"];
 }
 
+// A hidden Prony term of another time constant than the fixed candidate's (G = 40 kPa, beta =
+// 250 1/s for the candidate's 1000 1/s): the fixed candidate cannot fit it at any modulus (its
+// arm damps more than it stiffens over the 3-5 ms pulses, so the force it gives at the right
+// compression is 10-12 % low), and the loop must leave its held-out error above twice the noise;
+// the candidate that fits its decay constant too (`rate_stiffening`) must be adopted, bring the
+// held-out error to the noise, and recover both the modulus and the decay constant.
+TEST(CalibrateLoop, FitsTheTimeConstantOfAHiddenPronyTermThatTheFixedCandidateMisses) {
+  Folder f("rate");
+  make_measurements(f, R"([baseline]
+set = { "material[tissue].viscoelastic.G2" = "40 kPa", "material[tissue].viscoelastic.beta2" = "250 1/s" }
+)");
+  std::string set =
+      testing::crushed_block_calibration("", true) + testing::crushed_block_rate_effect;
+  f.write("set.toml", set);
+  std::ostringstream out, err;
+  const int code = run_cli(
+      {"blunt", "calibrate", (f.path / "set.toml").string(), "-o", (f.path / "out").string(),
+       "--effects", "fast_viscoelasticity,rate_stiffening", "-j", "2", "--blunt", BLUNT_EXECUTABLE},
+      out, err);
+  ASSERT_EQ(code, 0) << err.str() << out.str();
+  nlohmann::json j;
+  std::ifstream(f.path / "out/calibration.json") >> j;
+  const nlohmann::json* fixed = model_named(j, "baseline + fast_viscoelasticity");
+  const nlohmann::json* rate = model_named(j, "baseline + rate_stiffening");
+  ASSERT_NE(fixed, nullptr);
+  ASSERT_NE(rate, nullptr);
+  EXPECT_GT(held_out_rms(*fixed, "peak_force"), 2 * 100 * noise_level);
+  EXPECT_EQ(j["adopted"], "baseline + rate_stiffening") << j["verdict"];
+  for (const std::string t : {"peak_force", "peak_strain"})
+    EXPECT_LT(held_out_rms(*rate, t), 2 * 100 * noise_level) << t;
+  std::map<std::string, double> fitted;
+  for (const auto& p : (*rate)["parameters"])
+    fitted[p["name"].get<std::string>()] = p["fitted"].get<double>();
+  EXPECT_NEAR(fitted["G_rate"], 40.0, 10.0);
+  EXPECT_NEAR(fitted["beta_rate"], 250.0, 62.5);
+}
+
 } // namespace
 } // namespace blunt

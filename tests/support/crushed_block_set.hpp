@@ -145,6 +145,30 @@ start = 0.1
 neutral = 1
 )";
 
+// A rate candidate that fits its time constant: a Prony term with both its modulus and its decay
+// constant free (log scales), as the shipped sets' `rate_stiffening`; 3 x 3 designed runs.
+inline const char* crushed_block_rate_effect = R"(
+[[effect]]
+name = "rate_stiffening"
+summary = "a Prony term G3 with its decay constant beta3 fitted: rate stiffening of any time constant"
+signature = "force and compression off by amounts that change with the strain rate"
+set = { "material[tissue].viscoelastic.G3" = "{{G_rate}}", "material[tissue].viscoelastic.beta3" = "{{beta_rate}}" }
+[[effect.parameter]]
+name = "G_rate"
+unit = "kPa"
+bounds = [10, 100]
+start = 20
+neutral = 0
+scale = "log"
+[[effect.parameter]]
+name = "beta_rate"
+unit = "1/s"
+bounds = [100, 2000]
+start = 1000
+neutral = 1000
+scale = "log"
+)";
+
 inline void write_crushed_block_set(const std::filesystem::path& dir) {
   std::ofstream(dir / "block.case.toml") << crushed_block_template;
   std::ofstream(dir / "block.toml") << crushed_block_validation;
