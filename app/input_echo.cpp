@@ -446,15 +446,22 @@ template <class T, class F> json array_of(const std::vector<T>& entries, F&& ech
   return a;
 }
 
-// The entries the case file wrote: without the fist, its material and its contact that a
-// [punch] adds (they are echoed as the [punch] section itself).
+// The entries the case file wrote: without the impactor, its material and its contact that a
+// [punch] adds (they are echoed as the [punch] section itself), and without the materials,
+// parts and contacts a [torso] adds (located at the [torso] table; echoed as that section).
 template <class T> std::vector<T> written(const Case& c, const std::vector<T>& entries) {
-  if (!c.punch) return entries;
-  const std::string& fist = c.punch->fist_part;
+  const auto by_torso = [&](const T& e) {
+    return c.torso && e.where.file == c.torso->where.file && e.where.line == c.torso->where.line &&
+           e.where.key == c.torso->where.key;
+  };
+  const auto by_punch = [&](const T& e) {
+    if (!c.punch) return false;
+    const std::string& fist = c.punch->fist_part;
+    return e.name == fist || e.name == fist + "_rigid" || e.name == fist + "_" + c.punch->skin;
+  };
   std::vector<T> out;
   for (const T& e : entries)
-    if (e.name != fist && e.name != fist + "_rigid" && e.name != fist + "_" + c.punch->skin)
-      out.push_back(e);
+    if (!by_torso(e) && !by_punch(e)) out.push_back(e);
   return out;
 }
 
