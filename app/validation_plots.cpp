@@ -3,7 +3,9 @@
 #include "render/plot.hpp"
 
 #include <algorithm>
+#include <iomanip>
 #include <map>
+#include <sstream>
 
 namespace blunt {
 
@@ -27,9 +29,10 @@ void plot_curves(const ValidationSet& set, const Comparison& c,
     if (data_row >= c.curve.measured.size() || !c.curve.measured[data_row]) continue;
     const MeasuredCurves& m = *c.curve.measured[data_row];
     PlotSpec s;
-    s.title = set.title + ": " + c.name + ", " + r.id +
-              " (ISO/TS 18571 R = " + std::to_string(r.curve->rating.overall).substr(0, 5) + ", " +
-              calibrate::iso18571_grade(r.curve->rating.overall) + ")";
+    std::ostringstream rating; // rounded as in summary.md, not cut
+    rating << std::fixed << std::setprecision(3) << r.curve->rating.overall;
+    s.title = set.title + ": " + c.name + ", " + r.id + " (ISO/TS 18571 R = " + rating.str() +
+              ", " + calibrate::iso18571_grade(r.curve->rating.overall) + ")";
     s.xlabel = c.curve.deflection ? "deflection (mm)" : "time (ms)";
     s.ylabel = "force (kN)";
     s.series.push_back(
