@@ -6,6 +6,7 @@
 // every case's curve on the solver run at its held-out fit (which never saw that curve) must be
 // above the baseline's, and close to 1.
 #include "../support/crushed_block_curves.hpp"
+#include "../support/scratch_folder.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -20,17 +21,12 @@ namespace fs = std::filesystem;
 
 constexpr double noise_level = 0.03;
 
-struct Folder {
-  fs::path path;
-  explicit Folder(const std::string& tag)
-      : path(fs::temp_directory_path() /
-             ("blunt_calibrate_" + tag + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
+// The crushed block's set and its curve set in a scratch folder.
+struct Folder : testing::ScratchFolder {
+  explicit Folder(const std::string& tag) : ScratchFolder("calibrate_" + tag) {
     testing::write_crushed_block_set(path);
     testing::write_crushed_block_curve_set(path);
   }
-  ~Folder() { fs::remove_all(path); }
 };
 
 nlohmann::json calibrate(const Folder& f, const std::string& set_text, const std::string& out) {

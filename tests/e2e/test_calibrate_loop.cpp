@@ -6,6 +6,7 @@
 // impactor: force and compression both lower, which no stiffening or softening gives) it must
 // report an unexplained residual. A second call reuses every cached run.
 #include "../support/crushed_block_set.hpp"
+#include "../support/scratch_folder.hpp"
 #include "app/cli.hpp"
 
 #include <chrono>
@@ -23,18 +24,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Folder {
-  fs::path path;
-  explicit Folder(const std::string& tag)
-      : path(fs::temp_directory_path() /
-             ("blunt_calibrate_" + tag + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
+// The crushed block's set in a scratch folder.
+struct Folder : testing::ScratchFolder {
+  explicit Folder(const std::string& tag) : ScratchFolder("calibrate_" + tag) {
     testing::write_crushed_block_set(path);
-  }
-  ~Folder() { fs::remove_all(path); }
-  void write(const std::string& name, const std::string& text) const {
-    std::ofstream(path / name) << text;
   }
 };
 
