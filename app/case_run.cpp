@@ -28,6 +28,8 @@ RunCase read_run_section(TableReader& t) {
                           ? RunCase::StepCollapse::erode
                           : RunCase::StepCollapse::stop;
   run.step_collapse_ratio = t.number("step_collapse_ratio");
+  run.subcycling = t.flag("subcycling");
+  run.subcycling_levels = static_cast<int>(t.whole("subcycling_levels"));
   run.threads = static_cast<int>(t.whole("threads"));
   run.max_elements = static_cast<long>(t.whole("max_elements"));
   t.check_unknown_keys();

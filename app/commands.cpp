@@ -101,6 +101,16 @@ void print_summary(const fs::path& dir, const ModelSummary& model, const RunOutc
       << "results: " << dir.string() << "/ (report.json, histories.csv, " << r.files.frame_count
       << " frames in frames/frames.pvd"
       << (fs::is_regular_file(dir / "report.html") ? ", figures/, report.html" : "") << ")\n";
+  if (const SubcyclingSummary& sc = r.stats.subcycling; sc.on) {
+    long long updates = 0;
+    for (const long long u : sc.element_updates)
+      updates += u;
+    out << "subcycling: " << sc.elements.size() << " bins, " << updates << " element updates ("
+        << std::setprecision(3)
+        << (updates > 0 ? double(sc.single_rate_updates) / double(updates) : 0.0)
+        << " times fewer than one rate)\n"
+        << std::defaultfloat;
+  }
   if (r.stats.assembled_step && r.stats.step_factor < 1)
     out << "step: " << std::setprecision(3) << r.stats.step_factor
         << " of the element estimate, to stay within dt_safety of the assembled critical step "

@@ -434,6 +434,8 @@ json run_echo(const RunCase& r) {
       .set("end_on_rebound", text_or_null(r.end_on_rebound))
       .set("step_collapse", r.step_collapse == RunCase::StepCollapse::erode ? "erode" : "stop")
       .set("step_collapse_ratio", r.step_collapse_ratio)
+      .set("subcycling", r.subcycling)
+      .set("subcycling_levels", r.subcycling_levels)
       .set("threads", r.threads)
       .set("max_elements", r.max_elements)
       .done();

@@ -119,6 +119,38 @@ json assembled_step_json(const RunStatistics& s) {
                           "(by node) and strain energy (by element) per part"}};
 }
 
+json subcycling_json(const SubcyclingSummary& s) {
+  if (!s.on) return nullptr;
+  json bins = json::array();
+  long long updates = 0;
+  for (size_t level = 0; level < s.elements.size(); ++level) {
+    const long long done = level < s.element_updates.size() ? s.element_updates[level] : 0;
+    updates += done;
+    bins.push_back({{"bin", level},
+                    {"step_ratio", 1L << level},
+                    {"elements", s.elements[level]},
+                    {"nodes", s.nodes[level]},
+                    {"element_updates", done}});
+  }
+  json parts = json::array();
+  for (const auto& [name, counts] : s.part_elements)
+    parts.push_back({{"part", name}, {"elements_per_bin", counts}});
+  return {{"bins", bins},
+          {"parts", parts},
+          {"elements_at_start", s.elements_at_start},
+          {"element_updates", updates},
+          {"single_rate_updates", s.single_rate_updates},
+          {"update_ratio", updates > 0 ? double(s.single_rate_updates) / double(updates) : 0.0},
+          {"rebins", s.rebins},
+          {"late_elements", s.late_elements},
+          {"description", "multi-rate stepping ([run] subcycling): bin L steps 2^L fine steps; "
+                          "elements and nodes per bin at the last binning (parts: per part; "
+                          "elements_at_start: at the first), element updates per bin over the "
+                          "run; single_rate_updates: elements x fine steps; "
+                          "late_elements: found at a cycle's end with a stable step below the "
+                          "step their bin took (docs/time_loop.md)"}};
+}
+
 json run_statistics_json(const RunStatistics& s) {
   return {{"completed", s.completed},
           {"stop_reason", s.stop_reason},
@@ -140,6 +172,7 @@ json run_statistics_json(const RunStatistics& s) {
             {"gather_update", s.phases.gather_update},
             {"outputs", s.phases.outputs}}},
           {"contacts", contacts_json(s)},
+          {"subcycling", subcycling_json(s.subcycling)},
           {"warnings", s.warnings}};
 }
 

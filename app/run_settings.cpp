@@ -37,6 +37,12 @@ constexpr ParamSpec run_specs[] = {
            "own step falls that low (its stored energy booked as eroded) and go on"),
     number("step_collapse_ratio", dim::none, open_closed(0, 1), d::step_collapse_ratio,
            "the fraction of the first step below which the step has collapsed"),
+    boolean("subcycling", d::subcycling,
+            "multi-rate stepping: each element at the largest power-of-two multiple of the "
+            "fastest step that its own stable step allows, each node at the rate of its fastest "
+            "element; contact, rigid and held nodes at the fastest rate (docs/time_loop.md)"),
+    integer("subcycling_levels", closed(0, 8), d::subcycling_levels,
+            "with subcycling: the slowest bin steps 2^levels times the fastest (0: one rate)"),
     integer("threads", closed(0, 4096), d::threads,
             "OpenMP threads; 0: OMP_NUM_THREADS when it is set, else one per 10,000 elements "
             "up to the cores"),

@@ -127,7 +127,7 @@ void apply_pair(const Model& m, SolverState& s, size_t p, real dt_before, real d
     const index_t k = slots[i];
     const ContactHit& hit = cside.hits[k];
     if (hit.released) count_release(ps, slave.nodes[k], s.time);
-    if (hit.face < 0) continue;
+    if (hit.face < 0 || !s.subcycle.at_fine_rate(slave.nodes[k])) continue;
     const auto& face = master.faces[hit.face];
     Vec3 foot = Vec3::Zero();
     for (int a = 0; a < 3; ++a)

@@ -72,6 +72,13 @@ bool is_deformable_kinematic(const Model& m, const SolverState& s, size_t p) {
 
 } // namespace
 
+namespace {
+bool at_fine_rate(const SubcycleState& sub, index_t node, const std::array<index_t, 3>& face) {
+  return sub.at_fine_rate(node) && sub.at_fine_rate(face[0]) && sub.at_fine_rate(face[1]) &&
+         sub.at_fine_rate(face[2]);
+}
+} // namespace
+
 void apply_deformable_kinematic_pairs(const Model& m, SolverState& s, real dt_before,
                                       real dt_after) {
   if (!(dt_after > 0)) return;
@@ -111,7 +118,8 @@ void apply_deformable_kinematic_pairs(const Model& m, SolverState& s, real dt_be
       const index_t k = slots[i];
       const ContactHit& hit = side.hits[k];
       if (hit.released) count_release(ps, slave.nodes[k], s.time);
-      if (hit.face < 0) continue;
+      if (hit.face < 0 || !at_fine_rate(s.subcycle, slave.nodes[k], master.faces[hit.face]))
+        continue;
       Constraint c;
       c.pair = p;
       c.slot = k;

@@ -298,8 +298,12 @@ void apply_contact_forces(const Model& m, SolverState& s, real dt) {
         const ContactHit& hit = cside.hits[k];
         if (hit.released) count_release(ps, slave.nodes[k], s.time);
         if (hit.face < 0) continue;
-        s.f_contact[slave.nodes[k]] += hit.force;
         const auto& face = master.faces[hit.face];
+        const SubcycleState& sub = s.subcycle; // multi-rate: contact acts at the fine rate only
+        if (!sub.at_fine_rate(slave.nodes[k]) || !sub.at_fine_rate(face[0]) ||
+            !sub.at_fine_rate(face[1]) || !sub.at_fine_rate(face[2]))
+          continue;
+        s.f_contact[slave.nodes[k]] += hit.force;
         for (int i = 0; i < 3; ++i)
           s.f_contact[face[i]] -= hit.weights[i] * hit.force;
         ps.force_on_a += side == 0 ? hit.force : Vec3(-hit.force);
@@ -353,8 +357,12 @@ void refresh_contact_surfaces(const Model& m, SolverState& s) {
           }
           cside.tangential_force = std::move(carried);
         }
-        if (pair.surface_a == static_cast<int>(i) || pair.surface_b == static_cast<int>(i))
+        if (pair.surface_a == static_cast<int>(i) || pair.surface_b == static_cast<int>(i)) {
           cs.pairs[p].search_due = true;
+          // A tie names faces of the surfaces as they were: made again from the positions now
+          // (tied_contact.cpp), so that a re-extracted master face list is never read stale.
+          if (pair.method == ContactMethod::tied) cs.pairs[p].sides[0].hits.clear();
+        }
       }
       changed = true;
     }

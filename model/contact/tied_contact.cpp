@@ -1,6 +1,7 @@
 #include "model/contact/tied_contact.hpp"
 
 #include "model/contact/nearest_face.hpp"
+#include "model/contact/penalty_contact.hpp"
 
 #include <cmath>
 
@@ -37,7 +38,10 @@ void apply_pair(const Model& m, SolverState& s, size_t p, real dt_before) {
   const ContactSurface& slave = cs.surfaces[pair.surface_a];
   const ContactSurface& master = cs.surfaces[pair.surface_b];
   ContactSide& side = ps.sides[0];
-  if (side.hits.size() != slave.nodes.size()) make_ties(slave, master, s, side);
+  if (side.hits.size() != slave.nodes.size()) {
+    if (ps.search_due) search_contact_pair(m, s, p); // surfaces re-extracted after an erosion
+    make_ties(slave, master, s, side);
+  }
   // Own force of every node before this pair (elements, gravity, other contacts).
   const auto own = [&](index_t n) {
     return Vec3(s.f_int[n] + s.f_contact[n] + s.mass[n] * m.gravity_fraction(n) * m.gravity);

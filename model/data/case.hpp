@@ -36,7 +36,9 @@ inline constexpr int threads = 0;                     // OpenMP default
 inline constexpr long max_elements = 4000000;         // refused above this estimate, before meshing
 inline constexpr real penalty_scale = 0.1;            // LS-DYNA SLSFAC
 inline constexpr real soft_scale = 0.1;               // LS-DYNA SOFSCL
-inline constexpr real step_collapse_ratio = 0.1;      // of the first step: a collapsing step
+inline constexpr bool subcycling = false;
+inline constexpr int subcycling_levels = 4;      // the slowest bin steps 2^4 = 16 times the fastest
+inline constexpr real step_collapse_ratio = 0.1; // of the first step: a collapsing step
 inline constexpr std::array<double, 3> settle_gravity{0, 0, -9.81}; // m/s^2
 inline constexpr std::array<bool, 3> free_axes{true, true, true};   // rigid body freedoms
 } // namespace case_defaults
@@ -268,6 +270,11 @@ struct RunCase {
   // falls that low, its stored energy booked as eroded, and the run goes on.
   enum class StepCollapse { stop, erode } step_collapse = StepCollapse::stop;
   real step_collapse_ratio = case_defaults::step_collapse_ratio;
+  // Multi-rate stepping (model/solver/rate_bins.hpp): elements binned by their stable step in
+  // powers of two, each node advanced at the rate of its fastest element, up to
+  // 2^subcycling_levels times the fastest step.
+  bool subcycling = case_defaults::subcycling;
+  int subcycling_levels = case_defaults::subcycling_levels;
 };
 
 // A settling stage before the run (seed 000: the organ "was allowed to fall freely under the

@@ -6,6 +6,7 @@
 #include "model/data/model.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <variant>
 #include <vector>
@@ -34,6 +35,9 @@ struct BlockState {
   std::vector<real> plastic_strain;
   // Locking-free tet scratch: current volume per element, Jacobian per local node.
   std::vector<real> current_volume;
+  // Multi-rate stepping: each element's own stable step (before the safety factor) at its last
+  // evaluation; +inf once eroded. Empty (and not written) in a single-rate run.
+  std::vector<real> stable_dt;
   std::vector<real> nodal_J;       // per local node (TetBlock::local_to_global)
   std::vector<real> nodal_volume0; // reference volume of the alive elements around each node
 };
@@ -103,6 +107,34 @@ struct ElementPassPlan {
   std::vector<ElementPassResult> chunk_results; // one per element chunk, scratch
 };
 
+// Multi-rate stepping ([run] subcycling, model/solver/rate_bins.hpp). A cycle is
+// 2^(levels - 1) steps of fine_dt; a node of bin L updates its velocity every 2^L of them, an
+// element of bin L (its fastest node's) is evaluated every 2^L, and at the start of a cycle
+// every node and element is in step. Empty node_level: single-rate.
+struct SubcycleState {
+  int levels = 1;                                       // bins in use, 0 .. levels - 1
+  real fine_dt = 0;                                     // the step of bin 0 during this cycle
+  long cycle_step = 0;                                  // fine steps since the cycle began
+  std::vector<std::uint8_t> node_level;                 // per node
+  std::vector<std::vector<std::uint8_t>> element_level; // per block, per element
+  std::vector<real> half_before; // per node: half of the interval that ends at its next update
+  std::vector<std::vector<BlockRange>> level_chunks; // per bin: its elements in chunks
+  std::vector<BlockRange> due_chunks;                // scratch: the chunks evaluated now
+  std::vector<real> due_dt;                          // their step since their last evaluation
+  // Book-keeping for RunStatistics::subcycling.
+  std::vector<long long> element_updates; // per bin, cumulative
+  std::vector<long> elements_at_start;    // alive elements per bin at the first binning
+  long rebins = 0;
+  long late_elements = 0; // evaluated at a step longer than their own stable step allowed
+
+  bool on() const { return !node_level.empty(); }
+  // Contact acts only on nodes at the fine rate: a slower node that a search finds near the
+  // other surface joins bin 0 at its next update (pending_fine), and is left out until then.
+  bool at_fine_rate(index_t n) const { return node_level.empty() || node_level[n] == 0; }
+  std::vector<index_t> pending_fine;
+  bool due(int level) const { return (cycle_step & ((1L << level) - 1)) == 0; }
+};
+
 struct SolverState {
   real time = 0;
   long step = 0;
@@ -125,6 +157,7 @@ struct SolverState {
   ContactState contact;
   EnergyAccounts energy;
   ElementPassPlan plan;
+  SubcycleState subcycle;
 };
 
 } // namespace blunt

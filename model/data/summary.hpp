@@ -99,6 +99,19 @@ struct AssembledStep {
   std::vector<PartShare> parts; // those over 1 % in either, largest sum first
 };
 
+// Multi-rate stepping ([run] subcycling): the bins at the last binning and the work done.
+struct SubcyclingSummary {
+  bool on = false;
+  std::vector<long> elements, nodes;   // per bin (bin L steps 2^L fine steps), alive elements
+  std::vector<long> elements_at_start; // per bin at the first binning
+  // Alive elements per part (deformable, in part order) and bin, at the last binning.
+  std::vector<std::pair<std::string, std::vector<long>>> part_elements;
+  std::vector<long long> element_updates; // per bin, over the run
+  long long single_rate_updates = 0;      // elements x fine steps: the updates of one rate
+  long rebins = 0;                        // binnings (one per cycle)
+  long late_elements = 0; // found at a cycle's end with a stable step below their bin's step
+};
+
 struct RunStatistics {
   bool completed = false; // false: stopped early, `stop_reason` says why
   std::string stop_reason;
@@ -119,6 +132,7 @@ struct RunStatistics {
   real step_factor = 1;
   double assembled_step_seconds = 0;
   std::vector<ContactPairSummary> contacts;
+  SubcyclingSummary subcycling;
   std::vector<std::string> warnings; // things a user must read before trusting the result
 };
 

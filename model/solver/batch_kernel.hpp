@@ -144,8 +144,9 @@ ElementPassResult batch_kernel(const Law& law, typename Law::State* states, cons
     const V Q = compressing ? q2 * c_wave + q1_sq * l * (-div_v) : V{};
     const V dt_e = l / (Q + lanes_sqrt<W>(Q * Q + c_wave * c_wave));
     const Mask<W> collapsed = dt_e < c.collapse_dt; // crushed: it erodes and sets no step
-    min_dt = lanes_min<W>(min_dt,
-                          collapsed ? broadcast<W>(std::numeric_limits<real>::infinity()) : dt_e);
+    const V dt_kept = collapsed ? broadcast<W>(std::numeric_limits<real>::infinity()) : dt_e;
+    min_dt = lanes_min<W>(min_dt, dt_kept);
+    if (c.stable_dt) store<W>(c.stable_dt + e0, dt_kept);
     const V q_prev = load<W>(c.bulk_q + e0);
     store<W>(c.bulk_viscous_work + e0,
              load<W>(c.bulk_viscous_work + e0) + 0.5 * (q_prev + q) * V0 * (J_prev - J));

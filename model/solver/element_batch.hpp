@@ -44,11 +44,12 @@ struct BatchChunk {
   real* bulk_q = nullptr;                              // bulk-viscosity pressure, read and written
   real* bulk_viscous_work = nullptr;                   // accumulated
   real* dissipated = nullptr;                          // accumulated law dissipation, J
-  real* corner_force = nullptr;                        // 12 per element, written
-  real* cauchy = nullptr;                              // 6 per element, written if store_outputs
-  real* plastic_strain = nullptr;                      // written (0) if store_outputs
-  real density = 0, q1_sq = 0, q2 = 0;                 // rho0; LS-DYNA Q1^2 and Q2
-  real dt = 0;                                         // the step, for rate-dependent laws
+  real* stable_dt = nullptr; // each element's own stable step, written (+inf: eroded); may be null
+  real* corner_force = nullptr;        // 12 per element, written
+  real* cauchy = nullptr;              // 6 per element, written if store_outputs
+  real* plastic_strain = nullptr;      // written (0) if store_outputs
+  real density = 0, q1_sq = 0, q2 = 0; // rho0; LS-DYNA Q1^2 and Q2
+  real dt = 0;                         // the step, for rate-dependent laws
   // Effective plastic strain at which an element fails (+inf: no failure criterion).
   real failure_plastic_strain = std::numeric_limits<real>::infinity();
   // An element whose stable step falls below this erodes (0: never; ElementPassSettings).

@@ -111,10 +111,12 @@ ElementPassResult chunk_kernel(const Law& law, std::vector<typename Law::State>&
   long failed = 0;
   int non_finite = 0;
   const index_t first = chunk.first, last = chunk.last;
+  const bool record_dt = !s.stable_dt.empty();
   for (index_t e = first; e < last; ++e) {
     Vec3* cf = &corner_force[static_cast<size_t>(b.first_corner) + 4 * static_cast<size_t>(e)];
     if (!s.alive[e]) {
       cf[0] = cf[1] = cf[2] = cf[3] = Vec3::Zero();
+      if (record_dt) s.stable_dt[e] = std::numeric_limits<real>::infinity();
       continue;
     }
     const auto& conn = b.nodes[e];
@@ -171,6 +173,7 @@ ElementPassResult chunk_kernel(const Law& law, std::vector<typename Law::State>&
     const real dt_e = l / (Q + std::sqrt(Q * Q + c * c));
     const bool collapsed = dt_e < set.collapse_dt; // crushed: it erodes and sets no step
     if (!collapsed) min_dt = std::min(min_dt, dt_e);
+    if (record_dt) s.stable_dt[e] = collapsed ? std::numeric_limits<real>::infinity() : dt_e;
     // Work of the viscous pressure over the step, by the trapezoid rule like the nodal work.
     s.bulk_viscous_work[e] += 0.5 * (s.bulk_q[e] + q) * V0 * (J_prev - J);
     s.bulk_q[e] = q;
@@ -275,6 +278,7 @@ ElementPassResult batch_chunk(const Law& law, std::vector<typename Law::State>& 
   c.bulk_q = s.bulk_q.data();
   c.bulk_viscous_work = s.bulk_viscous_work.data();
   c.dissipated = s.dissipated.data();
+  c.stable_dt = s.stable_dt.empty() ? nullptr : s.stable_dt.data();
   c.corner_force = corner_force[static_cast<size_t>(b.first_corner)].data();
   c.cauchy = s.cauchy.front().data();
   c.plastic_strain = s.plastic_strain.data();

@@ -10,6 +10,7 @@
 #include "model/solver/contact_outcome.hpp"
 #include "model/solver/energy_balance.hpp"
 #include "model/solver/outputs.hpp"
+#include "model/solver/rate_bins.hpp"
 #include "model/solver/run.hpp"
 #include "model/solver/step_phases.hpp"
 #include "model/solver/stop_diagnostics.hpp"
@@ -108,8 +109,15 @@ public:
     }
   }
 
-  // Phase 3: dt(n) from the element pass, cut to land on the end time.
+  // Phase 3: dt(n) from the element pass, cut to land on the end time. Multi-rate: the fine
+  // step, renewed with the bins at the start of each cycle and cut so that the last cycle ends
+  // on the end time.
   real next_step() {
+    SubcycleState& sub = s_.subcycle;
+    if (sub.on() && sub.cycle_step != 0) {
+      lower_pending_nodes(m_, s_);
+      return sub.fine_dt;
+    }
     if (s_.step == 0 && stats_.assembled_step)
       stats_.step_factor = assembled_step_factor(stats_.assembled_step->critical_dt, pass_.min_dt);
     const real dt_stable = m_.run.dt_safety * pass_.min_dt * stats_.step_factor;
@@ -128,15 +136,25 @@ public:
     // Without deformable elements nothing limits the step: take a thousandth of the run, so
     // that rigid bodies rotate accurately and every output interval gets its rows and frames.
     const real dt_limit = std::isfinite(dt_stable) ? dt_stable : 1e-3 * end_;
-    return std::min(dt_limit, std::max(end_ - s_.time, 0.0));
+    const real left = std::max(end_ - s_.time, 0.0);
+    if (m_.run.subcycling && failure_.empty()) {
+      bin_by_stable_step(m_, m_.run.dt_safety * stats_.step_factor, dt_limit,
+                         m_.run.subcycling_levels, s_);
+      const real cycle_steps = real(1L << (sub.levels - 1));
+      if (s_.time + cycle_steps * dt_limit > end_ * (1 - 1e-12)) sub.fine_dt = left / cycle_steps;
+      return sub.fine_dt;
+    }
+    return std::min(dt_limit, left);
   }
 
   // Phase 4: v(n+1/2); at the end (dt = 0) this still brings the velocities to t_n.
   // The kinematic and tied contacts come first: they predict this update and correct it.
   void advance_velocities(real dt) {
     if (failure_.empty() && dt > 0) {
+      const long searches = s_.contact.searches;
       apply_kinematic_contacts(m_, s_, 0.5 * dt_prev_, 0.5 * dt);
       apply_tied_contacts(m_, s_, 0.5 * dt_prev_, 0.5 * dt);
+      if (s_.contact.searches != searches) queue_contact_nodes(m_, s_);
       if (std::string stop = contacts_.track(m_, s_); !stop.empty()) failure_ = std::move(stop);
       clock_.lap(&PhaseSeconds::contact_forces);
     }
@@ -168,6 +186,8 @@ public:
     s_.time += dt;
     ++s_.step;
     dt_prev_ = dt;
+    if (SubcycleState& sub = s_.subcycle; sub.on())
+      sub.cycle_step = (sub.cycle_step + 1) % (1L << (sub.levels - 1));
     stats_.min_dt = std::min(stats_.min_dt, dt);
     stats_.max_dt = std::max(stats_.max_dt, dt);
     clock_.lap(&PhaseSeconds::gather_update);
@@ -176,9 +196,14 @@ public:
   // Phases 7-8 at x(n+1): element pass and gather, contact search and forces.
   void compute_forces(real dt) {
     settings_.dt = dt;
-    settings_.store_outputs = s_.step == 0 || frame_clock_.due(s_.time, end_);
+    // Multi-rate: every evaluation stores its stress, so that a frame finds each element's
+    // latest one, however long ago its bin was due.
+    settings_.store_outputs = s_.step == 0 || frame_clock_.due(s_.time, end_) || s_.subcycle.on();
+    if (s_.subcycle.on()) select_due_chunks(s_.subcycle);
     pass_ = compute_internal_forces(m_, s_, settings_, &clock_);
+    const long searches = s_.contact.searches;
     search_contacts(m_, s_);
+    if (s_.contact.searches != searches) queue_contact_nodes(m_, s_);
     clock_.lap(&PhaseSeconds::contact_search);
     apply_contact_forces(m_, s_, dt);
     clock_.lap(&PhaseSeconds::contact_forces);
@@ -209,6 +234,7 @@ public:
       stats_.ns_per_element_step = 1e9 * (stats_.wall_seconds - stats_.output_seconds) /
                                    (double(elements) * double(s_.step));
     if (!std::isfinite(stats_.min_dt)) stats_.min_dt = 0;
+    if (s_.subcycle.on()) summarize_bins(elements);
     return stats_;
   }
 
@@ -217,10 +243,39 @@ private:
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
   }
 
+  void summarize_bins(long elements) {
+    const SubcycleState& sub = s_.subcycle;
+    SubcyclingSummary& out = stats_.subcycling;
+    out.on = true;
+    out.element_updates = sub.element_updates;
+    out.elements.assign(out.element_updates.size(), 0);
+    out.nodes.assign(out.element_updates.size(), 0);
+    out.elements_at_start = sub.elements_at_start;
+    out.elements_at_start.resize(out.elements.size(), 0);
+    for (size_t b = 0; b < sub.element_level.size(); ++b) {
+      std::vector<long> part(out.elements.size(), 0);
+      for (size_t e = 0; e < sub.element_level[b].size(); ++e)
+        if (s_.blocks[b].alive[e]) {
+          ++out.elements[sub.element_level[b][e]];
+          ++part[sub.element_level[b][e]];
+        }
+      out.part_elements.emplace_back(m_.parts[m_.blocks[b].part].name, std::move(part));
+    }
+    for (const std::uint8_t level : sub.node_level)
+      ++out.nodes[level];
+    out.single_rate_updates = static_cast<long long>(elements) * s_.step;
+    out.rebins = sub.rebins;
+    out.late_elements = sub.late_elements;
+  }
+
   // The balance at t_n; above 50 % error the run stops, naming the part whose energy grew most
   // since the last check.
   void check_energy(real dt, bool at_end) {
-    const EnergyReport e = energy_report(m_, s_);
+    // Multi-rate: the balance is taken when every node is in step (a cycle's start); a row
+    // within a cycle carries the energies of its start, at most one cycle old.
+    const bool in_step = !s_.subcycle.on() || s_.subcycle.cycle_step == 0;
+    if (in_step) last_energy_ = energy_report(m_, s_);
+    const EnergyReport& e = last_energy_;
     if (!have_energy0_) energy0_ = e, have_energy0_ = true;
     const real err = energy_error(e, energy0_);
     stats_.energy_error = err;
@@ -228,6 +283,7 @@ private:
       observer_.on_history(history_row(m_, s_, dt, e, err));
       history_clock_.advance(s_.time);
     }
+    if (!in_step) return;
     if (failure_.empty() && s_.step > 10 && std::abs(err) > 0.5)
       failure_ = describe_energy_growth(m_, s_, err, part_energy_, part_energy_time_);
     part_energy_ = part_energies(m_, s_);
@@ -246,7 +302,7 @@ private:
   ElementPassSettings settings_;
   ElementPassResult pass_;
   std::string failure_;
-  EnergyReport energy0_;
+  EnergyReport energy0_, last_energy_;
   bool have_energy0_ = false;
   real dt_prev_ = 0, first_dt_ = 0;
   double last_progress_ = 0;
