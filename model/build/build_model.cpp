@@ -14,6 +14,7 @@
 #include "model/build/locality_order.hpp"
 #include "model/build/node_loads.hpp"
 #include "model/build/node_selection.hpp"
+#include "model/build/rate_order.hpp"
 #include "model/build/rigid_parts.hpp"
 #include "model/build/strike_placement.hpp"
 #include "model/build/surface_effects.hpp"
@@ -88,6 +89,7 @@ std::shared_ptr<const Model> build_model(const Case& c, const SettledGeometry* s
   check_element_budget(c, estimate_part_elements(c, m, inputs));
   Assembly a = mesh_parts(c, m, inputs);
   order_for_locality(a);
+  order_by_rate(c, m, a);
   if (settled) apply_settled_positions(c, *settled, a);
   place_parts(c, part_index, a);
   strike_parts(c, part_index, a, m.summary);

@@ -64,15 +64,6 @@ std::vector<unsigned char> nodes_at_fine_rate(const Model& m, const SolverState&
 
 namespace {
 
-// The largest bin L <= max_level whose step 2^L h the element's allowed step clears.
-int own_bin(real allowed, real fine_dt, int max_level) {
-  if (!std::isfinite(allowed)) return max_level; // eroded: it sets no step
-  int level = 0;
-  while (level < max_level && allowed >= bin_headroom * fine_dt * real(2 << level))
-    ++level;
-  return level;
-}
-
 // Elements of each bin in runs of one block, cut into chunks of at most element_chunk_size.
 void chunk_bins(const Model& m, SubcycleState& sub) {
   sub.level_chunks.assign(static_cast<size_t>(sub.levels), {});

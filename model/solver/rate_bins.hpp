@@ -30,12 +30,24 @@
 
 #include "model/data/state.hpp"
 
+#include <limits>
+
 namespace blunt {
 
 // Above bin 0 an element must clear its bin's step by this factor: the bins hold for a cycle,
 // and a compressing element's step shrinks within it (a 20 % margin is some 15 fine steps of an
 // element compressing at 1 % per step).
 inline constexpr real bin_headroom = 1.2;
+
+// The largest bin L <= max_level whose step 2^L fine_dt an element's allowed step clears (with
+// the headroom above bin 0); an eroded element (+inf) is put in max_level.
+inline int own_bin(real allowed, real fine_dt, int max_level) {
+  if (!(allowed < std::numeric_limits<real>::infinity())) return max_level;
+  int level = 0;
+  while (level < max_level && allowed >= bin_headroom * fine_dt * real(2 << level))
+    ++level;
+  return level;
+}
 
 // The nodes that take the fine step whatever their elements allow: rigid-body nodes,
 // contact-surface nodes, perfusion-volume and capsule nodes.

@@ -3,8 +3,10 @@
 // ratio 10, so the soft half steps 8 times the stiff one), a free vibration across the bin
 // boundary, a rigid impactor on a two-bin block, determinism over threads, and bins that change
 // when the stiff part erodes.
+#include "model/build/rate_order.hpp"
 #include "tests/support/model_cases.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <gtest/gtest.h>
@@ -242,6 +244,43 @@ TEST(Subcycling, BinsChangeWhenTheStiffPartErodes) {
   EXPECT_GT(sc.rebins, 1);
   for (const real e : rec.series("energy_error"))
     EXPECT_LT(std::abs(e), 0.01);
+}
+
+} // namespace
+} // namespace blunt
+
+namespace blunt {
+namespace {
+
+using namespace blunt::testing;
+
+// With subcycling the builder groups each part's tetrahedra by their predicted bin
+// (model/build/rate_order.hpp): a soft tetrahedron that shares a node with a stiff one steps at
+// the stiff one's rate, so it moves ahead of the soft ones that share none; the order is
+// otherwise kept, and so is every tetrahedron.
+TEST(Subcycling, TheBuilderGroupsEachPartsTetrahedraByTheirPredictedBin) {
+  Case c = struck_block(true, 1);
+  const auto model = build_model(c); // its materials and parts: base (stiff), layer (soft)
+  Assembly a;
+  const auto corner_tet = [&](Vec3 p) { // a right-corner tetrahedron of 10 mm, positive volume
+    const auto first = static_cast<index_t>(a.nodes.size());
+    for (const Vec3& d : {Vec3(0, 0, 0), Vec3(0.01, 0, 0), Vec3(0, 0.01, 0), Vec3(0, 0, 0.01)})
+      a.nodes.push_back(p + d);
+    return std::array<index_t, 4>{first, first + 1, first + 2, first + 3};
+  };
+  a.part_tets.resize(3);
+  a.part_tets[0] = {corner_tet(Vec3::Zero())};
+  const auto far_one = corner_tet(Vec3(1, 0, 0)), far_two = corner_tet(Vec3(2, 0, 0));
+  auto touching = corner_tet(Vec3(0, 0, 0.01)); // its first corner is the stiff tet's apex
+  touching[0] = a.part_tets[0][0][3];
+  a.part_tets[1] = {far_one, far_two, touching};
+  order_by_rate(c, *model, a);
+  const std::vector<std::array<index_t, 4>> expected{touching, far_one, far_two};
+  EXPECT_EQ(a.part_tets[1], expected);
+  c.run.subcycling = false; // single rate: the locality order stays
+  a.part_tets[1] = {far_one, far_two, touching};
+  order_by_rate(c, *model, a);
+  EXPECT_EQ(a.part_tets[1][0], far_one);
 }
 
 } // namespace
