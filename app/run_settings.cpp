@@ -38,9 +38,9 @@ constexpr ParamSpec run_specs[] = {
     number("step_collapse_ratio", dim::none, open_closed(0, 1), d::step_collapse_ratio,
            "the fraction of the first step below which the step has collapsed"),
     boolean("subcycling", d::subcycling,
-            "multi-rate stepping: each element at the largest power-of-two multiple of the "
-            "fastest step that its own stable step allows, each node at the rate of its fastest "
-            "element; contact, rigid and held nodes at the fastest rate (docs/time_loop.md)"),
+            "multi-rate stepping: each node at the largest power-of-two multiple of the fastest "
+            "step that the stable steps of its elements allow, each element at its fastest "
+            "node's rate; rigid and contact nodes at the fastest step (docs/time_loop.md)"),
     integer("subcycling_levels", closed(0, 8), d::subcycling_levels,
             "with subcycling: the slowest bin steps 2^levels times the fastest (0: one rate)"),
     integer("threads", closed(0, 4096), d::threads,
