@@ -138,6 +138,8 @@ json subcycling_json(const SubcyclingSummary& s) {
   return {{"bins", bins},
           {"parts", parts},
           {"elements_at_start", s.elements_at_start},
+          {"own_bins_at_start", s.own_bins_at_start},
+          {"fine_nodes_at_start", s.fine_nodes_at_start},
           {"element_updates", updates},
           {"single_rate_updates", s.single_rate_updates},
           {"update_ratio", updates > 0 ? double(s.single_rate_updates) / double(updates) : 0.0},
@@ -145,8 +147,10 @@ json subcycling_json(const SubcyclingSummary& s) {
           {"late_elements", s.late_elements},
           {"description", "multi-rate stepping ([run] subcycling): bin L steps 2^L fine steps; "
                           "elements and nodes per bin at the last binning (parts: per part; "
-                          "elements_at_start: at the first), element updates per bin over the "
-                          "run; single_rate_updates: elements x fine steps; "
+                          "elements_at_start: at the first; own_bins_at_start: by their own "
+                          "stable step alone; fine_nodes_at_start: nodes that contact, rigid "
+                          "bodies and surface effects put in bin 0), element updates per bin "
+                          "over the run; single_rate_updates: elements x fine steps; "
                           "late_elements: found at a cycle's end with a stable step below the "
                           "step their bin took (docs/time_loop.md)"}};
 }

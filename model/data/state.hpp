@@ -124,6 +124,8 @@ struct SubcycleState {
   // Book-keeping for RunStatistics::subcycling.
   std::vector<long long> element_updates; // per bin, cumulative
   std::vector<long> elements_at_start;    // alive elements per bin at the first binning
+  std::vector<long> own_bins_at_start;    // alive elements per own bin (their step alone), then
+  long fine_nodes_at_start = 0;           // nodes put in bin 0 by contact, rigid bodies, effects
   long rebins = 0;
   long late_elements = 0; // evaluated at a step longer than their own stable step allowed
 

@@ -104,6 +104,10 @@ struct SubcyclingSummary {
   bool on = false;
   std::vector<long> elements, nodes;   // per bin (bin L steps 2^L fine steps), alive elements
   std::vector<long> elements_at_start; // per bin at the first binning
+  // Per bin of the elements' own steps alone (what an element partition would use), and the
+  // nodes that contact, rigid bodies and surface effects put in bin 0, at the first binning.
+  std::vector<long> own_bins_at_start;
+  long fine_nodes_at_start = 0;
   // Alive elements per part (deformable, in part order) and bin, at the last binning.
   std::vector<std::pair<std::string, std::vector<long>>> part_elements;
   std::vector<long long> element_updates; // per bin, over the run

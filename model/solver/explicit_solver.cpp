@@ -252,6 +252,8 @@ private:
     out.nodes.assign(out.element_updates.size(), 0);
     out.elements_at_start = sub.elements_at_start;
     out.elements_at_start.resize(out.elements.size(), 0);
+    out.own_bins_at_start = sub.own_bins_at_start;
+    out.fine_nodes_at_start = sub.fine_nodes_at_start;
     for (size_t b = 0; b < sub.element_level.size(); ++b) {
       std::vector<long> part(out.elements.size(), 0);
       for (size_t e = 0; e < sub.element_level[b].size(); ++e)

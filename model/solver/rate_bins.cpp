@@ -100,6 +100,7 @@ void bin_by_stable_step(const Model& m, real step_scale, real fine_dt, int max_l
   sub.node_level.assign(m.x0.size(), top);
   for (size_t n = 0; n < fine.size(); ++n)
     if (fine[n]) sub.node_level[n] = 0;
+  if (first) sub.fine_nodes_at_start = std::count(fine.begin(), fine.end(), 1);
   // Each node in the smallest bin of its elements' own; each element in the smallest bin of its
   // nodes (its fastest node's rate).
   for (size_t b = 0; b < m.blocks.size(); ++b) {
@@ -108,6 +109,10 @@ void bin_by_stable_step(const Model& m, real step_scale, real fine_dt, int max_l
       if (!s.blocks[b].alive[e]) continue;
       const auto own =
           static_cast<std::uint8_t>(own_bin(step_scale * s.blocks[b].stable_dt[e], fine_dt, top));
+      if (first) {
+        if (sub.own_bins_at_start.size() <= own) sub.own_bins_at_start.resize(own + 1u, 0);
+        ++sub.own_bins_at_start[own];
+      }
       for (const index_t n : block.nodes[e])
         sub.node_level[n] = std::min(sub.node_level[n], own);
     }
