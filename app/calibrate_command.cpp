@@ -152,7 +152,7 @@ void find_replicates(const CalibrationSet& set, CalibrationOutcome& o,
   for (const size_t u : o.used) {
     std::vector<double>& in = inputs.emplace_back();
     for (const TemplateParameter& p : set.validation.parameters)
-      in.push_back(column_value(set, o.cases[u].row, {p.column, p.scale}));
+      if (!p.text) in.push_back(column_value(set, o.cases[u].row, {p.column, p.scale}));
   }
   o.replicate_tolerance = set.replicate_tolerance;
   o.replicates = calibrate::near_replicate_floor(inputs, measured, set.replicate_tolerance);

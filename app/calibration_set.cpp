@@ -215,7 +215,7 @@ void check_table(const CalibrationSet& set) {
   const int header_line = d.row_lines.empty() ? 1 : d.row_lines.front() - 1;
   std::vector<std::pair<std::string, bool>> columns{{v.id_column, false}}; // name, numeric
   for (const TemplateParameter& p : v.parameters)
-    columns.push_back({p.column, true});
+    columns.push_back({p.column, !p.text});
   for (const CalibrationTarget& t : set.targets) {
     const Comparison& c = v.comparisons[t.comparison];
     if (t.feature != CurveFeature::none) continue; // measured on the row's test mean

@@ -121,6 +121,10 @@ ValidationSet read_validation_set(const std::string& path) {
       tp.column = p->required_string("column", "mass_g");
       tp.unit = p->string("unit").value_or("");
       tp.scale = p->quantity("scale", dim::none).value_or(1.0);
+      tp.text = p->boolean("text").value_or(false);
+      if (tp.text && (!tp.unit.empty() || tp.scale != 1))
+        p->fail("text", "a text parameter has no unit or scale",
+                "remove unit and scale, or text = true");
       if (set.data.column(tp.column) < 0)
         p->fail("column", "the data table has no column '" + tp.column + "'",
                 "use a column of " + set.data.file);
@@ -176,6 +180,10 @@ std::string expand_template(const ValidationSet& set, size_t row) {
   };
   for (const TemplateParameter& p : set.parameters) {
     const std::string& field = set.data.rows[row][set.data.column(p.column)];
+    if (p.text) {
+      replace_all("{{" + p.name + "}}", field);
+      continue;
+    }
     const std::optional<double> v = parse_number(field);
     if (!v)
       throw InputError({set.data.file, set.data.row_lines[row], p.column},

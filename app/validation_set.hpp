@@ -13,6 +13,9 @@ namespace blunt {
 struct TemplateParameter { // {{name}} <- the row's `column` times scale, as "<value> <unit>"
   std::string name, column, unit;
   double scale = 1; // e.g. -1 for a speed that becomes a downward velocity
+  // text = true: the row's field as written, unquoted (a name in a title, a group that several
+  // rows share so that their runs are one).
+  bool text = false;
 };
 
 struct Comparison {

@@ -4,6 +4,7 @@
 // at_strain comparison interpolates the value at the measured compression.
 #include "app/cli.hpp"
 #include "app/validation_metrics.hpp"
+#include "app/validation_set.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -139,6 +140,45 @@ TEST(ValidationMetrics, ValueAtStrainIsInterpolatedFromFirstContact) {
   EXPECT_NEAR(*evaluate(c, h, report, 0).value, 0.29, 1e-12);
   c.kind = Comparison::Kind::at_peak_compression;
   EXPECT_NEAR(*evaluate(c, h, report, 0).value, 40, 1e-12);
+}
+
+} // namespace
+} // namespace blunt
+
+namespace blunt {
+namespace {
+
+// A text parameter puts the row's field in the template as written: the runs of one test group
+// (viano1989_pendulum_runs.toml) then expand to one case text, and so to one solver run. A unit
+// on a text parameter is refused.
+TEST(Validate, ATextParameterPutsTheFieldAsWrittenAndRefusesAUnit) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("blunt_validate_text_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "t.csv") << "id,group,v\nA_1,A,2\nA_2,A,2\nB_1,B,3\n";
+  std::ofstream(dir / "case.toml") << "title = \"test {{group}}\"\n# speed {{v}}\n";
+  const std::string head = "data = \"t.csv\"\ntemplate = \"case.toml\"\nid = \"id\"\n";
+  const std::string compare = "[[compare]]\nname = \"x\"\nmeasured = \"v\"\nvalue = \"time\"\n";
+  std::ofstream(dir / "set.toml") << head
+                                  << "[parameters]\ngroup = { column = \"group\", text = true }\n"
+                                     "v = { column = \"v\", unit = \"m/s\" }\n"
+                                  << compare;
+  const ValidationSet set = read_validation_set((dir / "set.toml").string());
+  EXPECT_EQ(expand_template(set, 0), "title = \"test A\"\n# speed \"2 m/s\"\n");
+  EXPECT_EQ(expand_template(set, 0), expand_template(set, 1)); // one group, one case text
+  EXPECT_NE(expand_template(set, 0), expand_template(set, 2));
+  std::ofstream(dir / "bad.toml") << head
+                                  << "[parameters]\ngroup = { column = \"group\", text = true, "
+                                     "unit = \"m\" }\nv = { column = \"v\", unit = \"m/s\" }\n"
+                                  << compare;
+  try {
+    read_validation_set((dir / "bad.toml").string());
+    ADD_FAILURE() << "a text parameter with a unit was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, "parameters.group.text") << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 } // namespace
