@@ -86,5 +86,44 @@ TEST(TiedContact, ToARigidPartIsRefused) {
   }
 }
 
+// A tie whose master part erodes: the master's surface is extracted again, and the ties are made
+// again from it (before, they kept face ids of the old surface, which could point past the new
+// face list). A bone bar, stretched until its elements fail, carries a tied soft bar; the run goes
+// on balanced after the bone has gone.
+TEST(TiedContact, TiesAreMadeAgainWhenTheMasterPartErodes) {
+  Case c;
+  MaterialCase bone = material("bone", "plastic_kinematic", 2000, seed_cortical_bone());
+  bone.params["C"] = 0;
+  bone.failure = FailureCriterion{FailureCriterion::Kind::plastic_strain, 0.002};
+  c.materials.push_back(bone);
+  c.materials.push_back(material("soft", "elastic", 1000, {{"E", 1e6}, {"nu", 0.3}}));
+  c.parts.push_back(
+      block_part("stiff_bar", "bone", Vec3::Zero(), Vec3(0.01, 0.002, 0.002), {5, 1, 1}));
+  c.parts.push_back(
+      block_part("soft_bar", "soft", Vec3(0.01, 0, 0), Vec3(0.05, 0.002, 0.002), {25, 1, 1}));
+  ContactCase tie = contact("soft_bar", "stiff_bar"); // the eroding bone is the master
+  tie.name = "interface";
+  tie.method = ContactCase::Method::tied;
+  c.contacts.push_back(tie);
+  c.fixes.push_back(
+      fix("lateral", box(Vec3(-1, -1, -1), Vec3(0.01 - 1e-9, 1, 1)), {false, true, true}));
+  for (int i = 0; i < 5; ++i) {
+    const real X = 0.01 * i / 5;
+    c.prescribed_velocities.push_back(velocity("slice" + std::to_string(i),
+                                               box(Vec3(X - 1e-9, -1, -1), Vec3(X + 1e-9, 1, 1)),
+                                               Vec3(50 * (X - 0.01), 0, 0), {true, false, false}));
+  }
+  c.run.end_time = 0.4e-3;
+  RecordingObserver rec;
+  const RunStatistics st = run_model(*build_model(c), rec);
+  ASSERT_TRUE(st.completed) << st.stop_reason;
+  const real bone_mass = 2000 * 0.01 * 0.002 * 0.002;
+  // The four driven slices' elements fail (the last one, at the free cut, is not stretched
+  // homogeneously): the master's surface has been extracted again with the ties on it.
+  EXPECT_GE(rec.series("eroded_mass").back(), 0.8 * bone_mass * (1 - 1e-9));
+  for (const real e : rec.series("energy_error"))
+    EXPECT_LT(std::abs(e), 0.01);
+}
+
 } // namespace
 } // namespace blunt
