@@ -5,6 +5,7 @@
 #include "app/cli.hpp"
 #include "app/validation_metrics.hpp"
 #include "app/validation_set.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -152,12 +153,10 @@ namespace {
 // (viano1989_pendulum_runs.toml) then expand to one case text, and so to one solver run. A unit
 // on a text parameter is refused.
 TEST(Validate, ATextParameterPutsTheFieldAsWrittenAndRefusesAUnit) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("blunt_validate_text_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "t.csv") << "id,group,v\nA_1,A,2\nA_2,A,2\nB_1,B,3\n";
-  std::ofstream(dir / "case.toml") << "title = \"test {{group}}\"\n# speed {{v}}\n";
+  const testing::ScratchFolder scratch("validate_text");
+  const fs::path& dir = scratch.path;
+  scratch.write("t.csv", "id,group,v\nA_1,A,2\nA_2,A,2\nB_1,B,3\n");
+  scratch.write("case.toml", "title = \"test {{group}}\"\n# speed {{v}}\n");
   const std::string head = "data = \"t.csv\"\ntemplate = \"case.toml\"\nid = \"id\"\n";
   const std::string compare = "[[compare]]\nname = \"x\"\nmeasured = \"v\"\nvalue = \"time\"\n";
   std::ofstream(dir / "set.toml") << head
@@ -178,7 +177,6 @@ TEST(Validate, ATextParameterPutsTheFieldAsWrittenAndRefusesAUnit) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().key, "parameters.group.text") << e.what();
   }
-  fs::remove_all(dir);
 }
 
 } // namespace
