@@ -70,6 +70,8 @@ void write_manifest(const TorsoManifest& m, const fs::path& path) {
     out << "part " << p << '\n';
   for (const std::string& p : m.liver_neighbours)
     out << "liver_neighbour " << p << '\n';
+  for (const std::string& p : m.soft_tissue_neighbours)
+    out << "soft_tissue_neighbour " << p << '\n';
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
@@ -96,6 +98,8 @@ TorsoManifest read_manifest(const fs::path& path) {
       m.parts.push_back(value);
     else if (what == "liver_neighbour")
       m.liver_neighbours.push_back(value);
+    else if (what == "soft_tissue_neighbour")
+      m.soft_tissue_neighbours.push_back(value);
   }
   return m;
 }
@@ -138,6 +142,7 @@ TorsoCacheEntry ensure_torso_mesh(const std::string& data_dir, const TorsoResolu
   m.resolution = r.name;
   m.parts = mesh.part_names;
   m.liver_neighbours = mesh.liver_neighbours;
+  m.soft_tissue_neighbours = mesh.soft_tissue_neighbours;
   m.nodes = long(mesh.nodes.size());
   m.elements = long(mesh.tets.size());
 

@@ -3,7 +3,8 @@
 // a case does not mesh again. One entry is a folder `torso-<key>` holding
 //   torso.msh     the tetrahedra (Gmsh MSH 2.2, metres), one 3-D physical group per part and
 //                 the 0-D group "spine_held" (the held nodes of the lower spine);
-//   torso.parts   the manifest: parts in order, the liver's contact neighbours, how it was made;
+//   torso.parts   the manifest: parts in order, the liver's and the soft tissue's neighbours,
+//                 how it was made;
 //   LICENSE.txt   the BodyParts3D credit line (derived meshes are CC BY-SA 2.1 JP).
 // An entry is written to `torso-<key>.partial` and renamed when complete, so an interrupted run
 // never leaves a half entry.
@@ -17,8 +18,9 @@
 
 namespace blunt {
 
-// Bump when the generator's output for the same inputs changes.
-inline constexpr const char* kTorsoGeneratorVersion = "torso-2";
+// Bump when the generator's output for the same inputs changes (torso-3: the manifest lists the
+// soft tissue's neighbours; the mesh is the same).
+inline constexpr const char* kTorsoGeneratorVersion = "torso-3";
 inline constexpr const char* kTorsoHeldGroup = "spine_held";
 inline constexpr const char* kBodyParts3DCredit =
     "BodyParts3D, Copyright(c) The Database Center for Life Science licensed by CC "
@@ -29,6 +31,7 @@ struct TorsoManifest {
   std::string resolution;
   std::vector<std::string> parts; // physical group names of torso.msh, in order
   std::vector<std::string> liver_neighbours;
+  std::vector<std::string> soft_tissue_neighbours;
   long nodes = 0, elements = 0;
   double seconds = 0; // wall time it took to generate
 };

@@ -124,10 +124,14 @@ TorsoMesh make_torso_parts(const LabeledTets& m, real held_height) {
   for (std::size_t t = 0; t < m.tets.size(); ++t)
     out.tet_part[t] = part_index.at(names[t]);
 
-  std::set<std::string> neighbours;
-  for (const auto& [a, b] : fn.across)
-    if (m.labels[std::size_t(a)] == L::liver) neighbours.insert(names[std::size_t(b)]);
-  out.liver_neighbours.assign(neighbours.begin(), neighbours.end());
+  const auto neighbours_of = [&](Label label) {
+    std::set<std::string> neighbours;
+    for (const auto& [a, b] : fn.across)
+      if (m.labels[std::size_t(a)] == label) neighbours.insert(names[std::size_t(b)]);
+    return std::vector<std::string>(neighbours.begin(), neighbours.end());
+  };
+  out.liver_neighbours = neighbours_of(L::liver);
+  out.soft_tissue_neighbours = neighbours_of(L::soft_tissue);
   split_liver_nodes(m, out);
 
   real spine_bottom = std::numeric_limits<real>::infinity();

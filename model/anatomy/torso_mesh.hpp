@@ -18,6 +18,7 @@ struct TorsoMesh {
   std::vector<std::string> part_names;       // only parts that have tetrahedra
   std::vector<index_t> held_nodes;           // spine nodes of the lowest vertebra in the model
   std::vector<std::string> liver_neighbours; // parts whose faces the liver's boundary touches
+  std::vector<std::string> soft_tissue_neighbours; // parts whose faces the soft tissue touches
 };
 
 // Rib tetrahedra with a face on their rib's boundary (not shared with another tetrahedron of

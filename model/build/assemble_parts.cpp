@@ -50,12 +50,15 @@ int group_of(const PartCase& pc, const FileMesh& fm) {
   return static_cast<int>(g - fm.mesh.groups.begin());
 }
 
-// The part's tetrahedra of a mesh file, on model nodes shared by every part of that file.
+// The part's tetrahedra of a mesh file, on model nodes shared by every part of that file (or, with
+// own_nodes, on copies of its own; the file's node sets keep the shared ones).
 void take_file_tets(const PartCase& pc, size_t part, FileMesh& fm, Assembly& a) {
   auto& tets = a.part_tets[part];
   const int group = group_of(pc, fm);
+  // own_nodes: the part's copies of the file's nodes, apart from the other parts' (-1 unmade).
+  std::vector<index_t> own(pc.mesh->own_nodes ? fm.mesh.nodes.size() : 0, -1);
   const auto global = [&](index_t file_node) {
-    index_t& g = fm.global_node[file_node];
+    index_t& g = pc.mesh->own_nodes ? own[std::size_t(file_node)] : fm.global_node[file_node];
     if (g < 0) {
       g = static_cast<index_t>(a.nodes.size());
       a.nodes.push_back(fm.mesh.nodes[file_node]);

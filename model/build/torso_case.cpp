@@ -48,6 +48,33 @@ void add_rest_of_body(const TorsoCase& t, Case& c) {
   band("body_below", t.mass_below, window.z_low - far, window.z_low + kCutBand);
 }
 
+constexpr const char* kSoftTissue = "soft_tissue";
+
+bool is_bone(const std::string& part) {
+  return part.starts_with("rib_") || part == "cartilage" || part == "sternum" || part == "spine";
+}
+
+// Seed 001: "a sliding and friction contact was modeled between the soft tissue and bony
+// structures", frictionless on the viscera. The soft tissue has its own nodes (its part's mesh
+// source); each part it touches gets a penalty pair that lets it slide but not lift off
+// (separate = false: the fascia holds it on), with Coulomb friction on bone. The liver's own
+// pairs (liver_<part>) already join it to the soft tissue.
+void add_soft_tissue_sliding(const TorsoCase& t, const TorsoManifest& manifest, Case& c) {
+  for (const std::string& other : manifest.soft_tissue_neighbours) {
+    if (other == "liver") continue;
+    ContactCase k;
+    k.name = std::string(kSoftTissue) + "_" + other;
+    k.part_a = kSoftTissue;
+    k.part_b = other;
+    k.method = ContactCase::Method::penalty;
+    k.separate = false;
+    if (is_bone(other))
+      k.friction.static_coefficient = k.friction.dynamic_coefficient = t.soft_tissue_friction;
+    k.where = t.where;
+    c.contacts.push_back(k);
+  }
+}
+
 } // namespace
 
 std::string torso_material_of(const std::string& part) {
@@ -131,12 +158,13 @@ TorsoCacheEntry add_torso(const TorsoCase& t, Case& c) {
     m.where = t.where;
     if (!defined) c.materials.push_back(std::move(m));
   }
+  const bool sliding = t.soft_tissue_contact == "sliding";
   for (const std::string& name : entry.manifest.parts) {
     PartCase p;
     p.name = name;
     p.material = torso_material_of(name);
     p.formulation = formulation_of(p.material);
-    p.mesh = MeshSource{entry.mesh_file, name, 1.0};
+    p.mesh = MeshSource{entry.mesh_file, name, 1.0, sliding && name == kSoftTissue};
     p.where = t.where;
     c.parts.push_back(std::move(p));
   }
@@ -149,6 +177,7 @@ TorsoCacheEntry add_torso(const TorsoCase& t, Case& c) {
                   t.where};
     c.fixes.push_back(held);
   }
+  if (sliding) add_soft_tissue_sliding(t, entry.manifest, c);
   for (const std::string& other : entry.manifest.liver_neighbours) {
     ContactCase k;
     k.name = "liver_" + other;

@@ -90,6 +90,9 @@ struct MeshSource {  // tetrahedra of one 3D physical group of a Gmsh .msh file
   std::string file;  // resolved path
   std::string group; // physical group name; empty: every tetrahedron in the file
   real scale = 1;    // factor from the file's coordinates to metres (0.001 for a file in mm)
+  // The part takes its own copy of every node it shares with the file's other parts: it meets
+  // them through contact, not through shared nodes (the torso's sliding soft tissue).
+  bool own_nodes = false;
 };
 
 // A closed triangle surface (any format assimp reads: STL, OBJ, PLY, ...) meshed into
@@ -303,6 +306,11 @@ struct TorsoCase {
   // How the window meets the rest of the body: "held" (the lower spine fixed) or "free" (no
   // fix; the rest of the body's mass on the window's top and bottom cuts).
   std::string support = "held";
+  // How the soft tissue meets the parts under it: "bonded" (shared nodes) or "sliding" (its own
+  // nodes, no-separation penalty pairs, friction soft_tissue_friction on bone and none on the
+  // organs; seed 001).
+  std::string soft_tissue_contact = "bonded";
+  real soft_tissue_friction = 0.2;
   real mass_above = 0; // kg on the top cut with support = "free": head, neck, arms, upper trunk
   real mass_below = 0; // kg on the bottom cut: pelvis, lower trunk, legs
   InputLocation where;

@@ -1,17 +1,19 @@
 // The BodyParts3D torso (docs/torso.md): the coarse preset builds into valid, conforming,
 // non-overlapping parts of plausible masses and size for the seed 001 subject (adult male,
-// 175 cm, 75 kg), its mesh is cached, and the shipped case runs. Skipped when the anatomy data
-// (shared/data/anatomy, not in the repository) are absent.
+// 175 cm, 75 kg), its mesh is cached, the soft tissue may slide, and the shipped case runs. The
+// anatomy is the repository's (cases/data/anatomy); the tests skip only where it was removed.
 #include "app/case_file.hpp"
 #include "app/cli.hpp"
 #include "model/anatomy/torso_cache.hpp"
 #include "model/build/build_model.hpp"
+#include "tests/support/model_cases.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <unistd.h>
 
@@ -19,6 +21,8 @@ namespace blunt {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::max_abs;
+using testing::RecordingObserver;
 
 bool have_anatomy() {
   return fs::is_directory(fs::path(BLUNT_ANATOMY_DATA_DIR) / "bp3d4");
@@ -199,6 +203,118 @@ TEST(Torso, ACaseOverridesATorsoMaterialAndAddsAPartAndAContactByName) {
             1);
   EXPECT_EQ(c.parts.back().name, "fist");
   EXPECT_EQ(c.contacts.back().part_b, "soft_tissue");
+}
+
+// The parts whose tetrahedra share a face with the part's (sorted node triples).
+std::set<int> face_neighbours(const Model& m, int part) {
+  constexpr int kFace[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  std::map<std::array<index_t, 3>, std::set<int>> parts_of_face;
+  for (const TetBlock& b : m.blocks)
+    for (const auto& t : b.nodes)
+      for (const auto& f : kFace) {
+        std::array<index_t, 3> key{t[f[0]], t[f[1]], t[f[2]]};
+        std::sort(key.begin(), key.end());
+        parts_of_face[key].insert(b.part);
+      }
+  std::set<int> out;
+  for (const auto& [face, parts] : parts_of_face)
+    if (parts.contains(part))
+      for (const int p : parts)
+        if (p != part) out.insert(p);
+  return out;
+}
+
+int part_index_of(const Case& c, const std::string& name) {
+  for (size_t p = 0; p < c.parts.size(); ++p)
+    if (c.parts[p].name == name) return int(p);
+  throw std::runtime_error("no part " + name);
+}
+
+// soft_tissue_contact = "sliding" (seed 001): the soft tissue gets its own copy of every node it
+// shared, the rest of the model keeps its nodes and its mass, and every part the bonded soft
+// tissue shares a face with (the liver aside, which has its own pairs) gets one no-separation
+// penalty pair, with the friction on bone and none on the organs.
+TEST(Torso, ASlidingSoftTissueHasItsOwnNodesAndAPairWithEveryPartItTouched) {
+  if (!have_anatomy()) GTEST_SKIP() << "no anatomy data at " << BLUNT_ANATOMY_DATA_DIR;
+  const Case bonded_case = parse_case_text(torso_case_text(), "torso.toml");
+  const Case sliding_case = parse_case_text(
+      torso_case_text("soft_tissue_contact = \"sliding\"\nsoft_tissue_friction = 0.35\n"),
+      "torso.toml");
+  const auto bonded = build_model(bonded_case, nullptr);
+  const auto sliding = build_model(sliding_case, nullptr);
+  const int st = part_index_of(bonded_case, "soft_tissue");
+  ASSERT_EQ(part_index_of(sliding_case, "soft_tissue"), st);
+
+  std::set<index_t> others_bonded, others_sliding;
+  for (size_t p = 0; p < bonded->part_nodes.size(); ++p)
+    if (int(p) != st) {
+      others_bonded.insert(bonded->part_nodes[p].begin(), bonded->part_nodes[p].end());
+      others_sliding.insert(sliding->part_nodes[p].begin(), sliding->part_nodes[p].end());
+    }
+  size_t shared_before = 0;
+  for (const index_t n : bonded->part_nodes[st])
+    shared_before += others_bonded.contains(n);
+  for (const index_t n : sliding->part_nodes[st])
+    EXPECT_FALSE(others_sliding.contains(n)) << "node " << n;
+  EXPECT_GT(shared_before, 1000u);
+  EXPECT_EQ(sliding->x0.size(), bonded->x0.size() + shared_before);
+  EXPECT_NEAR(sliding->summary.mass, bonded->summary.mass, 1e-12 * bonded->summary.mass);
+
+  const std::set<int> touched = face_neighbours(*bonded, st);
+  std::set<int> paired;
+  for (const ContactCase& k : sliding_case.contacts) {
+    if (!k.name.starts_with("soft_tissue_")) continue;
+    SCOPED_TRACE(k.name);
+    EXPECT_EQ(k.part_a, "soft_tissue");
+    EXPECT_EQ(k.method, ContactCase::Method::penalty);
+    EXPECT_FALSE(k.separate);
+    const bool bone = k.part_b.starts_with("rib_") || k.part_b == "cartilage" ||
+                      k.part_b == "sternum" || k.part_b == "spine";
+    EXPECT_EQ(k.friction.static_coefficient, bone ? 0.35 : 0.0);
+    EXPECT_EQ(k.friction.dynamic_coefficient, bone ? 0.35 : 0.0);
+    paired.insert(part_index_of(sliding_case, k.part_b));
+  }
+  std::set<int> expected = touched;
+  expected.erase(part_index_of(bonded_case, "liver"));
+  EXPECT_EQ(paired, expected);
+  EXPECT_TRUE(paired.contains(part_index_of(bonded_case, "abdominal_organs")));
+  EXPECT_TRUE(paired.contains(part_index_of(bonded_case, "thoracic_organs")));
+  EXPECT_GE(std::count_if(paired.begin(), paired.end(),
+                          [&](int p) { return bonded_case.parts[p].name.ends_with("_cortical"); }),
+            10);
+}
+
+// The sliding interfaces start closed and exert no force of their own: the free torso thrown as
+// a rigid body keeps its kinetic energy, strains nothing, and no pair pushes or pulls.
+TEST(Torso, ASlidingSoftTissueMovesWithTheBodyInARigidTranslationWithoutContactForce) {
+  if (!have_anatomy()) GTEST_SKIP() << "no anatomy data at " << BLUNT_ANATOMY_DATA_DIR;
+  Case c = parse_case_text(
+      torso_case_text("support = \"free\"\nsoft_tissue_contact = \"sliding\"\n"), "torso.toml");
+  c.run.end_time = 20e-6;
+  c.run.history_interval = 0;
+  VelocityCase thrown;
+  thrown.name = "thrown";
+  thrown.nodes.kind = NodeSelection::Kind::box;
+  thrown.nodes.box_min = Vec3(-10, -10, -10);
+  thrown.nodes.box_max = Vec3(10, 10, 10);
+  thrown.velocity = Vec3(2, 1, -1);
+  c.initial_velocities.push_back(thrown);
+  RecordingObserver rec;
+  const RunStatistics stats = run_model(*build_model(c, nullptr), rec);
+  ASSERT_TRUE(stats.completed) << stats.stop_reason;
+  ASSERT_GE(rec.rows.size(), 50u);
+  const std::vector<real> kinetic = rec.series("kinetic_energy");
+  const std::vector<real> internal = rec.series("internal_energy");
+  EXPECT_NEAR(kinetic.back(), kinetic.front(), 1e-9 * kinetic.front());
+  EXPECT_LT(internal.back(), 1e-9 * kinetic.front());
+  int pairs = 0;
+  for (const ContactCase& k : c.contacts) {
+    if (!k.name.starts_with("soft_tissue_")) continue;
+    ++pairs;
+    for (const char* axis : {".fx", ".fy", ".fz"})
+      EXPECT_LT(max_abs(rec.series(k.name + axis)), 1e-6) << k.name << axis;
+  }
+  EXPECT_GT(pairs, 10);
 }
 
 TEST(Torso, TheShippedCoarseCaseRunsAFewStepsWithTheSpineHeldAndTheEnergyBalanced) {
