@@ -11,8 +11,7 @@ add_dependencies(blunt_tests blunt)
 # The BodyParts3D anatomy for the torso tests: the repository's copy (cases/data/anatomy, see its
 # SOURCES.md) unless BLUNT_ANATOMY_DATA names another; torso tests skip when none is found.
 # Generated torso meshes go to one cache per build tree.
-set(anatomy_candidates "$ENV{BLUNT_ANATOMY_DATA}" "${CMAKE_SOURCE_DIR}/cases/data/anatomy"
-    "${CMAKE_SOURCE_DIR}/../shared/data/anatomy")
+set(anatomy_candidates "$ENV{BLUNT_ANATOMY_DATA}" "${CMAKE_SOURCE_DIR}/cases/data/anatomy")
 set(BLUNT_ANATOMY_DATA_DIR "" CACHE PATH "folder with bp3d4/ and the liver OBJ, for the torso tests")
 if(NOT BLUNT_ANATOMY_DATA_DIR)
   foreach(candidate IN LISTS anatomy_candidates)
