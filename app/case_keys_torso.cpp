@@ -10,7 +10,7 @@ using namespace key_builders;
 constexpr std::string_view resolution_choices[] = {"coarse", "default", "paper"};
 constexpr std::string_view liver_contact_choices[] = {"penalty", "kinematic", "tied"};
 constexpr std::string_view support_choices[] = {"held", "free"};
-constexpr std::string_view soft_tissue_contact_choices[] = {"bonded", "sliding"};
+constexpr std::string_view soft_tissue_contact_choices[] = {"bonded", "kinematic"};
 
 constexpr ParamSpec torso_specs[] = {
     choice("resolution", resolution_choices, "coarse",
@@ -32,11 +32,8 @@ constexpr ParamSpec torso_specs[] = {
            "the PMHS of the impact tests"),
     choice("soft_tissue_contact", soft_tissue_contact_choices, "bonded",
            "how the soft tissue meets the bones and organs under it (docs/torso.md, \"Soft "
-           "tissue on bone\"): bonded (shared nodes), sliding (its own nodes, no-separation "
-           "penalty pairs with friction on bone and none on the organs, seed 001)"),
-    number("soft_tissue_friction", dim::none, non_negative, 0.2,
-           "with soft_tissue_contact = sliding: the Coulomb coefficient of the soft tissue on bone "
-           "(an assumption: seed 001 gives none)"),
+           "tissue on bone\"): bonded (shared nodes) or kinematic (its own nodes, sliding on them "
+           "through frictionless kinematic pairs, as seed 001 lets it slide)"),
     // de Leva 1996 (J. Biomech. 29:1223-1230), male segment masses, of a 75 kg subject.
     number("mass_above", dim::mass, non_negative, 18.6,
            "with support = free: mass on the top cut, the head, neck, arms and upper trunk above "

@@ -416,7 +416,6 @@ json torso_echo(const std::optional<TorsoCase>& t) {
       .set("mass_above", t->mass_above)
       .set("mass_below", t->mass_below)
       .set("soft_tissue_contact", t->soft_tissue_contact)
-      .set("soft_tissue_friction", t->soft_tissue_friction)
       .done();
 }
 

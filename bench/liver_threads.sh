@@ -5,7 +5,7 @@
 # time (report.json run.wall_seconds) and the per-configuration minimum.
 #   bench/liver_threads.sh [-e END] [-r REPEATS] [-b] BLUNT...
 # Sample run (baseline beside the current build, with a busy neighbour):
-#   bench/liver_threads.sh -e "5 ms" -r 3 -b /tmp/base/blunt build/app/blunt
+#   bench/liver_threads.sh -e "5 ms" -r 3 -b BASELINE/app/blunt build/app/blunt
 set -euo pipefail
 end="5 ms"; repeats=3; busy=0
 while getopts "e:r:b" opt; do

@@ -1,6 +1,6 @@
 #!/bin/bash
 # Wall time of one 10 ms punch (the default case: lateral, 8 m/s, bare hand) at each torso
-# preset, issue 8's performance aims: coarse < 1 min, default < 10 min, paper < 1 h on a 2-core
+# preset, against the performance aims: coarse < 1 min, default < 10 min, paper < 1 h on a 2-core
 # machine. Each preset is run twice: the first run meshes the torso into a fresh cache (its
 # meshing time is the difference), the second finds the mesh there; the second is the figure.
 # With -c CACHE the torso cache CACHE is used and kept (a preset already meshed there is not

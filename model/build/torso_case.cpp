@@ -50,26 +50,22 @@ void add_rest_of_body(const TorsoCase& t, Case& c) {
 
 constexpr const char* kSoftTissue = "soft_tissue";
 
-bool is_bone(const std::string& part) {
-  return part.starts_with("rib_") || part == "cartilage" || part == "sternum" || part == "spine";
-}
-
-// Seed 001: "a sliding and friction contact was modeled between the soft tissue and bony
-// structures", frictionless on the viscera. The soft tissue has its own nodes (its part's mesh
-// source); each part it touches gets a penalty pair that lets it slide but not lift off
-// (separate = false: the fascia holds it on), with Coulomb friction on bone. The liver's own
-// pairs (liver_<part>) already join it to the soft tissue.
-void add_soft_tissue_sliding(const TorsoCase& t, const TorsoManifest& manifest, Case& c) {
+// Seed 001 lets the soft tissue slide: "a sliding and friction contact was modeled between the
+// soft tissue and bony structures", frictionless on the viscera. With soft_tissue_contact =
+// "kinematic" the soft tissue has its own nodes (its part's mesh source), and each part it
+// touches gets a kinematic pair holding the soft tissue's nodes on that part's faces by impulses:
+// frictionless, as blunt's kinematic pairs between deformable parts are (docs/contact.md). The
+// liver's own pairs (liver_<part>) already join it to the soft tissue. No-separation penalty
+// pairs with friction were tried and let soft-tissue nodes through the ribs and organs
+// (docs/torso.md, "Soft tissue on bone").
+void add_soft_tissue_pairs(const TorsoCase& t, const TorsoManifest& manifest, Case& c) {
   for (const std::string& other : manifest.soft_tissue_neighbours) {
     if (other == "liver") continue;
     ContactCase k;
     k.name = std::string(kSoftTissue) + "_" + other;
     k.part_a = kSoftTissue;
     k.part_b = other;
-    k.method = ContactCase::Method::penalty;
-    k.separate = false;
-    if (is_bone(other))
-      k.friction.static_coefficient = k.friction.dynamic_coefficient = t.soft_tissue_friction;
+    k.method = ContactCase::Method::kinematic;
     k.where = t.where;
     c.contacts.push_back(k);
   }
@@ -158,7 +154,7 @@ TorsoCacheEntry add_torso(const TorsoCase& t, Case& c) {
     m.where = t.where;
     if (!defined) c.materials.push_back(std::move(m));
   }
-  const bool sliding = t.soft_tissue_contact == "sliding";
+  const bool sliding = t.soft_tissue_contact != "bonded";
   for (const std::string& name : entry.manifest.parts) {
     PartCase p;
     p.name = name;
@@ -177,7 +173,7 @@ TorsoCacheEntry add_torso(const TorsoCase& t, Case& c) {
                   t.where};
     c.fixes.push_back(held);
   }
-  if (sliding) add_soft_tissue_sliding(t, entry.manifest, c);
+  if (sliding) add_soft_tissue_pairs(t, entry.manifest, c);
   for (const std::string& other : entry.manifest.liver_neighbours) {
     ContactCase k;
     k.name = "liver_" + other;

@@ -306,11 +306,9 @@ struct TorsoCase {
   // How the window meets the rest of the body: "held" (the lower spine fixed) or "free" (no
   // fix; the rest of the body's mass on the window's top and bottom cuts).
   std::string support = "held";
-  // How the soft tissue meets the parts under it: "bonded" (shared nodes) or "sliding" (its own
-  // nodes, no-separation penalty pairs, friction soft_tissue_friction on bone and none on the
-  // organs; seed 001).
+  // How the soft tissue meets the parts under it: "bonded" (shared nodes) or "kinematic" (its own
+  // nodes, sliding on them through frictionless kinematic pairs; seed 001 slides it).
   std::string soft_tissue_contact = "bonded";
-  real soft_tissue_friction = 0.2;
   real mass_above = 0; // kg on the top cut with support = "free": head, neck, arms, upper trunk
   real mass_below = 0; // kg on the bottom cut: pelvis, lower trunk, legs
   InputLocation where;

@@ -13,8 +13,8 @@
 
 namespace blunt {
 
-// Effective masses of a striking fist. bare_hand is seed 001's rigid fist; the other two are the
-// presets the issue names from measured effective punch masses (Neto et al. 2007 for untrained
+// Effective masses of a striking fist. bare_hand is seed 001's rigid fist; the other two are
+// presets taken from measured effective punch masses (Neto et al. 2007 for untrained
 // strikers, Walilko et al. 2005 for boxers).
 namespace fist_presets {
 inline constexpr real bare_hand = 0.489393; // kg, seed 001

@@ -1,4 +1,4 @@
-// `blunt calibrate` on bad input (issue 9): a data table with a missing column, a non-numeric
+// `blunt calibrate` on bad input: a data table with a missing column, a non-numeric
 // cell, a case without data or a duplicate id; a unit that does not fit its quantity; an
 // unknown effect or parameter; bounds that are empty or exclude the start; an effect parameter
 // without its neutral value; a near-replicate tolerance out of range; an unknown surrogate; a

@@ -1,4 +1,4 @@
-// `blunt calibrate` on sets with an undeclared effect (issue 9, item 6): "measurements" made by
+// `blunt calibrate` on sets with an undeclared effect: "measurements" made by
 // running blunt with an effect switched on that the calibrated model lacks, plus 3 % noise; the
 // loop, started from the baseline and not told, must name the effect, recover its parameter
 // within 25 % and bring the held-out error down to about the noise; on a set with no hidden

@@ -230,16 +230,15 @@ int part_index_of(const Case& c, const std::string& name) {
   throw std::runtime_error("no part " + name);
 }
 
-// soft_tissue_contact = "sliding" (seed 001): the soft tissue gets its own copy of every node it
-// shared, the rest of the model keeps its nodes and its mass, and every part the bonded soft
-// tissue shares a face with (the liver aside, which has its own pairs) gets one no-separation
-// penalty pair, with the friction on bone and none on the organs.
+// soft_tissue_contact = "kinematic" (seed 001's sliding soft tissue): the soft tissue gets its
+// own copy of every node it shared, the rest of the model keeps its nodes and its mass, and every
+// part the bonded soft tissue shares a face with (the liver aside, which has its own pairs) gets
+// one frictionless kinematic pair holding the soft tissue's nodes on its faces.
 TEST(Torso, ASlidingSoftTissueHasItsOwnNodesAndAPairWithEveryPartItTouched) {
   if (!have_anatomy()) GTEST_SKIP() << "no anatomy data at " << BLUNT_ANATOMY_DATA_DIR;
   const Case bonded_case = parse_case_text(torso_case_text(), "torso.toml");
-  const Case sliding_case = parse_case_text(
-      torso_case_text("soft_tissue_contact = \"sliding\"\nsoft_tissue_friction = 0.35\n"),
-      "torso.toml");
+  const Case sliding_case =
+      parse_case_text(torso_case_text("soft_tissue_contact = \"kinematic\"\n"), "torso.toml");
   const auto bonded = build_model(bonded_case, nullptr);
   const auto sliding = build_model(sliding_case, nullptr);
   const int st = part_index_of(bonded_case, "soft_tissue");
@@ -260,21 +259,16 @@ TEST(Torso, ASlidingSoftTissueHasItsOwnNodesAndAPairWithEveryPartItTouched) {
   EXPECT_EQ(sliding->x0.size(), bonded->x0.size() + shared_before);
   EXPECT_NEAR(sliding->summary.mass, bonded->summary.mass, 1e-12 * bonded->summary.mass);
 
-  const std::set<int> touched = face_neighbours(*bonded, st);
   std::set<int> paired;
   for (const ContactCase& k : sliding_case.contacts) {
     if (!k.name.starts_with("soft_tissue_")) continue;
     SCOPED_TRACE(k.name);
-    EXPECT_EQ(k.part_a, "soft_tissue");
-    EXPECT_EQ(k.method, ContactCase::Method::penalty);
-    EXPECT_FALSE(k.separate);
-    const bool bone = k.part_b.starts_with("rib_") || k.part_b == "cartilage" ||
-                      k.part_b == "sternum" || k.part_b == "spine";
-    EXPECT_EQ(k.friction.static_coefficient, bone ? 0.35 : 0.0);
-    EXPECT_EQ(k.friction.dynamic_coefficient, bone ? 0.35 : 0.0);
+    EXPECT_EQ(k.part_a, "soft_tissue"); // its nodes on the other part's faces
+    EXPECT_EQ(k.method, ContactCase::Method::kinematic);
+    EXPECT_EQ(k.friction.static_coefficient, 0.0);
     paired.insert(part_index_of(sliding_case, k.part_b));
   }
-  std::set<int> expected = touched;
+  std::set<int> expected = face_neighbours(*bonded, st);
   expected.erase(part_index_of(bonded_case, "liver"));
   EXPECT_EQ(paired, expected);
   EXPECT_TRUE(paired.contains(part_index_of(bonded_case, "abdominal_organs")));
@@ -285,11 +279,12 @@ TEST(Torso, ASlidingSoftTissueHasItsOwnNodesAndAPairWithEveryPartItTouched) {
 }
 
 // The sliding interfaces start closed and exert no force of their own: the free torso thrown as
-// a rigid body keeps its kinetic energy, strains nothing, and no pair pushes or pulls.
+// a rigid body at 2.4 m/s keeps its kinetic energy, strains nothing, no node passes through, and
+// no pair's force exceeds a milli-newton (rounding; a blow's forces are kilonewtons).
 TEST(Torso, ASlidingSoftTissueMovesWithTheBodyInARigidTranslationWithoutContactForce) {
   if (!have_anatomy()) GTEST_SKIP() << "no anatomy data at " << BLUNT_ANATOMY_DATA_DIR;
   Case c = parse_case_text(
-      torso_case_text("support = \"free\"\nsoft_tissue_contact = \"sliding\"\n"), "torso.toml");
+      torso_case_text("support = \"free\"\nsoft_tissue_contact = \"kinematic\"\n"), "torso.toml");
   c.run.end_time = 20e-6;
   c.run.history_interval = 0;
   VelocityCase thrown;
@@ -312,7 +307,8 @@ TEST(Torso, ASlidingSoftTissueMovesWithTheBodyInARigidTranslationWithoutContactF
     if (!k.name.starts_with("soft_tissue_")) continue;
     ++pairs;
     for (const char* axis : {".fx", ".fy", ".fz"})
-      EXPECT_LT(max_abs(rec.series(k.name + axis)), 1e-6) << k.name << axis;
+      EXPECT_LT(max_abs(rec.series(k.name + axis)), 1e-3) << k.name << axis;
+    EXPECT_EQ(max_abs(rec.series(k.name + ".released")), 0) << k.name;
   }
   EXPECT_GT(pairs, 10);
 }
@@ -343,7 +339,7 @@ TEST(Torso, TheShippedCoarseCaseRunsAFewStepsWithTheSpineHeldAndTheEnergyBalance
   EXPECT_NE(header.find("liver_abdominal_organs.fx"), std::string::npos) << header;
 }
 
-// Issue 8's run test: the shipped punch (lateral, 8 m/s, bare hand, coarse torso) to its 10 ms
+// The run test of the shipped punch (lateral, 8 m/s, bare hand, coarse torso) to its 10 ms
 // end. The energy balance holds to 5 % over the whole blow and the run gives an injury outcome.
 // About 3 minutes on 2 cores: the longest test of the suite.
 TEST(Torso, ACoarseLateralPunchAt8MetresPerSecondRunsTo10MsBalancedAndGivesAnOutcome) {

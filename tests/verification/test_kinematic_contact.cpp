@@ -1,6 +1,6 @@
 // Kinematic contact and released nodes: a rigid ball punching a small soft-tissue block at 8 m/s
 // gives a peak force that does not depend on the contact stiffness or the time step and moves
-// by under 5 % when the block is refined once (issue 8, item 2); a free impact conserves the
+// by under 5 % when the block is refined once; a free impact conserves the
 // momentum of impactor and block to round-off; a node that goes through a thin plate is counted,
 // warned about, and stops the run when asked; the penalty stiffness follows the current area.
 #include "model/contact/contact_surface.hpp"
