@@ -1,13 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(blunt_tests ${test_sources})
-target_link_libraries(blunt_tests PRIVATE blunt_app GTest::gtest GTest::gtest_main)
-target_compile_definitions(blunt_tests PRIVATE BLUNT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  BLUNT_EXECUTABLE="$<TARGET_FILE:blunt>")
-add_dependencies(blunt_tests blunt)
-# Passive waiting: OpenMP threads sleep at barriers instead of spinning, which matters when
-# ctest runs several test processes on the same two cores.
+
 # The BodyParts3D anatomy for the torso tests: the repository's copy (cases/data/anatomy, see its
 # SOURCES.md) unless BLUNT_ANATOMY_DATA names another; torso tests skip when none is found.
 # Generated torso meshes go to one cache per build tree.
@@ -22,15 +15,42 @@ if(NOT BLUNT_ANATOMY_DATA_DIR)
   endforeach()
 endif()
 message(STATUS "Torso tests: anatomy data '${BLUNT_ANATOMY_DATA_DIR}'")
-target_compile_definitions(blunt_tests PRIVATE BLUNT_ANATOMY_DATA_DIR="${BLUNT_ANATOMY_DATA_DIR}"
-  BLUNT_TEST_CACHE="${CMAKE_BINARY_DIR}/torso-cache")
-gtest_discover_tests(blunt_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
-  "OMP_WAIT_POLICY=PASSIVE;BLUNT_ANATOMY_DATA=${BLUNT_ANATOMY_DATA_DIR};BLUNT_CACHE=${CMAKE_BINARY_DIR}/torso-cache")
+
+# One test program per folder, each test labelled with its folder (ctest -L unit, -L
+# verification, -L e2e, -L render); the tests that take tens of seconds (the calibration loops
+# on struck blocks, the 10 ms torso punch) are labelled <folder>_slow instead, so `ctest -LE slow`
+# is the quick suite, `-L e2e` (a regular expression) still takes them, and the README's test
+# command runs everything. (gtest_discover_tests of CMake 3.25 flattens a list-valued property,
+# so each test gets one label and the environment one variable; the tests find the anatomy and
+# the torso cache through their compile definitions.)
+set(slow_tests "CalibrateLoop.*:CalibrateCurveTargets.*:Torso.ACoarseLateralPunch*")
+# Passive waiting: OpenMP threads sleep at barriers instead of spinning, which matters when
+# ctest runs several test processes on the same two cores.
+set(test_environment "OMP_WAIT_POLICY=PASSIVE")
+set(test_programs)
+foreach(kind unit verification e2e render)
+  file(GLOB_RECURSE kind_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*.cpp)
+  set(program blunt_tests_${kind})
+  list(APPEND test_programs ${program})
+  add_executable(${program} ${kind_sources})
+  target_link_libraries(${program} PRIVATE blunt_app GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${program} PRIVATE BLUNT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    BLUNT_EXECUTABLE="$<TARGET_FILE:blunt>" BLUNT_ANATOMY_DATA_DIR="${BLUNT_ANATOMY_DATA_DIR}"
+    BLUNT_TEST_CACHE="${CMAKE_BINARY_DIR}/torso-cache")
+  add_dependencies(${program} blunt)
+  gtest_discover_tests(${program} DISCOVERY_TIMEOUT 60 TEST_FILTER "${slow_tests}"
+    PROPERTIES LABELS ${kind}_slow ENVIRONMENT "${test_environment}")
+  gtest_discover_tests(${program} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${slow_tests}"
+    PROPERTIES LABELS "${kind}" ENVIRONMENT "${test_environment}")
+endforeach()
 
 # Parameterised tests print their parameters by name (a PrintTo per parameter type), never as
 # the bytes of the object, which change from build to build and would rename the ctest tests.
-add_test(NAME test_names_are_printable COMMAND sh -c
-  "! $<TARGET_FILE:blunt_tests> --gtest_list_tests | grep -E 'byte object|[0-9A-F]{2}-[0-9A-F]{2} [0-9A-F]{2}-'")
+foreach(program IN LISTS test_programs)
+  add_test(NAME ${program}_names_are_printable COMMAND sh -c
+    "! $<TARGET_FILE:${program}> --gtest_list_tests | grep -E 'byte object|[0-9A-F]{2}-[0-9A-F]{2} [0-9A-F]{2}-'")
+  set_tests_properties(${program}_names_are_printable PROPERTIES LABELS unit)
+endforeach()
 
 # Layering: the tree keeps to it (as the build checks), and the check catches an upward include.
 add_test(NAME layers_hold COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR}
@@ -51,4 +71,8 @@ if(CLANG_FORMAT)
     ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/*.hpp
     ${CMAKE_SOURCE_DIR}/bench/*.cpp)
   add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run -Werror ${formatted_sources})
+endif()
+set_tests_properties(layers_hold layers_reject_an_upward_include PROPERTIES LABELS unit)
+if(CLANG_FORMAT)
+  set_tests_properties(clang_format PROPERTIES LABELS unit)
 endif()
