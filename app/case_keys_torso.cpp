@@ -34,6 +34,12 @@ constexpr ParamSpec torso_specs[] = {
            "how the soft tissue meets the bones and organs under it (docs/torso.md, \"Soft "
            "tissue on bone\"): bonded (shared nodes) or kinematic (its own nodes, sliding on them "
            "through frictionless kinematic pairs, as seed 001 lets it slide)"),
+    // The data reach the top of T1 (1.377 m); below 1.15 m the window would cut the liver.
+    number("top", dim::length, closed(1.15, 1.37), 1.265,
+           "the height of the window's top cut in the BodyParts3D frame: 1.265 m is the top of T6 "
+           "(seed 001's window); higher takes more of the rib cage (the upper sternum and ribs "
+           "for a hub at the 4th intercostal space); with support = free lower mass_above to the "
+           "body above the new cut"),
     // de Leva 1996 (J. Biomech. 29:1223-1230), male segment masses, of a 75 kg subject.
     number("mass_above", dim::mass, non_negative, 18.6,
            "with support = free: mass on the top cut, the head, neck, arms and upper trunk above "

@@ -41,6 +41,7 @@ void read_torso(TableReader& t, Case& c, const std::filesystem::path& case_dir) 
   torso.resolution = t.string("resolution").value_or("coarse");
   torso.liver_contact = t.choice("liver_contact", "liver contact method");
   torso.support = t.choice("support", "torso support");
+  torso.top = t.number("top");
   torso.mass_above = t.number("mass_above");
   torso.mass_below = t.number("mass_below");
   torso.soft_tissue_contact = t.choice("soft_tissue_contact", "soft tissue contact");

@@ -413,6 +413,7 @@ json torso_echo(const std::optional<TorsoCase>& t) {
       .set("cache", t->cache)
       .set("liver_contact", t->liver_contact)
       .set("support", t->support)
+      .set("top", t->top)
       .set("mass_above", t->mass_above)
       .set("mass_below", t->mass_below)
       .set("soft_tissue_contact", t->soft_tissue_contact)

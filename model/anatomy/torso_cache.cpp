@@ -106,10 +106,12 @@ TorsoManifest read_manifest(const fs::path& path) {
 
 } // namespace
 
-std::string torso_cache_key(const std::string& data_dir, const TorsoResolution& r) {
+std::string torso_cache_key(const std::string& data_dir, const TorsoResolution& r, real top) {
   std::ostringstream inputs;
   inputs.precision(17);
   inputs << kTorsoGeneratorVersion << '\n' << r.name << ' ' << r.voxel << '\n';
+  if (top != kTorsoDefaultTop)
+    inputs << "top " << top << '\n'; // the default's keys stay as they were
   for (const AnatomySource& s : torso_sources()) {
     const std::string bytes = file_bytes(fs::path(data_dir) / s.file);
     inputs << s.file << ' ' << bytes.size() << '\n' << bytes;
@@ -118,17 +120,19 @@ std::string torso_cache_key(const std::string& data_dir, const TorsoResolution& 
 }
 
 TorsoMesh generate_torso_mesh(const std::string& data_dir, const TorsoResolution& r,
-                              double& seconds) {
+                              double& seconds, real top) {
   const auto start = std::chrono::steady_clock::now();
-  const TorsoImage image = paint_torso(data_dir, TorsoGeometry{}, r.voxel);
+  TorsoGeometry geometry;
+  geometry.z_high = top;
+  const TorsoImage image = paint_torso(data_dir, geometry, r.voxel);
   TorsoMesh mesh = make_torso_parts(mesh_label_image(image.image, r.sizes), kHeldHeight);
   seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return mesh;
 }
 
 TorsoCacheEntry ensure_torso_mesh(const std::string& data_dir, const TorsoResolution& r,
-                                  const std::string& cache_dir) {
-  const std::string key = torso_cache_key(data_dir, r);
+                                  const std::string& cache_dir, real top) {
+  const std::string key = torso_cache_key(data_dir, r, top);
   const fs::path entry = fs::path(cache_dir) / ("torso-" + key);
   TorsoCacheEntry out;
   out.mesh_file = (entry / "torso.msh").string();
@@ -137,7 +141,7 @@ TorsoCacheEntry ensure_torso_mesh(const std::string& data_dir, const TorsoResolu
     return out;
   }
   TorsoManifest& m = out.manifest;
-  const TorsoMesh mesh = generate_torso_mesh(data_dir, r, m.seconds);
+  const TorsoMesh mesh = generate_torso_mesh(data_dir, r, m.seconds, top);
   m.key = key;
   m.resolution = r.name;
   m.parts = mesh.part_names;

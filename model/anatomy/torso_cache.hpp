@@ -10,6 +10,7 @@
 // never leaves a half entry.
 #pragma once
 
+#include "model/anatomy/torso_image.hpp"
 #include "model/anatomy/torso_mesh.hpp"
 #include "model/anatomy/torso_resolution.hpp"
 
@@ -42,16 +43,18 @@ struct TorsoCacheEntry {
   bool generated = false; // false: found in the cache
 };
 
-// SHA-256 of the generator version, the preset and every anatomy file's name and bytes.
-// Throws InputError naming a missing anatomy file.
-std::string torso_cache_key(const std::string& data_dir, const TorsoResolution& resolution);
+// SHA-256 of the generator version, the preset, the window's top when it is not the default, and
+// every anatomy file's name and bytes. Throws InputError naming a missing anatomy file.
+std::string torso_cache_key(const std::string& data_dir, const TorsoResolution& resolution,
+                            real top = kTorsoDefaultTop);
 
 // The cached entry for these inputs, generated first when absent.
 TorsoCacheEntry ensure_torso_mesh(const std::string& data_dir, const TorsoResolution& resolution,
-                                  const std::string& cache_dir);
+                                  const std::string& cache_dir, real top = kTorsoDefaultTop);
 
-// Generates the torso mesh (paint, mesh, parts) without the cache; `seconds` gets the wall time.
+// Generates the torso mesh (paint, mesh, parts) without the cache, the window cut at `top` (m);
+// `seconds` gets the wall time.
 TorsoMesh generate_torso_mesh(const std::string& data_dir, const TorsoResolution& resolution,
-                              double& seconds);
+                              double& seconds, real top = kTorsoDefaultTop);
 
 } // namespace blunt

@@ -12,11 +12,15 @@
 
 namespace blunt {
 
+// The window's top cut by default, m, BodyParts3D frame: the top of T6.
+inline constexpr real kTorsoDefaultTop = 1.265;
+
 // Fixed modelling choices of the torso geometry (docs/torso.md says why each).
 struct TorsoGeometry {
   // The height the model covers, m, BodyParts3D frame: from the middle of L3 to the top of T6.
-  // Seed 001's model "was reduced in height to cover a certain area outside of the liver".
-  real z_low = 0.985, z_high = 1.265;
+  // Seed 001's model "was reduced in height to cover a certain area outside of the liver";
+  // [torso] top may raise the top cut.
+  real z_low = 0.985, z_high = kTorsoDefaultTop;
   EnvelopeSettings envelope;
   real sternum_alpha = 0.003;   // m, alpha wrap of the body of sternum
   real sternum_offset = 0.0004; // m

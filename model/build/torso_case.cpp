@@ -44,7 +44,7 @@ void add_rest_of_body(const TorsoCase& t, Case& c) {
     a.nodes = {NodeSelection::Kind::box, "", Vec3(-far, -far, z_lo), Vec3(far, far, z_hi), t.where};
     c.added_masses.push_back(a);
   };
-  band("body_above", t.mass_above, window.z_high - kCutBand, window.z_high + far);
+  band("body_above", t.mass_above, t.top - kCutBand, t.top + far);
   band("body_below", t.mass_below, window.z_low - far, window.z_low + kCutBand);
 }
 
@@ -142,7 +142,7 @@ TorsoCacheEntry add_torso(const TorsoCase& t, Case& c) {
   }
   TorsoCacheEntry entry;
   try {
-    entry = ensure_torso_mesh(t.data, *resolution, t.cache);
+    entry = ensure_torso_mesh(t.data, *resolution, t.cache, t.top);
   } catch (const InputError& e) {
     InputLocation where = t.where;
     where.key = e.where().key.empty() ? "torso" : e.where().key;

@@ -309,6 +309,8 @@ struct TorsoCase {
   // How the soft tissue meets the parts under it: "bonded" (shared nodes) or "kinematic" (its own
   // nodes, sliding on them through frictionless kinematic pairs; seed 001 slides it).
   std::string soft_tissue_contact = "bonded";
+  real top = 1.265;    // m, the window's top cut (BodyParts3D frame; 1.265: the top of T6, the
+                       // torso's kTorsoDefaultTop)
   real mass_above = 0; // kg on the top cut with support = "free": head, neck, arms, upper trunk
   real mass_below = 0; // kg on the bottom cut: pelvis, lower trunk, legs
   InputLocation where;

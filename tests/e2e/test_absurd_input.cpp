@@ -4,6 +4,7 @@
 #include "app/cli.hpp"
 #include "tests/support/case_texts.hpp"
 #include "tests/support/run_executable.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -37,18 +38,11 @@ const std::string bar_block =
 
 class AbsurdInputTest : public ::testing::Test {
 protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("blunt_absurd_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    out_dir_ = dir_ / "result";
-  }
+  // The read-only folder of the last test below is made writable again before the scratch
+  // folder is removed with everything in it.
   void TearDown() override {
     std::error_code ec;
     fs::permissions(dir_ / "locked", fs::perms::owner_all, ec);
-    fs::remove_all(dir_);
   }
 
   std::string write_case(const std::string& text) const {
@@ -82,7 +76,9 @@ protected:
     return run_output;
   }
 
-  fs::path dir_, out_dir_;
+  const testing::ScratchFolder scratch_{
+      "absurd_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())};
+  const fs::path dir_ = scratch_.path, out_dir_ = dir_ / "result";
 };
 
 // Used to end in an uncaught Gmsh exception thrown inside Gmsh's OpenMP surface meshing (exit

@@ -5,6 +5,7 @@
 #include "model/core/sha256.hpp"
 #include "model/materials/law_registry.hpp"
 #include "tests/support/case_texts.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -13,7 +14,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <sys/wait.h>
-#include <unistd.h>
 
 namespace blunt {
 namespace {
@@ -56,16 +56,6 @@ struct CliResult {
 
 class BadInputTest : public ::testing::Test {
 protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("blunt_e2e_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    out_dir_ = dir_ / "result";
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string write(const std::string& name, const std::string& text) const {
     std::ofstream(dir_ / name, std::ios::binary) << text;
     return (dir_ / name).string();
@@ -100,7 +90,9 @@ protected:
     expect_nothing_written();
   }
 
-  fs::path dir_, out_dir_;
+  const testing::ScratchFolder scratch_{
+      "e2e_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())};
+  const fs::path dir_ = scratch_.path, out_dir_ = dir_ / "result";
   std::string case_path_;
 };
 

@@ -6,13 +6,13 @@
 // is an error naming the file, the row or key and the column, exit 2, and nothing written (no
 // output folder, no cache).
 #include "../support/crushed_block_set.hpp"
+#include "../support/scratch_folder.hpp"
 #include "app/cli.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sstream>
-#include <unistd.h>
 
 namespace blunt {
 namespace {
@@ -48,10 +48,8 @@ class CalibrateBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(CalibrateBadInput, IsAnErrorNamingThePlaceAndWritesNothing) {
   const BadInput& b = GetParam();
-  const fs::path dir = fs::temp_directory_path() /
-                       ("blunt_calibrate_bad_" + b.name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const testing::ScratchFolder scratch("calibrate_bad_" + b.name);
+  const fs::path& dir = scratch.path;
   testing::write_crushed_block_set(dir);
   testing::write_crushed_block_curve_set(dir);
   for (const auto& [name, text] : b.files)
@@ -68,7 +66,6 @@ TEST_P(CalibrateBadInput, IsAnErrorNamingThePlaceAndWritesNothing) {
     EXPECT_NE(err.str().find(e), std::string::npos) << "'" << e << "' not in: " << err.str();
   EXPECT_FALSE(fs::exists(dir / "out"));
   EXPECT_FALSE(fs::exists(dir / "out.runs"));
-  fs::remove_all(dir);
 }
 
 const std::string set = testing::crushed_block_calibration("", true);

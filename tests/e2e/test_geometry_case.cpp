@@ -4,6 +4,7 @@
 #include "app/case_file.hpp"
 #include "app/cli.hpp"
 #include "model/build/build_model.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -14,7 +15,6 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
-#include <unistd.h>
 
 namespace blunt {
 namespace {
@@ -26,15 +26,6 @@ const std::string liver_file =
 
 class GeometryCase : public ::testing::Test {
 protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("blunt_geometry_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // A case with one material (law and density as given) and the given [[part]] tables.
   std::string write_case(const std::string& law_and_density, const std::string& parts,
                          const std::string& extra = "") const {
@@ -46,7 +37,9 @@ protected:
     return path.string();
   }
 
-  fs::path dir_;
+  const testing::ScratchFolder scratch_{
+      "geometry_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())};
+  const fs::path dir_ = scratch_.path;
 };
 
 std::string liver_part(const std::string& name, const std::string& size, const std::string& more) {

@@ -2,6 +2,7 @@
 // strain threshold at a known time, and the outcome lands in report.json, injury.csv and the
 // summary line. Bad [injury] input is refused with exit 2 before anything is written.
 #include "../support/pulled_bar_case.hpp"
+#include "../support/scratch_folder.hpp"
 #include "app/cli.hpp"
 
 #include <cmath>
@@ -10,7 +11,6 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 namespace blunt {
 namespace {
@@ -38,11 +38,9 @@ struct BarRun {
   fs::path dir;
 };
 
-BarRun run_text(const std::string& text, const std::string& tag) {
-  const fs::path base =
-      fs::temp_directory_path() / ("blunt_injury_" + tag + "_" + std::to_string(::getpid()));
-  fs::remove_all(base);
-  fs::create_directories(base);
+// Runs the case text in `folder` (the caller's, removed when the test is done) into folder/out.
+BarRun run_text(const std::string& text, const testing::ScratchFolder& folder) {
+  const fs::path& base = folder.path;
   std::ofstream(base / "case.toml") << text;
   std::ostringstream out, err;
   const int code = run_cli(
@@ -51,8 +49,9 @@ BarRun run_text(const std::string& text, const std::string& tag) {
 }
 
 TEST(InjuryRun, PulledBarReachesTheThresholdWhenItsStretchSaysSo) {
+  const testing::ScratchFolder folder("injury_pulled");
   const BarRun r =
-      run_text(pulled_bar("[injury]\norgan = \"bar\"\nfracture_parts = [\"tab\"]\n"), "pulled");
+      run_text(pulled_bar("[injury]\norgan = \"bar\"\nfracture_parts = [\"tab\"]\n"), folder);
   ASSERT_EQ(r.code, exit_code::ok) << r.err;
   std::ifstream file(r.dir / "out" / "report.json");
   const nlohmann::json injury = nlohmann::json::parse(file)["injury"];
@@ -73,7 +72,6 @@ TEST(InjuryRun, PulledBarReachesTheThresholdWhenItsStretchSaysSo) {
   for (std::string line; std::getline(csv, line);)
     ++lines;
   EXPECT_EQ(lines, 1 + 181);
-  fs::remove_all(r.dir);
 }
 
 TEST(InjuryRun, AnUnknownOrganOrAPatternMatchingNothingIsRefusedBeforeAnythingIsWritten) {
@@ -83,12 +81,12 @@ TEST(InjuryRun, AnUnknownOrganOrAPatternMatchingNothingIsRefusedBeforeAnythingIs
            {"[injury]\norgan = \"bar\"\nstrain_threshold = 1.5\n", "strain_threshold"},
            {"[injury]\norgan = \"bar\"\nstrain_measure = \"almansi\"\n", "strain_measure"},
            {"[injury]\norgan = \"bar\"\nthreshold = 0.3\n", "threshold"}}) {
-    const BarRun r = run_text(pulled_bar(injury), "bad");
+    const testing::ScratchFolder folder("injury_bad");
+    const BarRun r = run_text(pulled_bar(injury), folder);
     EXPECT_EQ(r.code, exit_code::input) << injury;
     EXPECT_NE(r.err.find(message), std::string::npos) << injury << " gave: " << r.err;
     EXPECT_NE(r.err.find("case.toml"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(r.dir / "out")) << injury;
-    fs::remove_all(r.dir);
   }
 }
 

@@ -3,19 +3,19 @@
 #include "app/case_file.hpp"
 #include "model/data/model.hpp"
 #include "tests/support/model_cases.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 namespace blunt {
 namespace {
 
 TEST(MshCase, GroupsBecomePartsAndNodeSetsCanBeFixed) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("blunt_msh_case_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const testing::ScratchFolder scratch("msh_case");
+  const fs::path& dir = scratch.path;
   const fs::path mesh = fs::path(BLUNT_SOURCE_DIR) / "tests/data/cube_two_parts.msh";
   const fs::path case_file = dir / "case.toml";
   std::ofstream(case_file) << R"([run]
@@ -87,7 +87,6 @@ boundary = "floor"
     mean_fz += f / static_cast<real>(fz.size());
   EXPECT_GT(mean_fz, 0.5 * weight);
   EXPECT_LT(mean_fz, 1.5 * weight);
-  fs::remove_all(dir);
 }
 
 } // namespace

@@ -3,13 +3,13 @@
 #include "app/case_file.hpp"
 #include "app/cli.hpp"
 #include "model/build/build_model.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 namespace blunt {
 namespace {
@@ -84,9 +84,8 @@ TEST(PunchCase, FistStartsOnTheSkinOverTheAimPointWithThePresetMassAndSpeed) {
 }
 
 TEST(PunchCase, TheBlowPushesTheSkinAndReportsItsMomentumAndContactForce) {
-  const fs::path dir = fs::temp_directory_path() / ("blunt_punch_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const testing::ScratchFolder scratch("punch");
+  const fs::path& dir = scratch.path;
   std::ofstream(dir / "punch.toml") << slab_punch(good_punch);
   std::ostringstream out, err;
   ASSERT_EQ(
@@ -96,7 +95,6 @@ TEST(PunchCase, TheBlowPushesTheSkinAndReportsItsMomentumAndContactForce) {
       << err.str();
   std::ifstream file(dir / "out" / "report.json");
   const nlohmann::json r = nlohmann::json::parse(file);
-  fs::remove_all(dir);
   EXPECT_NEAR(r["punch"]["momentum_kg_m_s"].get<double>(), 1.33 * 8, 1e-12);
   EXPECT_EQ(r["punch"]["fist"], "untrained");
   // The fist meets the skin after 2 mm at 8 m/s (0.25 ms) and pushes it: a contact force of the

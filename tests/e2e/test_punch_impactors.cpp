@@ -6,6 +6,7 @@
 #include "app/cli.hpp"
 #include "model/build/build_model.hpp"
 #include "model/mesh/shape_mesher.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -13,7 +14,6 @@
 #include <gtest/gtest.h>
 #include <numbers>
 #include <sstream>
-#include <unistd.h>
 
 namespace blunt {
 namespace {
@@ -149,8 +149,8 @@ TEST(PunchImpactors, PendulumKeysOnAFistAndFistKeysOnAPendulumAreRefused) {
 // keep the hub's 23.4 kg x 4.3 m/s at every row (no stiffness, no support, no gravity).
 TEST(PunchImpactors, AHubOnAFreeSlabWithAnAddedMassKeepsTheMomentumOfTheBlow) {
   namespace fs = std::filesystem;
-  const fs::path out = fs::temp_directory_path() / ("blunt_hub_" + std::to_string(::getpid()));
-  fs::remove_all(out);
+  const testing::ScratchFolder scratch("hub");
+  const fs::path out = scratch.path / "out"; // not there yet: the run makes it
   std::ostringstream o, e;
   ASSERT_EQ(run_cli({"blunt", "run",
                      std::string(BLUNT_SOURCE_DIR) + "/cases/examples/hub_on_free_slab.toml", "-o",
@@ -186,7 +186,6 @@ TEST(PunchImpactors, AHubOnAFreeSlabWithAnAddedMassKeepsTheMomentumOfTheBlow) {
     last_hub = v[static_cast<size_t>(hub)];
     ++rows;
   }
-  fs::remove_all(out);
   EXPECT_GT(rows, 100);
   // By 20 ms the hub has given a good part of its momentum away.
   EXPECT_LT(-last_hub, 4.3 * 0.7);

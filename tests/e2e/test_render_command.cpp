@@ -51,12 +51,10 @@ protected:
   void SetUp() override {
     unsetenv("DISPLAY");
     std::string log;
-    dir_ = testing::run_rendered_bar("blunt_render_cmd", log);
+    dir_ = testing::run_rendered_bar(scratch_, log);
     ASSERT_FALSE(dir_.empty()) << log;
   }
-  void TearDown() override {
-    if (!dir_.empty()) fs::remove_all(dir_.parent_path());
-  }
+  const testing::ScratchFolder scratch_{"render_cmd"};
   fs::path dir_;
 };
 
@@ -75,7 +73,8 @@ TEST_F(RenderCommand, RunWritesTheDefaultFiguresAndTheReport) {
 
 TEST_F(RenderCommand, NoFiguresLeavesThemOut) {
   std::string log;
-  const fs::path bare = testing::run_rendered_bar("blunt_render_bare", log, {"--no-figures"});
+  const testing::ScratchFolder scratch("render_bare");
+  const fs::path bare = testing::run_rendered_bar(scratch, log, {"--no-figures"});
   ASSERT_FALSE(bare.empty()) << log;
   EXPECT_FALSE(fs::exists(bare / "figures"));
   EXPECT_FALSE(fs::exists(bare / "report.html"));
@@ -84,7 +83,6 @@ TEST_F(RenderCommand, NoFiguresLeavesThemOut) {
   EXPECT_EQ(render({bare.string(), "--figures"}, log), exit_code::ok) << log;
   EXPECT_TRUE(fs::is_regular_file(bare / "figures/organ_strain.png"));
   EXPECT_TRUE(fs::is_regular_file(bare / "report.html"));
-  fs::remove_all(bare.parent_path());
 }
 
 TEST_F(RenderCommand, TheBarFacingTheEyeShowsTheStrainOfItsStretch) {
@@ -165,9 +163,8 @@ TEST_F(RenderCommand, BadInputExitsTwoNamingTheProblemAndLeavesNoImage) {
 }
 
 TEST(RenderCommandInput, AFolderWithoutFramesExitsTwo) {
-  const fs::path empty =
-      fs::temp_directory_path() / ("blunt_render_empty_" + std::to_string(getpid()));
-  fs::create_directories(empty);
+  const testing::ScratchFolder scratch("render_empty");
+  const fs::path& empty = scratch.path;
   // Through the executable, as a user runs it, with no display.
   const auto r = testing::run_executable(
       {"/usr/bin/env", "-u", "DISPLAY", BLUNT_EXECUTABLE, "render", empty.string()},
@@ -179,7 +176,6 @@ TEST(RenderCommandInput, AFolderWithoutFramesExitsTwo) {
       {BLUNT_EXECUTABLE, "render", (empty / "nowhere").string()}, std::chrono::seconds(60));
   EXPECT_EQ(missing.exit_code, exit_code::input) << missing.output;
   EXPECT_NE(missing.output.find("does not exist"), std::string::npos) << missing.output;
-  fs::remove_all(empty);
 }
 
 } // namespace

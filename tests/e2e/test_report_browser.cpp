@@ -50,7 +50,8 @@ TEST(ReportInBrowser, ThePageRendersEveryImageLoadsNothingIsFetchedAndItShowsThe
   if (exe.empty())
     GTEST_SKIP() << "chromium is not installed (scripts/install-deps.sh installs it)";
   std::string log;
-  const fs::path dir = testing::run_rendered_bar("blunt_report_browser", log);
+  const testing::ScratchFolder scratch("report_browser");
+  const fs::path dir = testing::run_rendered_bar(scratch, log);
   ASSERT_FALSE(dir.empty()) << log;
   const fs::path profile = dir.parent_path() / "chromium-profile";
 
@@ -119,7 +120,6 @@ TEST(ReportInBrowser, ThePageRendersEveryImageLoadsNothingIsFetchedAndItShowsThe
     }
   EXPECT_GT(dark, 2000);
   EXPECT_GT(coloured, 10000);
-  fs::remove_all(dir.parent_path());
 }
 
 } // namespace

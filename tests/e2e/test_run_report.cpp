@@ -1,5 +1,6 @@
 // The `run` object of report.json accounts for the run's wall time phase by phase.
 #include "app/cli.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 #include <cstdlib>
 #include <filesystem>
@@ -8,7 +9,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -18,9 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(RunReport, PhaseSecondsArePresentNonNegativeAndWithinTheWallTime) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("blunt_run_report_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const testing::ScratchFolder scratch("run_report");
+  const fs::path dir = scratch.path / "out"; // not there yet: the run makes it
   std::ostringstream out, err;
   const int code =
       run_cli({"blunt", "run", std::string(BLUNT_SOURCE_DIR) + "/cases/examples/steel_bar.toml",
@@ -29,7 +28,6 @@ TEST(RunReport, PhaseSecondsArePresentNonNegativeAndWithinTheWallTime) {
   ASSERT_EQ(code, exit_code::ok) << err.str();
   std::ifstream file(dir / "report.json");
   const nlohmann::json run = nlohmann::json::parse(file)["run"];
-  fs::remove_all(dir);
   const nlohmann::json& phases = run["phase_seconds"];
   double sum = 0;
   for (const char* name :
@@ -46,9 +44,8 @@ TEST(RunReport, PhaseSecondsArePresentNonNegativeAndWithinTheWallTime) {
 // The blunt executable waits passively at OpenMP barriers unless the user chose a policy or a
 // spin count (app/main.cpp): the run's report says which policy it saw.
 std::string wait_policy_of_a_run(const std::vector<std::pair<const char*, const char*>>& env) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("blunt_wait_policy_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const testing::ScratchFolder scratch("wait_policy");
+  const fs::path dir = scratch.path / "out"; // not there yet: the run makes it
   std::string command = "env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT";
   for (const auto& [name, value] : env)
     command += std::string(" ") + name + "=" + value;
@@ -57,7 +54,6 @@ std::string wait_policy_of_a_run(const std::vector<std::pair<const char*, const 
   if (std::system(command.c_str()) != 0) return "run failed";
   std::ifstream file(dir / "report.json");
   const std::string policy = nlohmann::json::parse(file)["run"]["wait_policy"];
-  fs::remove_all(dir);
   return policy;
 }
 

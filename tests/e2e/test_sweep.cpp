@@ -2,6 +2,7 @@
 // records a deliberately broken one as failed while the others finish, tabulates the injury
 // outcomes, and resumes without rerunning finished cases. Overrides change exactly the key named.
 #include "../support/pulled_bar_case.hpp"
+#include "../support/scratch_folder.hpp"
 #include "app/case_file.hpp"
 #include "app/cli.hpp"
 #include "model/core/error.hpp"
@@ -11,7 +12,6 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 namespace blunt {
 namespace {
@@ -29,21 +29,7 @@ history_interval = "0.5 ms"
 organ = "bar"
 )");
 
-struct Folder {
-  fs::path path;
-  explicit Folder(const std::string& tag)
-      : path(fs::temp_directory_path() /
-             ("blunt_sweep_" + tag + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Folder() { fs::remove_all(path); }
-  void write(const std::string& name, const std::string& text) const {
-    std::ofstream(path / name) << text;
-  }
-};
-
-int sweep(const Folder& f, const std::string& file, std::string* out_text = nullptr,
+int sweep(const testing::ScratchFolder& f, const std::string& file, std::string* out_text = nullptr,
           std::string* err_text = nullptr) {
   std::ostringstream out, err;
   // --blunt: the cases must run in the blunt executable, never in this test binary (which would
@@ -68,7 +54,7 @@ values = [["0.5 m/s", 0, 0], ["-1000 m/s", 0, 0]]
 )";
 
 TEST(Sweep, RunsEveryCombinationRecordsTheBrokenOnesAndResumes) {
-  Folder f("grid");
+  const testing::ScratchFolder f("sweep_grid");
   f.write("bar.toml", bar_case);
   f.write("sweep.toml", two_axes);
   std::string out, err;
@@ -106,7 +92,7 @@ TEST(Sweep, RunsEveryCombinationRecordsTheBrokenOnesAndResumes) {
 }
 
 TEST(Sweep, EachCaseRunsWithItsOwnValue) {
-  Folder f("speed");
+  const testing::ScratchFolder f("sweep_speed");
   f.write("bar.toml", bar_case);
   f.write("sweep.toml", R"(case = "bar.toml"
 [[axis]]
@@ -125,7 +111,7 @@ values = [["0.2 m/s", 0, 0], ["0.5 m/s", 0, 0], ["0.8 m/s", 0, 0]]
 }
 
 TEST(Sweep, AnAxisNamingNoCaseParameterIsRefusedBeforeAnythingIsWritten) {
-  Folder f("bad");
+  const testing::ScratchFolder f("sweep_bad");
   f.write("bar.toml", bar_case);
   for (const auto& [axis, message] : std::vector<std::pair<std::string, std::string>>{
            {"key = \"run.end_tme\"\nvalues = [\"1 ms\"]", "names no case parameter"},

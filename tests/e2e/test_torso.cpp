@@ -7,6 +7,7 @@
 #include "model/anatomy/torso_cache.hpp"
 #include "model/build/build_model.hpp"
 #include "tests/support/model_cases.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -135,9 +136,8 @@ TEST(Torso, CoarseTorsoBuildsWithValidElementsPlausiblePartMassesAndNoOverlapsBe
 
 TEST(Torso, TheSecondBuildFindsTheMeshInTheCacheAndDoesNotMeshAgain) {
   if (!have_anatomy()) GTEST_SKIP() << "no anatomy data at " << BLUNT_ANATOMY_DATA_DIR;
-  const fs::path cache =
-      fs::temp_directory_path() / ("blunt_torso_cache_" + std::to_string(::getpid()));
-  fs::remove_all(cache);
+  const testing::ScratchFolder scratch("torso_cache");
+  const fs::path cache = scratch.path / "cache"; // not there yet: the first build makes it
   const TorsoResolution coarse = *torso_resolution("coarse");
   const TorsoCacheEntry first = ensure_torso_mesh(BLUNT_ANATOMY_DATA_DIR, coarse, cache.string());
   const TorsoCacheEntry second = ensure_torso_mesh(BLUNT_ANATOMY_DATA_DIR, coarse, cache.string());
@@ -149,7 +149,6 @@ TEST(Torso, TheSecondBuildFindsTheMeshInTheCacheAndDoesNotMeshAgain) {
   // Another preset is another entry.
   EXPECT_NE(torso_cache_key(BLUNT_ANATOMY_DATA_DIR, coarse),
             torso_cache_key(BLUNT_ANATOMY_DATA_DIR, *torso_resolution("default")));
-  fs::remove_all(cache);
 }
 
 // support = "free": nothing holds the window, and the rest of the body's mass rides on its two
@@ -317,9 +316,8 @@ TEST(Torso, TheShippedCoarseCaseRunsAFewStepsWithTheSpineHeldAndTheEnergyBalance
   if (!have_anatomy()) GTEST_SKIP() << "no anatomy data at " << BLUNT_ANATOMY_DATA_DIR;
   ::setenv("BLUNT_ANATOMY_DATA", BLUNT_ANATOMY_DATA_DIR, 1); // as the case's comment says
   ::setenv("BLUNT_CACHE", BLUNT_TEST_CACHE, 1);
-  const fs::path dir =
-      fs::temp_directory_path() / ("blunt_torso_run_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const testing::ScratchFolder scratch("torso_run");
+  const fs::path dir = scratch.path / "out"; // not there yet: the run makes it
   std::ostringstream out, err;
   const int code =
       run_cli({"blunt", "run", std::string(BLUNT_SOURCE_DIR) + "/cases/torso/torso_coarse.toml",
@@ -331,7 +329,6 @@ TEST(Torso, TheShippedCoarseCaseRunsAFewStepsWithTheSpineHeldAndTheEnergyBalance
   std::ifstream histories(dir / "histories.csv");
   std::string header;
   std::getline(histories, header);
-  fs::remove_all(dir);
   EXPECT_TRUE(report["run"]["completed"].get<bool>());
   EXPECT_GE(report["run"]["steps"].get<long>(), 5);
   EXPECT_LT(std::abs(report["run"]["energy_error"].get<double>()), 0.01);
@@ -346,9 +343,8 @@ TEST(Torso, ACoarseLateralPunchAt8MetresPerSecondRunsTo10MsBalancedAndGivesAnOut
   if (!have_anatomy()) GTEST_SKIP() << "no anatomy data at " << BLUNT_ANATOMY_DATA_DIR;
   ::setenv("BLUNT_ANATOMY_DATA", BLUNT_ANATOMY_DATA_DIR, 1);
   ::setenv("BLUNT_CACHE", BLUNT_TEST_CACHE, 1);
-  const fs::path dir =
-      fs::temp_directory_path() / ("blunt_torso_punch_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const testing::ScratchFolder scratch("torso_punch");
+  const fs::path dir = scratch.path / "out"; // not there yet: the run makes it
   std::ostringstream out, err;
   const int code = run_cli({"blunt", "run",
                             std::string(BLUNT_SOURCE_DIR) + "/cases/torso/punch_lateral_8ms.toml",
@@ -357,7 +353,6 @@ TEST(Torso, ACoarseLateralPunchAt8MetresPerSecondRunsTo10MsBalancedAndGivesAnOut
   ASSERT_EQ(code, 0) << err.str();
   std::ifstream file(dir / "report.json");
   const nlohmann::json r = nlohmann::json::parse(file);
-  fs::remove_all(dir);
   EXPECT_TRUE(r["run"]["completed"].get<bool>());
   EXPECT_NEAR(r["run"]["end_time"]["value"].get<double>(), 10e-3, 1e-12);
   EXPECT_LT(std::abs(r["run"]["energy_error"].get<double>()), 0.05);

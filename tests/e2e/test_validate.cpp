@@ -12,7 +12,6 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 namespace blunt {
 namespace {
@@ -20,8 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(Validate, ClosedFormSetComesBackWithItsKnownErrors) {
-  const fs::path dir = fs::temp_directory_path() / ("blunt_validate_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const testing::ScratchFolder scratch("validate");
+  const fs::path& dir = scratch.path;
   fs::create_directories(dir / "data");
   std::ofstream(dir / "data/flight.csv") << "# closed form: kinetic energy 1/2 m v^2\n"
                                             "id,mass_g,velocity_m_s,ke_J\n"
@@ -84,14 +83,11 @@ value = "body.kinetic_energy"
   EXPECT_NE(md.find("C & D, measured 1.000 / 0.510 (inputs 2.0 % apart, scatter floor 49.0 %)"),
             std::string::npos)
       << md;
-  fs::remove_all(dir);
 }
 
 TEST(Validate, MissingPlaceholderValueNamesTheTemplate) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("blunt_validate_bad_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const testing::ScratchFolder scratch("validate_bad");
+  const fs::path& dir = scratch.path;
   std::ofstream(dir / "t.csv") << "id,x\nA,1\n";
   std::ofstream(dir / "case.toml") << "title = \"{{speed}}\"\n";
   std::ofstream(dir / "set.toml")
@@ -105,7 +101,6 @@ TEST(Validate, MissingPlaceholderValueNamesTheTemplate) {
   EXPECT_NE(err.str().find("{{speed}}"), std::string::npos) << err.str();
   EXPECT_NE(err.str().find("case.toml"), std::string::npos) << err.str();
   EXPECT_FALSE(fs::exists(dir / "out"));
-  fs::remove_all(dir);
 }
 
 TEST(ValidationMetrics, ValueAtStrainIsInterpolatedFromFirstContact) {

@@ -12,6 +12,7 @@
 #include "app/cli.hpp"
 #include "app/csv_table.hpp"
 #include "calibrate/curve_rating.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -19,7 +20,6 @@
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 namespace blunt {
 namespace {
@@ -131,10 +131,8 @@ void write_curve(const fs::path& file, const std::vector<double>& t, const std::
 }
 
 TEST(ValidateCurves, TheModelsOwnCurveShiftedAndScaledComesBackWithItsKnownRating) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("blunt_validate_curves_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const testing::ScratchFolder scratch("validate_curves");
+  const fs::path& dir = scratch.path;
   std::string case_text = block_template;
   std::ofstream(dir / "block.case.toml") << case_text;
   // The model's own curve, from one run of the same case.
@@ -250,14 +248,11 @@ TEST(ValidateCurves, TheModelsOwnCurveShiftedAndScaledComesBackWithItsKnownRatin
   if (fs::exists(dir / "out/figures")) { // gnuplot installed
     EXPECT_TRUE(fs::exists(dir / "out/figures/curve_force_shifted.png"));
   }
-  fs::remove_all(dir);
 }
 
 TEST(ValidateCurves, AMissingCurveColumnNamesTheFileAndTheKey) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("blunt_validate_curves_bad_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const testing::ScratchFolder scratch("validate_curves_bad");
+  const fs::path& dir = scratch.path;
   std::ofstream(dir / "t.csv") << "id,mean_file\nA,m.csv\n";
   std::ofstream(dir / "m.csv") << "Time [ms];Force [kN]\n0;0\n1;2\n";
   std::ofstream(dir / "case.toml") << "title = \"x\"\n";
@@ -286,7 +281,6 @@ TEST(ValidateCurves, AMissingCurveColumnNamesTheFileAndTheKey) {
   EXPECT_NE(err2.str().find("x_unit"), std::string::npos) << err2.str();
   EXPECT_NE(err2.str().find("set.toml:"), std::string::npos) << err2.str();
   EXPECT_FALSE(fs::exists(dir / "out"));
-  fs::remove_all(dir);
 }
 
 } // namespace

@@ -3,23 +3,17 @@
 // lies at its value, and the same spec gives the same PNG bytes.
 #include "render/plot.hpp"
 #include "render/png_file.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 namespace blunt {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("blunt_plot_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
 
 cv::Vec3b hex_bgr(const std::string& hex) {
   const int v = std::stoi(hex.substr(1), nullptr, 16);
@@ -47,7 +41,8 @@ protected:
     if (!gnuplot_available())
       GTEST_SKIP() << "gnuplot is not installed (scripts/install-deps.sh installs gnuplot-nox)";
   }
-  void TearDown() override { fs::remove_all(scratch()); }
+  const testing::ScratchFolder scratch_{"plot"};
+  fs::path scratch() const { return scratch_.path; }
 };
 
 TEST_F(Plot, AKnownLineGoesThroughItsExpectedPixelsAndTheAxesSpanTheData) {
@@ -122,7 +117,8 @@ TEST(PlotWithoutGnuplot, AMissingProgramIsAClearErrorAndLeavesNoFile) {
   PlotSpec spec;
   spec.title = "t";
   spec.series.push_back({"s", {0, 1}, {0, 1}});
-  const fs::path png = scratch() / "none.png";
+  const testing::ScratchFolder scratch("plot");
+  const fs::path png = scratch.path / "none.png";
   try {
     write_plot(spec, png.string(), "", "/nonexistent/gnuplot");
     ADD_FAILURE() << "no error";
@@ -131,7 +127,6 @@ TEST(PlotWithoutGnuplot, AMissingProgramIsAClearErrorAndLeavesNoFile) {
   }
   EXPECT_FALSE(fs::exists(png));
   EXPECT_FALSE(fs::exists(png.string() + ".tmp"));
-  fs::remove_all(scratch());
 }
 
 } // namespace

@@ -3,10 +3,10 @@
 #include "app/validation_plots.hpp"
 #include "render/plot.hpp"
 #include "render/png_file.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 #include <filesystem>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 namespace blunt {
 namespace {
@@ -15,8 +15,8 @@ namespace fs = std::filesystem;
 
 TEST(ValidationPlots, OnePlotPerComparisonAndOneResidualPlotPerNumericCovariate) {
   if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed (gnuplot-nox)";
-  const fs::path dir = fs::temp_directory_path() / ("blunt_vplots_" + std::to_string(getpid()));
-  fs::remove_all(dir);
+  const testing::ScratchFolder scratch("vplots");
+  const fs::path dir = scratch.path / "validation"; // not there yet: the plots make it
   ValidationSet set;
   set.title = "drops";
   set.data.header = {"id", "speed", "label", "force"};
@@ -46,7 +46,6 @@ TEST(ValidationPlots, OnePlotPerComparisonAndOneResidualPlotPerNumericCovariate)
   }
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_NE(notes[0].find("'label': not a numeric column"), std::string::npos) << notes[0];
-  fs::remove_all(dir);
 }
 
 } // namespace

@@ -6,12 +6,12 @@
 
 #include "app/cli.hpp"
 #include "tests/support/pulled_bar_case.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 namespace blunt::testing {
 
@@ -32,14 +32,13 @@ organ = "bar"
 )");
 }
 
-// Runs the case into <tmp>/<name>_<pid>/out (removing what was there); returns that folder, or
-// an empty path with the run's messages in `log` when the run failed.
-inline std::filesystem::path run_rendered_bar(const std::string& name, std::string& log,
+// Runs the case into `folder`/out (the caller's ScratchFolder, which removes it all when the test
+// is done); returns that folder, or an empty path with the run's messages in `log` when the run
+// failed.
+inline std::filesystem::path run_rendered_bar(const ScratchFolder& folder, std::string& log,
                                               const std::vector<std::string>& extra = {}) {
   namespace fs = std::filesystem;
-  const fs::path root = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
-  fs::remove_all(root);
-  fs::create_directories(root);
+  const fs::path& root = folder.path;
   const fs::path case_file = root / "pulled_bar.toml";
   std::ofstream(case_file) << rendered_bar_case();
   std::vector<std::string> args{"blunt", "run", case_file.string(), "-o", (root / "out").string(),

@@ -1,6 +1,7 @@
 // Case-file parsing: a good case gives the right SI values and defaults. Bad input, one table
 // row per kind, is in test_case_file_errors.cpp.
 #include "../support/case_texts.hpp"
+#include "../support/scratch_folder.hpp"
 #include "app/case_file.hpp"
 #include "model/core/error.hpp"
 #include "model/core/sha256.hpp"
@@ -10,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 namespace blunt {
 namespace {
@@ -20,15 +20,6 @@ using namespace blunt::testing;
 
 class CaseFileTest : public ::testing::Test {
 protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("blunt_case_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string write(const std::string& name, const std::string& text) const {
     const fs::path p = dir_ / name;
     std::ofstream(p, std::ios::binary) << text;
@@ -37,7 +28,9 @@ protected:
 
   Case read(const std::string& text) { return read_case_file(write("case.toml", text)); }
 
-  fs::path dir_;
+  const ScratchFolder scratch_{
+      "case_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())};
+  const fs::path dir_ = scratch_.path;
 };
 
 TEST_F(CaseFileTest, GoodCaseGivesSiValues) {

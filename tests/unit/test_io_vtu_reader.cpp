@@ -3,6 +3,7 @@
 #include "model/io/vtu_reader.hpp"
 #include "model/io/vtu_writer.hpp"
 #include "tests/render/box_mesh.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -12,12 +13,6 @@ namespace blunt {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("blunt_vtu_reader_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
 
 testing::BoxScene moved_box() {
   testing::BoxScene s;
@@ -36,9 +31,11 @@ testing::BoxScene moved_box() {
 }
 
 TEST(VtuReader, ReadsBackExactlyWhatTheWriterWroteInBothEncodings) {
+  const testing::ScratchFolder scratch("vtu_reader");
   const testing::BoxScene s = moved_box();
   for (VtuEncoding enc : {VtuEncoding::base64, VtuEncoding::ascii}) {
-    const std::string path = scratch(enc == VtuEncoding::ascii ? "a.vtu" : "b.vtu").string();
+    const std::string path =
+        (scratch.path / (enc == VtuEncoding::ascii ? "a.vtu" : "b.vtu")).string();
     write_vtu(path, s.topology, s.frame, enc);
     const VtuFrame r = read_vtu(path);
     EXPECT_EQ(r.frame.time, s.frame.time);
@@ -58,7 +55,8 @@ TEST(VtuReader, ReadsBackExactlyWhatTheWriterWroteInBothEncodings) {
 }
 
 TEST(VtuReader, ReadsThePvdTimesAndFiles) {
-  const fs::path dir = scratch("pvd");
+  const testing::ScratchFolder scratch("vtu_reader");
+  const fs::path dir = scratch.path / "pvd";
   fs::create_directories(dir);
   PvdWriter pvd(dir.string(), "frames");
   pvd.add(0.0, "frame_0000.vtu");
@@ -70,9 +68,10 @@ TEST(VtuReader, ReadsThePvdTimesAndFiles) {
 }
 
 TEST(VtuReader, RefusesMissingTruncatedAndForeignFilesNamingThem) {
-  EXPECT_THROW(read_vtu(scratch("none.vtu").string()), VtuReadError);
+  const testing::ScratchFolder scratch("vtu_reader");
+  EXPECT_THROW(read_vtu((scratch.path / "none.vtu").string()), VtuReadError);
   const testing::BoxScene s = moved_box();
-  const std::string path = scratch("t.vtu").string();
+  const std::string path = (scratch.path / "t.vtu").string();
   write_vtu(path, s.topology, s.frame);
   std::string text;
   {
