@@ -170,7 +170,31 @@ CurveComparison read_curve_comparison(TableReader& t, const CsvTable& data) {
     if (c.sign != 1 && c.sign != -1)
       t.fail("sign", "expected 1 or -1", "write sign = -1 or leave it out");
   }
-  if (c.deflection) c.travel = t.required_string("travel", "plate.uz");
+  if (c.deflection) {
+    const auto columns = [&](const char* key) {
+      if (!t.holds_array(key)) return std::vector<std::string>{*t.string(key)};
+      std::vector<std::string> three = *t.string_list(key);
+      if (three.size() != 3)
+        t.fail(key, "expected one column or three (x, y, z)",
+               std::string("write ") + key + " = \"impactor.uz\" or " + key +
+                   " = [\"impactor.ux\", \"impactor.uy\", \"impactor.uz\"]");
+      if (c.force.size() != 3)
+        t.fail(key, "three columns are projected on `direction`, which needs three force columns",
+               "give force three columns and a direction, or one travel column");
+      return three;
+    };
+    if (!t.has("travel")) c.travel = {t.required_string("travel", "plate.uz")};
+    c.travel = columns("travel");
+    if (t.has("relative_to")) {
+      c.relative_to = columns("relative_to");
+      if (c.relative_to.size() != c.travel.size())
+        t.fail("relative_to", "relative_to needs as many columns as travel",
+               "give both one column or both three");
+    }
+  } else if (t.has("travel") || t.has("relative_to")) {
+    t.fail(t.has("travel") ? "travel" : "relative_to", "a travel is for x = \"deflection\"",
+           "remove it, or write x = \"deflection\"");
+  }
   c.cfc = t.quantity("cfc", dim::none).value_or(0.0);
   if (c.cfc < 0) t.fail("cfc", "a channel class is positive", "write e.g. cfc = 600 (SAE J211)");
   // The standard's 10 kHz (0.1 ms, clause 5) for time; 0.1 mm for deflection (our choice).

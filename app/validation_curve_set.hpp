@@ -41,9 +41,11 @@ struct CurveComparison {
   std::vector<std::string> force; // one histories column, or three (x, y, z) to project
   Vec3 direction = Vec3(0, 0, 1); // with three columns: the unit vector they are projected on
   double sign = 1;                // with one column
-  std::string travel;             // deflection: this column's change since first contact
-  double cfc = 0;                 // SAE J211 class of the simulated force; 0: unfiltered
-  calibrate::RatingGrid grid;     // evaluation interval and step (SI)
+  // Deflection: the change since first contact of one column, or of three (x, y, z) projected on
+  // `direction`, less the same of `relative_to` (the impactor's travel relative to the spine).
+  std::vector<std::string> travel, relative_to;
+  double cfc = 0;             // SAE J211 class of the simulated force; 0: unfiltered
+  calibrate::RatingGrid grid; // evaluation interval and step (SI)
   std::optional<CurveColumns> mean, runs, corridor, lower, upper;
   std::vector<std::optional<MeasuredCurves>> measured; // per data row (the rows that run)
 };

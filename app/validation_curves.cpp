@@ -26,6 +26,18 @@ std::vector<double> force_channel(const CurveComparison& c, const CsvTable& h) {
   return f;
 }
 
+// A travel channel: one column, or three projected on the comparison's direction.
+std::vector<double> projected(const CurveComparison& c, const CsvTable& h,
+                              const std::vector<std::string>& columns) {
+  if (columns.size() == 1) return h.numbers(columns[0]);
+  const std::vector<double> x = h.numbers(columns[0]), y = h.numbers(columns[1]),
+                            z = h.numbers(columns[2]);
+  std::vector<double> p(x.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p[i] = c.direction.x() * x[i] + c.direction.y() * y[i] + c.direction.z() * z[i];
+  return p;
+}
+
 // SAE J211-1 filtering (injury/cfc_filter.hpp) needs a uniform sample interval: the history rows
 // are resampled onto their mean interval first (they are written at a fixed output interval, so
 // this moves them by less than a solver step).
@@ -62,8 +74,14 @@ calibrate::Curve simulated_curve(const CurveComparison& c, const CsvTable& h) {
       if (std::isnan(force[i])) force[i] = raw[i];
   }
   if (!c.deflection) return calibrate::monotone({time, force});
-  // Deflection: the travel since first contact (the first row the raw force pushes).
-  const std::vector<double> travel = h.numbers(c.travel);
+  // Deflection: the travel since first contact (the first row the raw force pushes), relative to
+  // another channel where the comparison names one.
+  std::vector<double> travel = projected(c, h, c.travel);
+  if (!c.relative_to.empty()) {
+    const std::vector<double> base = projected(c, h, c.relative_to);
+    for (std::size_t i = 0; i < travel.size(); ++i)
+      travel[i] -= base[i];
+  }
   std::size_t first = 0;
   while (first < raw.size() && !(raw[first] > 0))
     ++first;
