@@ -10,23 +10,7 @@ namespace blunt {
 
 namespace {
 
-// The force along the comparison's channel: sign times one column, or the projection of three.
-std::vector<double> force_channel(const CurveComparison& c, const CsvTable& h) {
-  if (c.force.size() == 1) {
-    std::vector<double> f = h.numbers(c.force[0]);
-    for (double& v : f)
-      v *= c.sign;
-    return f;
-  }
-  const std::vector<double> fx = h.numbers(c.force[0]), fy = h.numbers(c.force[1]),
-                            fz = h.numbers(c.force[2]);
-  std::vector<double> f(fx.size());
-  for (std::size_t i = 0; i < f.size(); ++i)
-    f[i] = c.direction.x() * fx[i] + c.direction.y() * fy[i] + c.direction.z() * fz[i];
-  return f;
-}
-
-// A travel channel: one column, or three projected on the comparison's direction.
+// One column, or three projected on the comparison's direction (a force or a travel).
 std::vector<double> projected(const CurveComparison& c, const CsvTable& h,
                               const std::vector<std::string>& columns) {
   if (columns.size() == 1) return h.numbers(columns[0]);
@@ -36,6 +20,15 @@ std::vector<double> projected(const CurveComparison& c, const CsvTable& h,
   for (std::size_t i = 0; i < p.size(); ++i)
     p[i] = c.direction.x() * x[i] + c.direction.y() * y[i] + c.direction.z() * z[i];
   return p;
+}
+
+// The force along the comparison's channel: sign times one column, or the projection of three.
+std::vector<double> force_channel(const CurveComparison& c, const CsvTable& h) {
+  std::vector<double> f = projected(c, h, c.force);
+  if (c.force.size() == 1)
+    for (double& v : f)
+      v *= c.sign;
+  return f;
 }
 
 // SAE J211-1 filtering (injury/cfc_filter.hpp) needs a uniform sample interval: the history rows

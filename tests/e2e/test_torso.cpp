@@ -8,6 +8,7 @@
 #include "model/build/build_model.hpp"
 #include "tests/support/model_cases.hpp"
 #include "tests/support/scratch_folder.hpp"
+#include "tests/support/torso_case_text.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -29,10 +30,7 @@ bool have_anatomy() {
   return fs::is_directory(fs::path(BLUNT_ANATOMY_DATA_DIR) / "bp3d4");
 }
 
-std::string torso_case_text(const std::string& extra = "") {
-  return "[run]\nend_time = \"1 us\"\n[torso]\nresolution = \"coarse\"\ndata = \"" +
-         std::string(BLUNT_ANATOMY_DATA_DIR) + "\"\ncache = \"" + BLUNT_TEST_CACHE + "\"\n" + extra;
-}
+using testing::torso_case_text;
 
 const PartSummary& part(const ModelSummary& s, const std::string& name) {
   for (const PartSummary& p : s.parts)

@@ -5,6 +5,7 @@
 #include "app/case_file.hpp"
 #include "model/anatomy/torso_cache.hpp"
 #include "model/build/build_model.hpp"
+#include "tests/support/torso_case_text.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -13,11 +14,7 @@
 namespace blunt {
 namespace {
 
-std::string case_text(const std::string& torso_keys) {
-  return "[run]\nend_time = \"1 us\"\n[torso]\nresolution = \"coarse\"\ndata = \"" +
-         std::string(BLUNT_ANATOMY_DATA_DIR) + "\"\ncache = \"" + BLUNT_TEST_CACHE + "\"\n" +
-         torso_keys;
-}
+using testing::torso_case_text;
 
 real part_mass(const ModelSummary& s, const std::string& prefix) {
   real m = 0;
@@ -35,9 +32,10 @@ TEST(TorsoWindow, ATallerWindowReachesItsTopCutAndHoldsMoreOfTheRibCage) {
   EXPECT_EQ(torso_cache_key(BLUNT_ANATOMY_DATA_DIR, coarse),
             torso_cache_key(BLUNT_ANATOMY_DATA_DIR, coarse, kTorsoDefaultTop));
 
-  const Case usual = parse_case_text(case_text(""), "torso.toml");
+  const Case usual = parse_case_text(torso_case_text(""), "torso.toml");
   const Case tall = parse_case_text(
-      case_text("top = \"1.33 m\"\nsupport = \"free\"\nmass_above = \"12 kg\"\nmass_below = 0\n"),
+      torso_case_text(
+          "top = \"1.33 m\"\nsupport = \"free\"\nmass_above = \"12 kg\"\nmass_below = 0\n"),
       "torso.toml");
   const auto a = build_model(usual, nullptr), b = build_model(tall, nullptr);
   const ModelSummary &s = a->summary, &t = b->summary;
@@ -53,7 +51,7 @@ TEST(TorsoWindow, ATallerWindowReachesItsTopCutAndHoldsMoreOfTheRibCage) {
   // The upper body's mass lies on the nodes within 20 mm of the new cut, and only there: against
   // the same tall torso without it, node by node.
   const Case bare = parse_case_text(
-      case_text("top = \"1.33 m\"\nsupport = \"free\"\nmass_above = 0\nmass_below = 0\n"),
+      torso_case_text("top = \"1.33 m\"\nsupport = \"free\"\nmass_above = 0\nmass_below = 0\n"),
       "torso.toml");
   const auto c = build_model(bare, nullptr);
   ASSERT_EQ(c->mass.size(), b->mass.size());
