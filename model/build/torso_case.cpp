@@ -58,13 +58,36 @@ constexpr const char* kSoftTissue = "soft_tissue";
 // liver's own pairs (liver_<part>) already join it to the soft tissue. No-separation penalty
 // pairs with friction were tried and let soft-tissue nodes through the ribs and organs
 // (docs/torso.md, "Soft tissue on bone").
+// The small-strain Young's modulus of a case material, for ordering a kinematic pair: E of the
+// elastic and plastic laws, 6 (C10 + C01) of Mooney-Rivlin (incompressible limit); 0 where the law
+// has neither (then the default order stands).
+real small_strain_modulus(const Case& c, const std::string& material) {
+  const auto m = std::find_if(c.materials.begin(), c.materials.end(),
+                              [&](const MaterialCase& d) { return d.name == material; });
+  if (m == c.materials.end()) return 0;
+  const auto param = [&](const char* key) {
+    const auto v = m->params.find(key);
+    return v == m->params.end() ? 0.0 : v->second;
+  };
+  if (m->params.contains("E")) return param("E");
+  return 6 * (param("C10") + param("C01"));
+}
+
 void add_soft_tissue_pairs(const TorsoCase& t, const TorsoManifest& manifest, Case& c) {
+  const real soft_tissue_modulus = small_strain_modulus(c, kSoftTissue);
   for (const std::string& other : manifest.soft_tissue_neighbours) {
     if (other == "liver") continue;
     ContactCase k;
     k.name = std::string(kSoftTissue) + "_" + other;
     k.part_a = kSoftTissue;
     k.part_b = other;
+    // A kinematic pair holds its first part's nodes on the second's faces, which should be the
+    // stiffer (docs/contact.md). The bones are; the seed's 5 kPa thoracic lump is a hundred times
+    // softer than the soft tissue, and its faces, as the master, let soft-tissue nodes through
+    // at 4.4-6.8 m/s (cases/validation/README.md, "Viano 1989"): a lump softer than the soft
+    // tissue gives its nodes to the soft tissue's faces instead.
+    const real other_modulus = small_strain_modulus(c, torso_material_of(other));
+    if (other_modulus > 0 && other_modulus < soft_tissue_modulus) std::swap(k.part_a, k.part_b);
     k.method = ContactCase::Method::kinematic;
     k.where = t.where;
     c.contacts.push_back(k);

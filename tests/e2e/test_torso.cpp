@@ -260,11 +260,27 @@ TEST(Torso, ASlidingSoftTissueHasItsOwnNodesAndAPairWithEveryPartItTouched) {
   for (const ContactCase& k : sliding_case.contacts) {
     if (!k.name.starts_with("soft_tissue_")) continue;
     SCOPED_TRACE(k.name);
-    EXPECT_EQ(k.part_a, "soft_tissue"); // its nodes on the other part's faces
+    // The softer part's nodes on the stiffer part's faces: the soft tissue's (0.5 MPa) on the
+    // bones and the 13 MPa abdominal lump, the 5 kPa thoracic lump's on the soft tissue.
+    const std::string other = k.name.substr(std::string("soft_tissue_").size());
+    EXPECT_EQ(k.part_a, other == "thoracic_organs" ? other : "soft_tissue");
+    EXPECT_EQ(k.part_b, other == "thoracic_organs" ? "soft_tissue" : other);
     EXPECT_EQ(k.method, ContactCase::Method::kinematic);
     EXPECT_EQ(k.friction.static_coefficient, 0.0);
-    paired.insert(part_index_of(sliding_case, k.part_b));
+    paired.insert(part_index_of(sliding_case, other));
   }
+  // A softer abdominal lump (seed 001's liver modulus) turns its pair round as well.
+  const Case soft_lump_case =
+      parse_case_text(torso_case_text("soft_tissue_contact = \"kinematic\"\n") +
+                          "\n[[material]]\nname = \"abdominal_organs\"\nlaw = \"elastic\"\n"
+                          "density = \"1000 kg/m^3\"\nE = \"74.5 kPa\"\nnu = 0.4\n",
+                      "torso.toml");
+  const auto lump_pair =
+      std::find_if(soft_lump_case.contacts.begin(), soft_lump_case.contacts.end(),
+                   [](const ContactCase& k) { return k.name == "soft_tissue_abdominal_organs"; });
+  ASSERT_NE(lump_pair, soft_lump_case.contacts.end());
+  EXPECT_EQ(lump_pair->part_a, "abdominal_organs");
+  EXPECT_EQ(lump_pair->part_b, "soft_tissue");
   std::set<int> expected = face_neighbours(*bonded, st);
   expected.erase(part_index_of(bonded_case, "liver"));
   EXPECT_EQ(paired, expected);
