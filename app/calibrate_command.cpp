@@ -1,10 +1,20 @@
-// `blunt calibrate`: read and check everything, register every designed run (each case parsed
-// before anything runs), run what the cache lacks, then check the data, rank the covariates,
-// cross-validate each model, select, verify with solver runs at the fitted values, and write.
+// `blunt calibrate`, in named phases, as the solver's step has its own (docs/calibration.md):
+//   1. options       the set with the command line's choices, the output and cache folders
+//   2. baseline      the cases, their measurements and the baseline's runs at both resolutions
+//   3. designs       every candidate's designed runs, each case parsed before anything runs
+//   4. runs          what the cache lacks (again after each phase that adds runs)
+//   5. cases         covariates, errors before, and the cases dropped
+//   6. screening     the candidates against the baseline, then pairs on a partial winner: one
+//                    function for both passes
+//   7. verification  solver runs at the fitted values (and at each held-out fit, with curves)
+//   8. summary       the held-out residual ranked and scaled, the verdict's closing sentences
+// and then the report is written, staged, in one piece.
 #include "app/calibrate_command.hpp"
 
 #include "app/calibrate_outcome.hpp"
 #include "app/calibrate_report.hpp"
+#include "app/calibrate_residuals.hpp"
+#include "app/calibrate_verdict.hpp"
 #include "app/calibration_set.hpp"
 #include "app/case_overrides.hpp"
 #include "app/cli.hpp"
@@ -23,6 +33,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// What the phases share: the set as the command line leaves it, where things go, and what was
+// found so far.
+struct CalibrationJob {
+  CalibrationSet set;
+  fs::path out_dir, cache;
+  std::string executable;
+  int jobs = 1;
+  std::vector<size_t> rows;                  // data-table rows of the cases
+  std::vector<size_t> before, design_before; // per case: the baseline's runs, both resolutions
+  std::vector<std::vector<double>> measured; // [used case][target]
+  std::vector<std::vector<calibrate::FidelityCorrection>> correction; // [used case][target]
+  CalibrationOutcome o;
+};
+
 std::vector<double> start_values(const EffectSpec& e) {
   std::vector<double> v;
   for (const calibrate::Parameter& p : e.parameters)
@@ -39,66 +63,6 @@ std::vector<size_t> selected_rows(const CalibrationSet& set) {
       rows.push_back(r);
   }
   return rows;
-}
-
-// The covariates the set can give: names and units, then per case the values.
-void describe_covariates(const CalibrationSet& set, CalibrationOutcome& o) {
-  const CalibrationCovariates& c = set.covariates;
-  const bool height = !c.height_part.empty();
-  const auto add = [&](bool available, const char* name, const char* unit) {
-    if (!available) return;
-    o.covariate_names.push_back(name);
-    o.covariate_units.push_back(unit);
-  };
-  add(c.speed.has_value(), "impact_speed", "m/s");
-  add(c.speed && c.impactor_mass, "impactor_energy", "J");
-  add(c.speed && c.impactor_mass, "impactor_momentum", "kg m/s");
-  add(c.organ_mass.has_value(), "organ_mass", "kg");
-  add(c.speed && height, "strain_rate", "1/s");
-  add(c.peak_strain.has_value(), "peak_strain", "1");
-}
-
-void fill_covariates(const CalibrationSet& set, CalibrationCase& k, std::optional<double> h) {
-  const CalibrationCovariates& c = set.covariates;
-  const std::optional<double> v =
-      c.speed ? std::optional<double>(std::abs(column_value(set, k.row, *c.speed))) : std::nullopt;
-  if (v) k.covariates.push_back(*v);
-  if (v && c.impactor_mass) {
-    k.covariates.push_back(0.5 * *c.impactor_mass * *v * *v);
-    k.covariates.push_back(*c.impactor_mass * *v);
-  }
-  if (c.organ_mass) k.covariates.push_back(column_value(set, k.row, *c.organ_mass));
-  if (v && !c.height_part.empty()) k.covariates.push_back(h && *h > 0 ? *v / *h : NAN);
-  if (c.peak_strain) k.covariates.push_back(column_value(set, k.row, *c.peak_strain));
-  if (v && c.impactor_mass && c.peak_force && c.peak_strain && h)
-    k.check =
-        calibrate::check_work_bound({*c.impactor_mass, *v, column_value(set, k.row, *c.peak_force),
-                                     column_value(set, k.row, *c.peak_strain), *h});
-}
-
-// Column t of a [case][target] table.
-std::vector<double> column_of(const std::vector<std::vector<double>>& table, size_t t) {
-  std::vector<double> column;
-  for (const auto& row : table)
-    column.push_back(row[t]);
-  return column;
-}
-
-std::vector<std::vector<calibrate::CovariateEffect>>
-rank_residuals(const CalibrationOutcome& o, const std::vector<std::vector<double>>& errors) {
-  std::vector<calibrate::Covariate> covariates;
-  for (size_t k = 0; k < o.covariate_names.size(); ++k) {
-    calibrate::Covariate c{o.covariate_names[k], o.covariate_units[k], {}};
-    for (const size_t u : o.used)
-      c.values.push_back(o.cases[u].covariates[k]);
-    if (std::all_of(c.values.begin(), c.values.end(), [](double x) { return std::isfinite(x); }))
-      covariates.push_back(c);
-  }
-  std::vector<std::vector<calibrate::CovariateEffect>> ranking;
-  for (size_t t = 0; t < o.targets.size(); ++t) {
-    ranking.push_back(calibrate::rank_covariates(column_of(errors, t), covariates));
-  }
-  return ranking;
 }
 
 // Drops the cases where a run of the baseline failed: its start runs (at both resolutions) or a
@@ -133,222 +97,6 @@ bool check_designed_runs(const CalibrationRuns& runs, const CalibrationOutcome& 
         return false;
       }
   return true;
-}
-
-// A sentence naming the candidates set aside by check_designed_runs.
-std::string set_aside(const CalibrationOutcome& o) {
-  std::string names;
-  for (const CalibrationModel& m : o.models)
-    if (!m.not_analysed.empty())
-      names += (names.empty() ? "" : "; ") + m.name + ": " + m.not_analysed;
-  return names.empty() ? "" : " Not analysed, a designed run having failed: " + names + ".";
-}
-
-// Near-replicates among the used cases, by the validation set's template parameters (the inputs
-// every case is built from), with the baseline's own spread over each pair.
-void find_replicates(const CalibrationSet& set, CalibrationOutcome& o,
-                     const std::vector<std::vector<double>>& measured) {
-  std::vector<std::vector<double>> inputs;
-  for (const size_t u : o.used) {
-    std::vector<double>& in = inputs.emplace_back();
-    for (const TemplateParameter& p : set.validation.parameters)
-      if (!p.text) in.push_back(column_value(set, o.cases[u].row, {p.column, p.scale}));
-  }
-  o.replicate_tolerance = set.replicate_tolerance;
-  o.replicates = calibrate::near_replicate_floor(inputs, measured, set.replicate_tolerance);
-  for (const calibrate::NearReplicatePair& pair : o.replicates.pairs) {
-    std::vector<double>& spread = o.replicate_model_spread.emplace_back();
-    for (size_t t = 0; t < o.targets.size(); ++t)
-      spread.push_back(
-          calibrate::relative_difference(o.cases[o.used[pair.first]].before_simulated[t],
-                                         o.cases[o.used[pair.second]].before_simulated[t]));
-  }
-}
-
-// The power law of `values` [used case][target] on the scaling covariates, per target.
-std::vector<calibrate::PowerLaw> scaling_of(const CalibrationOutcome& o,
-                                            const std::vector<std::vector<double>>& values) {
-  std::vector<size_t> columns;
-  for (const std::string& name : o.scaling_covariates)
-    for (size_t k = 0; k < o.covariate_names.size(); ++k)
-      if (o.covariate_names[k] == name) columns.push_back(k);
-  std::vector<std::vector<double>> x;
-  for (const size_t u : o.used) {
-    std::vector<double>& row = x.emplace_back();
-    for (const size_t k : columns)
-      row.push_back(o.cases[u].covariates[k]);
-  }
-  std::vector<calibrate::PowerLaw> laws;
-  for (size_t t = 0; t < o.targets.size(); ++t) {
-    laws.push_back(calibrate::fit_power_law(column_of(values, t), x));
-  }
-  return laws;
-}
-
-// Values [used case][target] a model predicts, from its relative errors.
-std::vector<std::vector<double>> predicted_by(const CalibrationOutcome& o,
-                                              const std::vector<std::vector<double>>& errors) {
-  std::vector<std::vector<double>> v;
-  for (size_t i = 0; i < o.used.size(); ++i) {
-    std::vector<double>& row = v.emplace_back();
-    for (size_t t = 0; t < o.targets.size(); ++t)
-      row.push_back(o.cases[o.used[i]].measured[t] * (1 + errors[i][t]));
-  }
-  return v;
-}
-
-std::vector<std::vector<double>> measured_of(const CalibrationOutcome& o) {
-  std::vector<std::vector<double>> m;
-  for (const size_t u : o.used)
-    m.push_back(o.cases[u].measured);
-  return m;
-}
-
-std::string rms_text(const std::vector<std::vector<double>>& errors) {
-  double sum = 0;
-  size_t n = 0;
-  for (const auto& e : errors)
-    for (const double x : e) {
-      sum += x * x;
-      ++n;
-    }
-  char s[32];
-  std::snprintf(s, sizeof s, "%.1f %%", n ? 100 * std::sqrt(sum / n) : 0.0);
-  return s;
-}
-
-// Compares each candidate with its base, and decides (calibrate/effect_selection.hpp).
-void select(CalibrationOutcome& o, const std::vector<size_t>& candidates, size_t base) {
-  calibrate::SelectionOptions options{o.alpha};
-  int best = -1;
-  for (const size_t k : candidates) {
-    CalibrationModel& m = o.models[k];
-    m.improvement = calibrate::test_improvement(o.models[base].cv.held_out, m.cv.held_out, options);
-    m.bias = calibrate::test_bias(m.cv.held_out, options);
-    o.candidates_tried.push_back(k);
-    if (m.improvement.significant &&
-        (best < 0 || m.improvement.mean_score_after < o.models[best].improvement.mean_score_after))
-      best = static_cast<int>(k);
-  }
-  const CalibrationModel& b = o.models[base];
-  if (best < 0) {
-    o.unexplained = b.bias.biased;
-    o.verdict = b.bias.biased
-                    ? "Nothing in the library explains the residual: no candidate lowers the "
-                      "held-out error of " +
-                          b.name + " (" + rms_text(b.cv.held_out) +
-                          " RMS) beyond chance, and its held-out error is biased."
-                    : "No effect added: no candidate lowers the held-out error of " + b.name +
-                          " (" + rms_text(b.cv.held_out) +
-                          " RMS) beyond chance, and its residual shows no bias.";
-    return;
-  }
-  const CalibrationModel& m = o.models[best];
-  char p[32];
-  std::snprintf(p, sizeof p, "%.2g", m.improvement.p_value);
-  if (!m.bias.biased) {
-    o.chosen = best;
-    o.unexplained = false;
-    o.verdict = "Adopted " + m.name + ": it lowers the held-out error from " +
-                rms_text(b.cv.held_out) + " to " + rms_text(m.cv.held_out) +
-                " RMS (paired sign-flip p = " + p + ") and leaves no bias.";
-    return;
-  }
-  o.partial = best;
-  o.unexplained = true;
-  o.verdict = "Nothing in the library explains the residual: " + m.name +
-              " lowers the held-out error from " + rms_text(b.cv.held_out) + " to " +
-              rms_text(m.cv.held_out) + " RMS (p = " + p +
-              "), but its held-out error is still biased, so it explains part of the residual "
-              "at most and is not adopted.";
-}
-
-// A sentence for the verdict on each target where the final model's held-out mean absolute
-// error is no better than that of no model at all (calibrate::held_out_mean_errors).
-// A sentence per target and scaling covariate where the final model's exponent lies more than
-// two standard errors of the measured one away from it (calibrate/power_law.hpp): how the data
-// and the model scale differently, which is what a missing effect must change.
-std::string scaling_mismatch(const CalibrationOutcome& o) {
-  std::string s;
-  for (size_t t = 0; t < o.targets.size() && t < o.scaling_after.size(); ++t) {
-    const calibrate::PowerLaw &measured = o.scaling_measured[t], &model = o.scaling_after[t];
-    if (!measured.valid || !model.valid) continue;
-    for (size_t c = 0; c < o.scaling_covariates.size(); ++c) {
-      const double a = measured.exponents[c], se = measured.standard_errors[c],
-                   b = model.exponents[c];
-      if (!(std::abs(b - a) > 2 * se)) continue;
-      char text[300];
-      std::snprintf(text, sizeof text,
-                    " The measured %s goes as %s^%.2f +- %.2f, %s held out as %s^%.2f.",
-                    o.targets[t].c_str(), o.scaling_covariates[c].c_str(), a, se,
-                    o.after_model.c_str(), o.scaling_covariates[c].c_str(), b);
-      s += text;
-    }
-  }
-  return s;
-}
-
-std::string against_no_model(const CalibrationOutcome& o, const CalibrationModel& m) {
-  std::string s;
-  for (size_t t = 0; t < o.targets.size(); ++t) {
-    double model = 0, none = 0;
-    for (size_t i = 0; i < o.no_model_errors.size(); ++i) {
-      model += std::abs(m.cv.held_out[i][t]);
-      none += std::abs(o.no_model_errors[i][t]);
-    }
-    if (!(model >= none)) continue;
-    const double n = static_cast<double>(o.no_model_errors.size());
-    char text[200];
-    std::snprintf(text, sizeof text,
-                  " Held out, %s predicts %s no better than no model: %.1f %% mean absolute "
-                  "error against %.1f %% for the other cases' geometric mean.",
-                  m.name.c_str(), o.targets[t].c_str(), 100 * model / n, 100 * none / n);
-    s += text;
-  }
-  return s;
-}
-
-// An adopted model is the explanation only if its held-out residual follows no covariate (a
-// permutation p below alpha over the number of targets times covariates, Bonferroni) and no
-// parameter sits at a bound (where the data would push it further, unseen). Otherwise it
-// explains part of the residual at most, and is reported so.
-void check_adopted(CalibrationOutcome& o) {
-  const CalibrationModel& m = o.models[static_cast<size_t>(o.chosen)];
-  std::string why;
-  for (size_t p = 0; p < m.parameters.size(); ++p)
-    if (m.cv.all.u[p] < 1e-6 || m.cv.all.u[p] > 1 - 1e-6)
-      why += (why.empty() ? "" : "; ") + m.parameters[p].name + " sits at a bound";
-  size_t tests = 0;
-  for (const auto& r : o.ranking_after)
-    tests += r.size();
-  for (size_t t = 0; t < o.ranking_after.size(); ++t)
-    for (const calibrate::CovariateEffect& e : o.ranking_after[t])
-      if (e.p_value < o.alpha / static_cast<double>(std::max<size_t>(tests, 1))) {
-        char p[32];
-        std::snprintf(p, sizeof p, "%.2g", e.p_value);
-        why += (why.empty() ? "" : "; ") + std::string("its held-out ") + o.targets[t] +
-               " residual still follows " + e.name + " (p = " + p + ")";
-      }
-  if (why.empty()) return;
-  const CalibrationModel& base = o.models[o.base_of[static_cast<size_t>(o.chosen)]];
-  o.partial = o.chosen;
-  o.chosen = -1;
-  o.unexplained = true;
-  char p[32];
-  std::snprintf(p, sizeof p, "%.2g", m.improvement.p_value);
-  o.verdict = "Nothing in the library explains the residual: " + m.name +
-              " lowers the held-out error from " + rms_text(base.cv.held_out) + " to " +
-              rms_text(m.cv.held_out) + " RMS (paired sign-flip p = " + p +
-              ") without a bias of the mean, but " + why +
-              ", so it explains part of the residual at most and is not adopted.";
-}
-
-// The selection's winner, checked at once (check_adopted), so that a second effect is tried on
-// top of a candidate demoted there as on one whose residual stays biased.
-void check_chosen(CalibrationOutcome& o) {
-  if (o.chosen < 0) return;
-  o.ranking_after = rank_residuals(o, o.models[static_cast<size_t>(o.chosen)].cv.held_out);
-  check_adopted(o);
 }
 
 // The designed runs of a model, each case parsed now; a bad override names the effect too.
@@ -408,202 +156,282 @@ int job_count(const CalibrateOptions& o) {
   return o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
+// 1. Options: the set with the command line's choices.
+CalibrationJob read_options(const CalibrateOptions& options) {
+  CalibrationJob job;
+  CalibrationSet& set = job.set;
+  set = read_calibration_set(options.set_path, options.data_file);
+  select_effects(set, options.effects);
+  if (options.levels > 0) set.levels = options.levels;
+  if (options.max_effects > 0) set.max_effects = options.max_effects;
+  if (!options.surrogate.empty()) set.surrogate = *surrogate_kind(options.surrogate);
+  // --set: on every run, as fixed keys of the baseline ahead of its own.
+  std::vector<CaseOverride> fixed;
+  for (const std::string& o : options.overrides)
+    fixed.push_back(parse_override(o));
+  set.baseline.set.insert(set.baseline.set.begin(), fixed.begin(), fixed.end());
+  // --design-set: on the designed runs only, after the set's [design] keys.
+  for (const std::string& o : options.design_overrides)
+    set.design.set.push_back(parse_override(o));
+  job.out_dir = options.output_dir.empty() ? fs::path("out") / fs::path(options.set_path).stem()
+                                           : fs::path(options.output_dir);
+  job.cache = options.cache_dir.empty() ? fs::path(job.out_dir.string() + ".runs")
+                                        : fs::path(options.cache_dir);
+  job.executable = options.executable.empty() ? "/proc/self/exe" : options.executable;
+  job.jobs = job_count(options);
+  job.o.command = options.command_line;
+  job.o.alpha = set.alpha;
+  for (const CalibrationTarget& t : set.targets)
+    job.o.targets.push_back(t.name);
+  describe_covariates(set, job.o);
+  job.rows = selected_rows(set);
+  return job;
+}
+
+// 2. Baseline: each case with its measurements, and the baseline at its start values at the
+// set's resolution ("before") and at the designed runs' (the same run when the set has no
+// [design]).
+void register_baseline(CalibrationJob& job, CalibrationRuns& runs) {
+  const CalibrationSet& set = job.set;
+  const std::vector<CaseOverride> start =
+      effect_overrides(set.baseline, start_values(set.baseline));
+  for (size_t s = 0; s < job.rows.size(); ++s) {
+    CalibrationCase k;
+    k.row = job.rows[s];
+    k.slot = s;
+    k.id = set.validation.data.rows[k.row][set.validation.data.column(set.validation.id_column)];
+    for (const CalibrationTarget& t : set.targets) // checked when the set was read
+      k.measured.push_back(measured_value(set.validation, t, k.row).value_or(NAN));
+    job.o.cases.push_back(k);
+    job.before.push_back(runs.add(k.row, start));
+    job.design_before.push_back(register_design_baseline(set, runs, k.row, start));
+  }
+}
+
+// 3. Designs: the baseline model and the baseline with each candidate, every designed run
+// registered (and so parsed).
+void register_candidates(CalibrationJob& job, CalibrationRuns& runs) {
+  CalibrationOutcome& o = job.o;
+  o.models.push_back(make_model(job.set, {}, job.set.levels));
+  o.base_of.push_back(0);
+  for (const EffectSpec& e : job.set.effects) {
+    o.models.push_back(make_model(job.set, {&e}, job.set.levels));
+    o.base_of.push_back(0);
+  }
+  for (CalibrationModel& m : o.models)
+    register_checked(m, runs, job.rows, job.set.design);
+}
+
+// 4. Runs: every registered run the cache lacks.
+const RunTally& run_pending(CalibrationJob& job, CalibrationRuns& runs, std::ostream& out) {
+  job.o.tallies.push_back(runs.run(job.executable, job.jobs, out));
+  return job.o.tallies.back();
+}
+
+// 5. Cases: each case's covariates, its errors before, its correction between the resolutions,
+// and whether it is fitted (o.used).
+void read_cases(CalibrationJob& job, const CalibrationRuns& runs) {
+  const CalibrationSet& set = job.set;
+  CalibrationOutcome& o = job.o;
+  mark_failed_cases(runs, o.models[0], job.before, job.design_before, o);
+  for (CalibrationCase& k : o.cases) {
+    const CalibrationRun& r = runs[job.before[k.slot]];
+    const CalibrationRun& coarse = runs[job.design_before[k.slot]];
+    fill_covariates(set, k, r.height);
+    k.before_curves = r.curves;
+    for (size_t t = 0; t < o.targets.size(); ++t) {
+      const double sim = r.targets[t].value_or(NAN);
+      k.before_simulated.push_back(sim);
+      k.before_error.push_back((sim - k.measured[t]) / k.measured[t]);
+      k.design_simulated.push_back(coarse.targets[t].value_or(NAN));
+      k.correction.push_back(set.design.set.empty()
+                                 ? calibrate::FidelityCorrection{}
+                                 : calibrate::fidelity_correction(set.design.correction, sim,
+                                                                  k.design_simulated.back()));
+    }
+    if (k.dropped.empty() && set.compare == CalibrationSet::Compare::consistent && k.check &&
+        !k.check->consistent)
+      k.dropped = "inconsistent with the set-up as modelled (" + k.check->reason +
+                  "); the set compares consistent cases only";
+    if (k.dropped.empty()) o.used.push_back(k.slot);
+  }
+}
+
+// The data before any fit: the reference without a model, the replicates, the ranking of the
+// baseline's residual and how the measurements and the baseline scale.
+void describe_residual_before(CalibrationJob& job) {
+  CalibrationOutcome& o = job.o;
+  job.measured = measured_of(o);
+  o.no_model_errors = calibrate::held_out_mean_errors(job.measured);
+  find_replicates(job.set, o, job.measured);
+  std::vector<std::vector<double>> before_errors;
+  for (const size_t u : o.used)
+    before_errors.push_back(o.cases[u].before_error);
+  o.ranking_before = rank_residuals(o, before_errors);
+  for (const char* name : {"impactor_energy", "organ_mass"})
+    if (std::find(o.covariate_names.begin(), o.covariate_names.end(), name) !=
+        o.covariate_names.end())
+      o.scaling_covariates.emplace_back(name);
+  o.scaling_measured = scaling_of(o, job.measured);
+  o.scaling_before = scaling_of(o, predicted_by(o, before_errors));
+  job.correction = corrections_of(o);
+}
+
+// 6. Screening, one pass: each of `models` whose designed runs all worked is fitted under
+// cross-validation on its surrogates and compared with `base`; the winner is checked at once.
+// The first pass (on the baseline) decides even with no candidate left (then nothing is added);
+// a pass on top of a first effect with none left keeps the first pass's decision. Returns
+// whether the pass decided.
+enum class Pass { on_baseline, on_first_effect };
+
+bool screen(CalibrationJob& job, const CalibrationRuns& runs, const std::vector<size_t>& models,
+            size_t base, Pass pass) {
+  CalibrationOutcome& o = job.o;
+  std::vector<size_t> analysed;
+  for (const size_t k : models) {
+    if (!check_designed_runs(runs, o, o.models[k])) continue;
+    analyse_model(o.models[k], runs, o.used, job.measured, job.correction, job.set.surrogate);
+    analysed.push_back(k);
+  }
+  if (analysed.empty() && pass == Pass::on_first_effect) return false;
+  select_candidate(o, analysed, base);
+  check_chosen(o);
+  return true;
+}
+
+// The first pass: the baseline model fitted too (its own parameters, if any, and its bias),
+// then every candidate on top of it.
+void screen_candidates(CalibrationJob& job, const CalibrationRuns& runs) {
+  CalibrationOutcome& o = job.o;
+  analyse_model(o.models[0], runs, o.used, job.measured, job.correction, job.set.surrogate);
+  o.models[0].bias = calibrate::test_bias(o.models[0].cv.held_out, {job.set.alpha});
+  std::vector<size_t> candidates;
+  for (size_t k = 1; k < o.models.size(); ++k)
+    candidates.push_back(k);
+  screen(job, runs, candidates, 0, Pass::on_baseline);
+}
+
+// The second pass, with max_effects = 2: every other candidate on top of a partial winner, its
+// designed runs registered and run first.
+void screen_pairs(CalibrationJob& job, CalibrationRuns& runs, std::ostream& out) {
+  CalibrationOutcome& o = job.o;
+  if (o.partial < 0 || job.set.max_effects < 2) return;
+  const size_t first = static_cast<size_t>(o.partial);
+  const EffectSpec* e1 = o.models[first].parts.back();
+  std::vector<size_t> pairs;
+  for (const EffectSpec& e : job.set.effects) {
+    if (&e == e1) continue;
+    o.models.push_back(make_model(job.set, {e1, &e}, job.set.levels));
+    o.base_of.push_back(first);
+    register_checked(o.models.back(), runs, job.rows, job.set.design);
+    pairs.push_back(o.models.size() - 1);
+  }
+  run_pending(job, runs, out);
+  const std::string first_verdict = o.verdict;
+  o.partial = -1;
+  if (!screen(job, runs, pairs, first, Pass::on_first_effect)) {
+    o.partial = static_cast<int>(first);
+    return;
+  }
+  if (o.chosen < 0 && o.partial < 0) o.partial = static_cast<int>(first);
+  o.verdict = first_verdict + " " + o.verdict;
+}
+
+// The model the solver checks: the adopted one, else the best partial one; -1 for none.
+int final_model(const CalibrationOutcome& o) {
+  return o.chosen >= 0 ? o.chosen : o.partial;
+}
+
+// 7. Verification: solver runs at the fitted values of the final model and of a baseline with
+// parameters, at the set's resolution (with a [design], the check of the corrected coarse
+// surrogates too); with curves, the final model also at each case's held-out fit, its curve
+// rated on a run whose parameters never saw it.
+void verify(CalibrationJob& job, CalibrationRuns& runs, std::ostream& out) {
+  CalibrationOutcome& o = job.o;
+  const int last = final_model(o);
+  std::vector<size_t> to_verify;
+  if (last >= 0) to_verify.push_back(static_cast<size_t>(last));
+  if (!o.models[0].parameters.empty()) to_verify.push_back(0);
+  for (const size_t k : to_verify) {
+    CalibrationModel& m = o.models[k];
+    const std::vector<CaseOverride> ov = model_overrides(m, m.fitted);
+    for (const size_t u : o.used)
+      m.verify_runs.push_back(runs.add(o.cases[u].row, ov));
+  }
+  if (has_curves(job.set.validation) && last >= 0) {
+    CalibrationModel& m = o.models[static_cast<size_t>(last)];
+    for (size_t i = 0; i < o.used.size(); ++i)
+      m.held_out_runs.push_back(runs.add(
+          o.cases[o.used[i]].row, model_overrides(m, parameter_values(m, m.cv.u_without[i]))));
+  }
+  if (to_verify.empty()) return;
+  run_pending(job, runs, out);
+  for (const size_t k : to_verify) {
+    CalibrationModel& m = o.models[k];
+    for (size_t i = 0; i < o.used.size(); ++i) {
+      m.verified_errors.push_back(solver_errors(runs[m.verify_runs[i]], o.cases[o.used[i]]));
+      m.verified_curves.push_back(runs[m.verify_runs[i]].curves);
+    }
+    for (size_t i = 0; i < m.held_out_runs.size(); ++i) {
+      const CalibrationRun& r = runs[m.held_out_runs[i]];
+      m.held_out_solver_errors.push_back(solver_errors(r, o.cases[o.used[i]]));
+      m.held_out_curves.push_back(r.curves);
+    }
+  }
+}
+
+// 8. Summary: the final model's held-out residual ranked and scaled, and the verdict's closing
+// sentences.
+void summarise(CalibrationJob& job) {
+  CalibrationOutcome& o = job.o;
+  const int last = final_model(o);
+  const size_t after = last >= 0 ? static_cast<size_t>(last) : 0;
+  o.after_model = o.models[after].name;
+  o.ranking_after = rank_residuals(o, o.models[after].cv.held_out);
+  o.scaling_after = scaling_of(o, predicted_by(o, o.models[after].cv.held_out));
+  o.verdict += against_no_model(o, o.models[after]);
+  o.verdict += set_aside(o);
+  o.verdict += scaling_mismatch(o);
+}
+
 } // namespace
 
 int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::ostream& err) {
   return with_exit_codes(err, [&]() -> int {
     const auto start = std::chrono::steady_clock::now();
-    CalibrationSet set = read_calibration_set(options.set_path, options.data_file);
-    select_effects(set, options.effects);
-    if (options.levels > 0) set.levels = options.levels;
-    if (options.max_effects > 0) set.max_effects = options.max_effects;
-    if (!options.surrogate.empty()) set.surrogate = *surrogate_kind(options.surrogate);
-    // --set: on every run, as fixed keys of the baseline ahead of its own.
-    std::vector<CaseOverride> fixed;
-    for (const std::string& o : options.overrides)
-      fixed.push_back(parse_override(o));
-    set.baseline.set.insert(set.baseline.set.begin(), fixed.begin(), fixed.end());
-    // --design-set: on the designed runs only, after the set's [design] keys.
-    for (const std::string& o : options.design_overrides)
-      set.design.set.push_back(parse_override(o));
-    const fs::path out_dir = options.output_dir.empty()
-                                 ? fs::path("out") / fs::path(options.set_path).stem()
-                                 : fs::path(options.output_dir);
-    OutputDirectory dir(out_dir);
+    CalibrationJob job = read_options(options);
+    OutputDirectory dir(job.out_dir);
     dir.check_replaceable();
-    const fs::path cache = options.cache_dir.empty() ? fs::path(out_dir.string() + ".runs")
-                                                     : fs::path(options.cache_dir);
-    const std::string exe = options.executable.empty() ? "/proc/self/exe" : options.executable;
-    const int jobs = job_count(options);
-
-    CalibrationOutcome o;
-    o.command = options.command_line;
-    o.alpha = set.alpha;
-    for (const CalibrationTarget& t : set.targets)
-      o.targets.push_back(t.name);
-    describe_covariates(set, o);
-    const std::vector<size_t> rows = selected_rows(set);
-    CalibrationRuns runs(set, cache);
-    // The baseline at its start values, at the set's resolution ("before") and at the designed
-    // runs' (the same run when the set has no [design]).
-    std::vector<size_t> before, design_before;
-    for (size_t s = 0; s < rows.size(); ++s) {
-      CalibrationCase k;
-      k.row = rows[s];
-      k.slot = s;
-      k.id = set.validation.data.rows[k.row][set.validation.data.column(set.validation.id_column)];
-      for (const CalibrationTarget& t : set.targets) // checked when the set was read
-        k.measured.push_back(measured_value(set.validation, t, k.row).value_or(NAN));
-      o.cases.push_back(k);
-      const std::vector<CaseOverride> start =
-          effect_overrides(set.baseline, start_values(set.baseline));
-      before.push_back(runs.add(k.row, start));
-      design_before.push_back(register_design_baseline(set, runs, k.row, start));
-    }
-    o.models.push_back(make_model(set, {}, set.levels));
-    o.base_of.push_back(0);
-    for (const EffectSpec& e : set.effects) {
-      o.models.push_back(make_model(set, {&e}, set.levels));
-      o.base_of.push_back(0);
-    }
-    for (CalibrationModel& m : o.models)
-      register_checked(m, runs, rows, set.design);
+    CalibrationRuns runs(job.set, job.cache);
+    register_baseline(job, runs);
+    register_candidates(job, runs);
 
     // Everything is parsed: from here on, files are written.
-    fs::create_directories(cache);
-    out << set.title << ": " << rows.size() << " cases, " << o.models.size() - 1
-        << " candidate effects, " << runs.size() << " solver runs (cache " << cache.string()
-        << "), " << jobs << " at a time\n";
-    o.tallies.push_back(runs.run(exe, jobs, out));
-    out << "runs: " << o.tallies.back().cached << " from the cache, " << o.tallies.back().ran
-        << " run, " << o.tallies.back().failed << " failed\n";
+    fs::create_directories(job.cache);
+    out << job.set.title << ": " << job.rows.size() << " cases, " << job.o.models.size() - 1
+        << " candidate effects, " << runs.size() << " solver runs (cache " << job.cache.string()
+        << "), " << job.jobs << " at a time\n";
+    const RunTally& first = run_pending(job, runs, out);
+    out << "runs: " << first.cached << " from the cache, " << first.ran << " run, " << first.failed
+        << " failed\n";
 
-    mark_failed_cases(runs, o.models[0], before, design_before, o);
-    for (CalibrationCase& k : o.cases) {
-      const CalibrationRun& r = runs[before[k.slot]];
-      const CalibrationRun& coarse = runs[design_before[k.slot]];
-      fill_covariates(set, k, r.height);
-      k.before_curves = r.curves;
-      for (size_t t = 0; t < o.targets.size(); ++t) {
-        const double sim = r.targets[t].value_or(NAN);
-        k.before_simulated.push_back(sim);
-        k.before_error.push_back((sim - k.measured[t]) / k.measured[t]);
-        k.design_simulated.push_back(coarse.targets[t].value_or(NAN));
-        k.correction.push_back(set.design.set.empty()
-                                   ? calibrate::FidelityCorrection{}
-                                   : calibrate::fidelity_correction(set.design.correction, sim,
-                                                                    k.design_simulated.back()));
-      }
-      if (k.dropped.empty() && set.compare == CalibrationSet::Compare::consistent && k.check &&
-          !k.check->consistent)
-        k.dropped = "inconsistent with the set-up as modelled (" + k.check->reason +
-                    "); the set compares consistent cases only";
-      if (k.dropped.empty()) o.used.push_back(k.slot);
-    }
+    CalibrationOutcome& o = job.o;
+    read_cases(job, runs);
     if (o.used.size() < 3) {
       o.verdict = "Too few cases to calibrate: " + std::to_string(o.used.size()) + " of " +
                   std::to_string(o.cases.size()) + " remain (see the dropped cases).";
       o.models.resize(0);
     } else {
-      const std::vector<std::vector<double>> measured = measured_of(o);
-      o.no_model_errors = calibrate::held_out_mean_errors(measured);
-      find_replicates(set, o, measured);
-      std::vector<std::vector<double>> before_errors;
-      for (const size_t u : o.used)
-        before_errors.push_back(o.cases[u].before_error);
-      o.ranking_before = rank_residuals(o, before_errors);
-      for (const char* name : {"impactor_energy", "organ_mass"})
-        if (std::find(o.covariate_names.begin(), o.covariate_names.end(), name) !=
-            o.covariate_names.end())
-          o.scaling_covariates.emplace_back(name);
-      o.scaling_measured = scaling_of(o, measured);
-      o.scaling_before = scaling_of(o, predicted_by(o, before_errors));
-      const std::vector<std::vector<calibrate::FidelityCorrection>> correction = corrections_of(o);
-      std::vector<size_t> candidates;
-      for (size_t k = 0; k < o.models.size(); ++k) {
-        if (k > 0 && !check_designed_runs(runs, o, o.models[k])) continue;
-        analyse_model(o.models[k], runs, o.used, measured, correction, set.surrogate);
-        if (k > 0) candidates.push_back(k);
-      }
-      o.models[0].bias = calibrate::test_bias(o.models[0].cv.held_out, {set.alpha});
-      select(o, candidates, 0);
-      check_chosen(o);
-
-      // A second effect on top of a partial one.
-      if (o.partial >= 0 && set.max_effects >= 2) {
-        const size_t first = static_cast<size_t>(o.partial);
-        const EffectSpec* e1 = o.models[first].parts.back();
-        std::vector<size_t> pairs;
-        for (const EffectSpec& e : set.effects) {
-          if (&e == e1) continue;
-          o.models.push_back(make_model(set, {e1, &e}, set.levels));
-          o.base_of.push_back(first);
-          register_checked(o.models.back(), runs, rows, set.design);
-          pairs.push_back(o.models.size() - 1);
-        }
-        o.tallies.push_back(runs.run(exe, jobs, out));
-        std::vector<size_t> analysed;
-        for (const size_t k : pairs) {
-          if (!check_designed_runs(runs, o, o.models[k])) continue;
-          analyse_model(o.models[k], runs, o.used, measured, correction, set.surrogate);
-          analysed.push_back(k);
-        }
-        if (!analysed.empty()) {
-          const std::string first_verdict = o.verdict;
-          o.partial = -1;
-          select(o, analysed, first);
-          check_chosen(o);
-          if (o.chosen < 0 && o.partial < 0) o.partial = static_cast<int>(first);
-          o.verdict = first_verdict + " " + o.verdict;
-        }
-      }
-
-      // Solver runs at the fitted values of the adopted (or best partial) model, at the set's
-      // resolution: with a [design], the check of the corrected coarse surrogates too.
-      const int verify = o.chosen >= 0 ? o.chosen : o.partial;
-      std::vector<size_t> to_verify;
-      if (verify >= 0) to_verify.push_back(static_cast<size_t>(verify));
-      if (!o.models[0].parameters.empty()) to_verify.push_back(0);
-      for (const size_t k : to_verify) {
-        CalibrationModel& m = o.models[k];
-        const std::vector<CaseOverride> ov = model_overrides(m, m.fitted);
-        for (const size_t u : o.used)
-          m.verify_runs.push_back(runs.add(o.cases[u].row, ov));
-      }
-      // With curves, the final model also at each case's held-out fit: its curve rated on a run
-      // whose parameters never saw it.
-      const bool curves = has_curves(set.validation);
-      if (curves && verify >= 0) {
-        CalibrationModel& m = o.models[static_cast<size_t>(verify)];
-        for (size_t i = 0; i < o.used.size(); ++i)
-          m.held_out_runs.push_back(runs.add(
-              o.cases[o.used[i]].row, model_overrides(m, parameter_values(m, m.cv.u_without[i]))));
-      }
-      if (!to_verify.empty()) o.tallies.push_back(runs.run(exe, jobs, out));
-      for (const size_t k : to_verify) {
-        CalibrationModel& m = o.models[k];
-        for (size_t i = 0; i < o.used.size(); ++i) {
-          m.verified_errors.push_back(solver_errors(runs[m.verify_runs[i]], o.cases[o.used[i]]));
-          m.verified_curves.push_back(runs[m.verify_runs[i]].curves);
-        }
-        for (size_t i = 0; i < m.held_out_runs.size(); ++i) {
-          const CalibrationRun& r = runs[m.held_out_runs[i]];
-          m.held_out_solver_errors.push_back(solver_errors(r, o.cases[o.used[i]]));
-          m.held_out_curves.push_back(r.curves);
-        }
-      }
-      const size_t after = verify >= 0 ? static_cast<size_t>(verify) : 0;
-      o.after_model = o.models[after].name;
-      o.ranking_after = rank_residuals(o, o.models[after].cv.held_out);
-      o.scaling_after = scaling_of(o, predicted_by(o, o.models[after].cv.held_out));
-      o.verdict += against_no_model(o, o.models[after]);
-      o.verdict += set_aside(o);
-      o.verdict += scaling_mismatch(o);
+      describe_residual_before(job);
+      screen_candidates(job, runs);
+      screen_pairs(job, runs, out);
+      verify(job, runs, out);
+      summarise(job);
     }
     o.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const fs::path stage = dir.begin();
-    const std::string summary = write_calibration_results(stage, set, o);
+    const std::string summary = write_calibration_results(stage, job.set, o);
     dir.commit();
     out << summary << "results: " << dir.final_dir().string()
         << "/ (calibration.md, calibration.json, residuals.csv)\n";

@@ -370,23 +370,107 @@ void md_design(std::ostream& md, const CalibrationSet& set, const CalibrationOut
   }
 }
 
-void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutcome& o) {
-  md << "# Calibration: " << set.title << "\n\n";
-  if (!o.command.empty()) md << "Command: `" << o.command << "`\n\n";
-  md << "## Verdict\n\n" << o.verdict << "\n\n";
-  md << "Criterion (alpha = " << o.alpha << "): " << criterion
-     << "\n\nSurrogate: " << surrogate_text << ".\n\n";
-  md << "## Runs\n\n";
-  for (size_t p = 0; p < o.tallies.size(); ++p)
-    md << "- phase " << p + 1 << ": " << o.tallies[p].total << " solver runs, "
-       << o.tallies[p].cached << " from the cache, " << o.tallies[p].ran << " run in "
-       << f1(o.tallies[p].wall_seconds) << " s, " << o.tallies[p].failed << " failed\n";
-  md << "- whole calibration: " << f1(o.wall_seconds) << " s\n";
-  if (!set.design.set.empty())
-    md << "- the designed runs at the design's resolution (" << design_keys(set)
-       << "), the baseline before and the solver at the fit at the set's own\n";
-  md << "\n";
+// The report in sections, each writing its Markdown and its part of calibration.json side by
+// side. The Markdown follows the sections' order; calibration.json keeps its keys in the order
+// of kJsonKeys, whichever section fills them.
+struct Report {
+  std::ostream& md;
+  ordered_json& j;
+  const CalibrationSet& set;
+  const CalibrationOutcome& o;
+};
 
+constexpr const char* kJsonKeys[] = {"title",
+                                     "set",
+                                     "command",
+                                     "verdict",
+                                     "adopted",
+                                     "adopted_effects",
+                                     "partial",
+                                     "unexplained_residual",
+                                     "criterion",
+                                     "alpha",
+                                     "surrogate",
+                                     "targets",
+                                     "covariates",
+                                     "run_phases",
+                                     "wall_seconds",
+                                     "compare",
+                                     "design",
+                                     "cases",
+                                     "no_model_summary",
+                                     "near_replicates",
+                                     "scaling",
+                                     "before_summary",
+                                     "ranking_before",
+                                     "models",
+                                     "ranking_after",
+                                     "curves",
+                                     "provenance"};
+
+// The title, the verdict and how it was decided; what was fitted against what.
+void verdict_section(Report& r) {
+  const CalibrationOutcome& o = r.o;
+  r.md << "# Calibration: " << r.set.title << "\n\n";
+  if (!o.command.empty()) r.md << "Command: `" << o.command << "`\n\n";
+  r.md << "## Verdict\n\n" << o.verdict << "\n\n";
+  r.md << "Criterion (alpha = " << o.alpha << "): " << criterion
+       << "\n\nSurrogate: " << surrogate_text << ".\n\n";
+
+  ordered_json& j = r.j;
+  j["title"] = r.set.title;
+  j["set"] = r.set.file;
+  j["command"] = o.command;
+  j["verdict"] = o.verdict;
+  j["adopted"] = o.chosen >= 0 ? ordered_json(o.models[o.chosen].name) : ordered_json(nullptr);
+  ordered_json adopted_effects = ordered_json::array();
+  if (o.chosen >= 0)
+    for (size_t p = 1; p < o.models[o.chosen].parts.size(); ++p)
+      adopted_effects.push_back(o.models[o.chosen].parts[p]->name);
+  j["adopted_effects"] = adopted_effects;
+  j["partial"] = o.partial >= 0 ? ordered_json(o.models[o.partial].name) : ordered_json(nullptr);
+  j["unexplained_residual"] = o.unexplained;
+  j["criterion"] = criterion;
+  j["alpha"] = o.alpha;
+  j["surrogate"] = surrogate_text;
+  j["targets"] = o.targets;
+  ordered_json covariates = ordered_json::array();
+  for (size_t c = 0; c < o.covariate_names.size(); ++c)
+    covariates.push_back({{"name", o.covariate_names[c]}, {"unit", o.covariate_units[c]}});
+  j["covariates"] = covariates;
+}
+
+// The solver runs of each phase, from the cache or run, and the whole calibration's time.
+void runs_section(Report& r) {
+  const CalibrationOutcome& o = r.o;
+  r.md << "## Runs\n\n";
+  for (size_t p = 0; p < o.tallies.size(); ++p)
+    r.md << "- phase " << p + 1 << ": " << o.tallies[p].total << " solver runs, "
+         << o.tallies[p].cached << " from the cache, " << o.tallies[p].ran << " run in "
+         << f1(o.tallies[p].wall_seconds) << " s, " << o.tallies[p].failed << " failed\n";
+  r.md << "- whole calibration: " << f1(o.wall_seconds) << " s\n";
+  if (!r.set.design.set.empty())
+    r.md << "- the designed runs at the design's resolution (" << design_keys(r.set)
+         << "), the baseline before and the solver at the fit at the set's own\n";
+  r.md << "\n";
+
+  ordered_json runs = ordered_json::array();
+  for (const RunTally& t : o.tallies)
+    runs.push_back({{"runs", t.total},
+                    {"cached", t.cached},
+                    {"ran", t.ran},
+                    {"failed", t.failed},
+                    {"wall_seconds", t.wall_seconds}});
+  r.j["run_phases"] = runs;
+  r.j["wall_seconds"] = o.wall_seconds;
+}
+
+// Every case: the work-bound check of its measurements, whether it is fitted, and (in the JSON)
+// its measurements, the baseline's values and errors, covariates and design correction.
+void cases_section(Report& r) {
+  const CalibrationSet& set = r.set;
+  const CalibrationOutcome& o = r.o;
+  std::ostream& md = r.md;
   md << "## Cases and the data check\n\n"
      << "Work bound: the impactor's energy m v^2 / 2 against the most work the measured force "
         "could do over the measured compression of the organ as modelled, F eps h. Compared: "
@@ -409,9 +493,66 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
     }
     md << " | " << (k.dropped.empty() ? "yes" : "no: " + k.dropped) << " |\n";
   }
-  if (o.models.empty()) return;
-  md_replicates(md, o);
 
+  r.j["compare"] = set.compare == CalibrationSet::Compare::all ? "all" : "consistent";
+  if (!set.design.set.empty()) {
+    ordered_json keys = ordered_json::object();
+    for (const CaseOverride& d : set.design.set)
+      keys[d.key] = d.value;
+    r.j["design"] = {{"set", keys},
+                     {"correction", calibrate::correction_name(set.design.correction)}};
+  }
+  ordered_json cases = ordered_json::array();
+  for (const CalibrationCase& k : o.cases) {
+    ordered_json c = {{"id", k.id}, {"fitted", k.dropped.empty()}, {"dropped", k.dropped}};
+    ordered_json m = ordered_json::object(), s = ordered_json::object(), e = ordered_json::object(),
+                 cov = ordered_json::object();
+    for (size_t t = 0; t < o.targets.size(); ++t) {
+      m[o.targets[t]] = k.measured[t];
+      if (t < k.before_simulated.size() && std::isfinite(k.before_simulated[t])) {
+        s[o.targets[t]] = k.before_simulated[t];
+        e[o.targets[t]] = pct(k.before_error[t]);
+      }
+    }
+    for (size_t v = 0; v < k.covariates.size(); ++v)
+      if (std::isfinite(k.covariates[v])) cov[o.covariate_names[v]] = k.covariates[v];
+    c["measured"] = m;
+    c["before_simulated"] = s;
+    c["before_error_pct"] = e;
+    c["covariates"] = cov;
+    if (!set.design.set.empty() && k.dropped.empty()) {
+      ordered_json d = ordered_json::object();
+      for (size_t t = 0; t < o.targets.size(); ++t)
+        d[o.targets[t]] = {{"at_design_resolution", k.design_simulated[t]},
+                           {"scale", k.correction[t].scale},
+                           {"shift", k.correction[t].shift}};
+      c["design_correction"] = d;
+    }
+    if (k.check)
+      c["work_bound"] = {{"energy_J", k.check->energy},
+                         {"bound_J", k.check->work_bound},
+                         {"ratio", k.check->ratio},
+                         {"consistent", k.check->consistent},
+                         {"reason", k.check->reason},
+                         {"arrest_would_take_J", k.check->energy_not_absorbed},
+                         {"height_needed_m", k.check->height_needed},
+                         {"force_needed_N", k.check->force_needed}};
+    cases.push_back(c);
+  }
+  r.j["cases"] = cases;
+}
+
+// The near-replicates and the floor their scatter puts under any model.
+void replicates_section(Report& r) {
+  md_replicates(r.md, r.o);
+  r.j["near_replicates"] = replicates_json(r.o);
+}
+
+// The baseline's residual per case, the design's resolution against the set's, and what the
+// residual follows.
+void residual_before_section(Report& r) {
+  const CalibrationOutcome& o = r.o;
+  std::ostream& md = r.md;
   md << "\n## Residuals before (baseline at its start values)\n\n";
   md_per_target_header(md, o, "measured | simulated | error % |", "---:|---:|---:|");
   for (const size_t u : o.used) {
@@ -422,13 +563,26 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
          << f1(pct(k.before_error[t])) << " |";
     md << "\n";
   }
-  md_design(md, set, o);
+  md_design(md, r.set, o);
   md << "\n### What the residual follows (before)\n";
   md_ranking(md, o, o.ranking_before);
 
+  r.j["before_summary"] = summaries_json(o, before_errors(o));
+  r.j["ranking_before"] = ranking_json(o, o.ranking_before);
+}
+
+// Each model: its effects, fitted parameters, surrogate, comparison with its base and bias.
+void models_section(Report& r) {
+  const CalibrationOutcome& o = r.o;
+  std::ostream& md = r.md;
   md << "\n## Models\n\n";
+  ordered_json models = ordered_json::array();
   for (size_t k = 0; k < o.models.size(); ++k) {
     const CalibrationModel& m = o.models[k];
+    if (!m.analysed)
+      models.push_back({{"name", m.name}, {"analysed", false}, {"why", m.not_analysed}});
+    else
+      models.push_back(model_json(o, k));
     md << "### " << m.name << "\n\n";
     if (!m.analysed) {
       md << "Not analysed: " << m.not_analysed << ".\n\n";
@@ -477,7 +631,14 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
          << g4(m.bias.p_value[t]) << ")";
     md << (m.bias.biased ? " -- biased" : " -- no bias") << "\n\n";
   }
+  r.j["models"] = models;
+}
 
+// The error of every model before and after, against no model and the replicates' floor, and
+// per case for the final model.
+void errors_section(Report& r) {
+  const CalibrationOutcome& o = r.o;
+  std::ostream& md = r.md;
   md << "## Error before and after\n\n| model | target | cases | mean signed | mean absolute | "
         "RMS |\n|---|---|---:|---:|---:|---:|\n";
   md_summary_rows(md, o, "no model (the others' geometric mean), held out", o.no_model_errors);
@@ -512,7 +673,20 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
       md << "\n";
     }
   }
-  md_curves(md, set, o);
+  r.j["no_model_summary"] = summaries_json(o, o.no_model_errors);
+}
+
+// The curves' ratings before and after (app/calibrate_curve_report.hpp).
+void curves_section(Report& r) {
+  md_curves(r.md, r.set, r.o);
+  if (const ordered_json curves = curves_json(r.set, r.o); !curves.is_null())
+    r.j["curves"] = curves;
+}
+
+// What the final model's held-out residual follows, how the targets scale, and the figures.
+void residual_after_section(Report& r) {
+  const CalibrationOutcome& o = r.o;
+  std::ostream& md = r.md;
   md << "\n### What the held-out residual of " << o.after_model << " follows\n";
   md_ranking(md, o, o.ranking_after);
   md_scaling(md, o);
@@ -521,115 +695,42 @@ void write_md(std::ostream& md, const CalibrationSet& set, const CalibrationOutc
      << o.after_model << ").\n\n";
   for (const std::string& t : o.targets)
     md << "![" << t << " residual against the covariates](residual_" << t << ".png)\n";
+
+  r.j["ranking_after"] = {{"model", o.after_model}, {"ranking", ranking_json(o, o.ranking_after)}};
+  r.j["scaling"] = {
+      {"covariates", o.scaling_covariates},
+      {"measured", power_law_json(o, o.scaling_measured)},
+      {"before", power_law_json(o, o.scaling_before)},
+      {"after", {{"model", o.after_model}, {"laws", power_law_json(o, o.scaling_after)}}}};
 }
 
 } // namespace
 
 std::string write_calibration_results(const fs::path& dir, const CalibrationSet& set,
                                       const CalibrationOutcome& o) {
-  ordered_json j;
-  j["title"] = set.title;
-  j["set"] = set.file;
-  j["command"] = o.command;
-  j["verdict"] = o.verdict;
-  j["adopted"] = o.chosen >= 0 ? ordered_json(o.models[o.chosen].name) : ordered_json(nullptr);
-  ordered_json adopted_effects = ordered_json::array();
-  if (o.chosen >= 0)
-    for (size_t p = 1; p < o.models[o.chosen].parts.size(); ++p)
-      adopted_effects.push_back(o.models[o.chosen].parts[p]->name);
-  j["adopted_effects"] = adopted_effects;
-  j["partial"] = o.partial >= 0 ? ordered_json(o.models[o.partial].name) : ordered_json(nullptr);
-  j["unexplained_residual"] = o.unexplained;
-  j["criterion"] = criterion;
-  j["alpha"] = o.alpha;
-  j["surrogate"] = surrogate_text;
-  j["targets"] = o.targets;
-  ordered_json covariates = ordered_json::array();
-  for (size_t c = 0; c < o.covariate_names.size(); ++c)
-    covariates.push_back({{"name", o.covariate_names[c]}, {"unit", o.covariate_units[c]}});
-  j["covariates"] = covariates;
-  ordered_json runs = ordered_json::array();
-  for (const RunTally& t : o.tallies)
-    runs.push_back({{"runs", t.total},
-                    {"cached", t.cached},
-                    {"ran", t.ran},
-                    {"failed", t.failed},
-                    {"wall_seconds", t.wall_seconds}});
-  j["run_phases"] = runs;
-  j["wall_seconds"] = o.wall_seconds;
-  j["compare"] = set.compare == CalibrationSet::Compare::all ? "all" : "consistent";
-  if (!set.design.set.empty()) {
-    ordered_json keys = ordered_json::object();
-    for (const CaseOverride& d : set.design.set)
-      keys[d.key] = d.value;
-    j["design"] = {{"set", keys},
-                   {"correction", calibrate::correction_name(set.design.correction)}};
-  }
-  ordered_json cases = ordered_json::array();
-  for (const CalibrationCase& k : o.cases) {
-    ordered_json c = {{"id", k.id}, {"fitted", k.dropped.empty()}, {"dropped", k.dropped}};
-    ordered_json m = ordered_json::object(), s = ordered_json::object(), e = ordered_json::object(),
-                 cov = ordered_json::object();
-    for (size_t t = 0; t < o.targets.size(); ++t) {
-      m[o.targets[t]] = k.measured[t];
-      if (t < k.before_simulated.size() && std::isfinite(k.before_simulated[t])) {
-        s[o.targets[t]] = k.before_simulated[t];
-        e[o.targets[t]] = pct(k.before_error[t]);
-      }
-    }
-    for (size_t v = 0; v < k.covariates.size(); ++v)
-      if (std::isfinite(k.covariates[v])) cov[o.covariate_names[v]] = k.covariates[v];
-    c["measured"] = m;
-    c["before_simulated"] = s;
-    c["before_error_pct"] = e;
-    c["covariates"] = cov;
-    if (!set.design.set.empty() && k.dropped.empty()) {
-      ordered_json d = ordered_json::object();
-      for (size_t t = 0; t < o.targets.size(); ++t)
-        d[o.targets[t]] = {{"at_design_resolution", k.design_simulated[t]},
-                           {"scale", k.correction[t].scale},
-                           {"shift", k.correction[t].shift}};
-      c["design_correction"] = d;
-    }
-    if (k.check)
-      c["work_bound"] = {{"energy_J", k.check->energy},
-                         {"bound_J", k.check->work_bound},
-                         {"ratio", k.check->ratio},
-                         {"consistent", k.check->consistent},
-                         {"reason", k.check->reason},
-                         {"arrest_would_take_J", k.check->energy_not_absorbed},
-                         {"height_needed_m", k.check->height_needed},
-                         {"force_needed_N", k.check->force_needed}};
-    cases.push_back(c);
-  }
-  j["cases"] = cases;
+  ordered_json j = ordered_json::object();
+  for (const char* key : kJsonKeys)
+    j[key] = ordered_json(ordered_json::value_t::discarded);
+  std::ostringstream md;
+  Report r{md, j, set, o};
+  verdict_section(r);
+  runs_section(r);
+  cases_section(r);
   if (!o.models.empty()) {
-    j["no_model_summary"] = summaries_json(o, o.no_model_errors);
-    j["near_replicates"] = replicates_json(o);
-    j["scaling"] = {
-        {"covariates", o.scaling_covariates},
-        {"measured", power_law_json(o, o.scaling_measured)},
-        {"before", power_law_json(o, o.scaling_before)},
-        {"after", {{"model", o.after_model}, {"laws", power_law_json(o, o.scaling_after)}}}};
-    j["before_summary"] = summaries_json(o, before_errors(o));
-    j["ranking_before"] = ranking_json(o, o.ranking_before);
-    ordered_json models = ordered_json::array();
-    for (size_t k = 0; k < o.models.size(); ++k)
-      if (o.models[k].analysed)
-        models.push_back(model_json(o, k));
-      else
-        models.push_back(
-            {{"name", o.models[k].name}, {"analysed", false}, {"why", o.models[k].not_analysed}});
-    j["models"] = models;
-    j["ranking_after"] = {{"model", o.after_model}, {"ranking", ranking_json(o, o.ranking_after)}};
-    if (const ordered_json curves = curves_json(set, o); !curves.is_null()) j["curves"] = curves;
+    replicates_section(r);
+    residual_before_section(r);
+    models_section(r);
+    errors_section(r);
+    curves_section(r);
+    residual_after_section(r);
   }
   j["provenance"] = {{"version", version_string}, {"git", git_hash}};
+  for (const char* key : kJsonKeys)
+    if (j[key].is_discarded()) j.erase(key);
   write_json_file((dir / "calibration.json").string(), j);
   write_json_file((dir / "report.json").string(),
                   {{"calibration", "calibration.json"}, {"provenance", j["provenance"]}});
-  std::ofstream md(dir / "calibration.md");
-  write_md(md, set, o);
+  std::ofstream(dir / "calibration.md") << md.str();
   write_csv(dir / "residuals.csv", o);
   const std::string plots = o.models.empty() ? "" : write_residual_plots(dir, o);
 

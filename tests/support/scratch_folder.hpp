@@ -1,7 +1,9 @@
 // A fresh folder under the system's temporary directory, named by a tag and the process id, and
-// removed with everything in it when the test is done (also when an assertion fails).
+// removed with everything in it when the test is done (also when an assertion fails), unless the
+// environment sets BLUNT_KEEP_SCRATCH (to look at a test's files afterwards).
 #pragma once
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -17,7 +19,9 @@ struct ScratchFolder {
     std::filesystem::remove_all(path);
     std::filesystem::create_directories(path);
   }
-  ~ScratchFolder() { std::filesystem::remove_all(path); }
+  ~ScratchFolder() {
+    if (!std::getenv("BLUNT_KEEP_SCRATCH")) std::filesystem::remove_all(path);
+  }
   ScratchFolder(const ScratchFolder&) = delete;
   ScratchFolder& operator=(const ScratchFolder&) = delete;
   void write(const std::string& name, const std::string& text) const {
