@@ -4,7 +4,7 @@
 // Mesa's llvmpipe; LP_NUM_THREADS=1 keeps its rasteriser on one core, as docs/render.md reports.
 //   LP_NUM_THREADS=1 BLUNT_CACHE=build/torso-cache build/bench/blunt_bench
 //   --benchmark_filter=Render
-#include "app/case_file.hpp"
+#include "app/case/case_file.hpp"
 #include "model/build/build_model.hpp"
 #include "render/montage.hpp"
 #include "render/png_file.hpp"

@@ -23,6 +23,13 @@ set(allowed_injury ${model_below_build} injury)
 set(allowed_render ${model_below_build} injury render)
 # calibrate: the calibration loop's mathematics, unit-tested without the solver.
 set(allowed_calibrate model/core calibrate)
+# app/, in rooms (app/CMakeLists.txt): case -> output -> figures -> studies -> commands.
+set(model_all ${model_below_build} model/anatomy model/build)
+set(allowed_app_case     ${model_all} calibrate app/case)
+set(allowed_app_output   ${model_all} calibrate injury app/case app/output)
+set(allowed_app_figures  ${model_all} calibrate injury render app/case app/output app/figures)
+set(allowed_app_studies  ${allowed_app_figures} app/studies)
+set(allowed_app_commands ${allowed_app_studies} app/commands)
 
 
 if(NOT ROOT)
@@ -44,6 +51,8 @@ function(check_folder folder key)  # folder: path under ROOT; key: the allowed_<
         else()
           set(layer_name "model/${target_layer}")
         endif()
+      elseif(header MATCHES "^(app/[a-z_]+)/")
+        set(layer_name "${CMAKE_MATCH_1}")
       elseif(header MATCHES "^(app|injury|render|calibrate)/")
         set(layer_name "${CMAKE_MATCH_1}")
       else()
@@ -64,10 +73,14 @@ endforeach()
 check_folder(injury injury)
 check_folder(render render)
 check_folder(calibrate calibrate)
+foreach(room case output figures studies commands)
+  check_folder(app/${room} app_${room})
+endforeach()
 
 if(violations)
   list(JOIN violations "\n  " text)
   message(FATAL_ERROR "Upward includes (layers: core -> materials, elements -> data -> io -> "
-                      "mesh -> anatomy -> contact -> solver -> build -> injury -> render -> app):\n  ${text}\n"
+                      "mesh -> anatomy -> contact -> solver -> build -> injury -> render -> app: case -> output -> "
+                      "figures -> studies -> commands):\n  ${text}\n"
                       "Move the shared type down (model/data holds the data model) or the code up.")
 endif()

@@ -5,7 +5,7 @@
 // Sample runs:
 //   build/bench/blunt_reassess_injury out/default 0 10mm:sphere 15mm:bell
 //   (each argument after the folder: a radius in mm, 0 for element-wise, and :sphere or :bell)
-#include "app/result_dir.hpp"
+#include "app/figures/result_dir.hpp"
 #include "injury/injury_observer.hpp"
 
 #include <cstdio>

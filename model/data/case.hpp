@@ -1,4 +1,4 @@
-// The parsed, validated case: what app/case_file.cpp produces from a TOML file and what
+// The parsed, validated case: what app/case/case_file.cpp produces from a TOML file and what
 // model/build turns into a Model. Every value is in SI. Every entry keeps the location it came
 // from so that errors found while building (unknown part, inverted element) can still name the
 // file, line and key.

@@ -1,6 +1,7 @@
 // What the [injury] section of a case asks for: which part is the organ at risk and by what
-// strain threshold, which parts fracture, and the pressure reference. Read by app/case_injury.cpp
-// from its declarations (app/case_keys_injury.cpp), evaluated by injury/injury_observer.
+// strain threshold, which parts fracture, and the pressure reference. Read by
+// app/case/case_injury.cpp from its declarations (app/case/case_keys_injury.cpp), evaluated by
+// injury/injury_observer.
 #pragma once
 
 #include "model/core/types.hpp"

@@ -2,7 +2,7 @@
 // direction at a speed, aimed at a point inside it (the right hypochondrium in seed 001 Fig. 1
 // f-h). The impactor is seed 001's fist, or one of the pendulum impactors of the PMHS tests (a
 // flat-faced cylinder, a hub with a rounded edge, a bar across the blow) in free flight. The case
-// reader (app/case_punch.cpp) turns it into an ordinary rigid part, its contact with the skin,
+// reader (app/case/case_punch.cpp) turns it into an ordinary rigid part, its contact with the skin,
 // and a StrikeCase that places the impactor on the skin before the run.
 #pragma once
 

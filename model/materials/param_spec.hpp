@@ -1,6 +1,6 @@
 // Declaration of one key of a case file: a material parameter, a [run] setting, a contact
 // option, a geometry size, a part reference. The single place that drives case-file
-// validation (app/toml_reader.hpp reads a key through it), the input echo in report.json,
+// validation (app/case/toml_reader.hpp reads a key through it), the input echo in report.json,
 // `blunt help <section>` and the bounds a calibration may search within.
 #pragma once
 

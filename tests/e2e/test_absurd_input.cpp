@@ -1,7 +1,7 @@
 // End-to-end: absurd input, as a hostile new user tries it, gives the clean exit-2 error the
 // README promises (file, line, key, fix; nothing written) from the `blunt` executable itself,
 // never an abort, a question on the terminal or minutes of meshing.
-#include "app/cli.hpp"
+#include "app/commands/cli.hpp"
 #include "tests/support/case_texts.hpp"
 #include "tests/support/run_executable.hpp"
 #include "tests/support/scratch_folder.hpp"

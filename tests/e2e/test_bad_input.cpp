@@ -1,7 +1,7 @@
 // End-to-end: `blunt run` on bad input fails before writing anything, with a message that names
 // the file, the line, the key and a fix; on good input it writes a complete result; on an
 // unstable run it keeps the frames, says why in report.json and exits 3.
-#include "app/cli.hpp"
+#include "app/commands/cli.hpp"
 #include "model/core/sha256.hpp"
 #include "model/materials/law_registry.hpp"
 #include "tests/support/case_texts.hpp"

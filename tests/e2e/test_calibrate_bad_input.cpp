@@ -7,7 +7,7 @@
 // output folder, no cache).
 #include "../support/crushed_block_set.hpp"
 #include "../support/scratch_folder.hpp"
-#include "app/cli.hpp"
+#include "app/commands/cli.hpp"
 
 #include <filesystem>
 #include <fstream>

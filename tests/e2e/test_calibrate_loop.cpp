@@ -7,7 +7,7 @@
 // report an unexplained residual. A second call reuses every cached run.
 #include "../support/crushed_block_set.hpp"
 #include "../support/scratch_folder.hpp"
-#include "app/cli.hpp"
+#include "app/commands/cli.hpp"
 
 #include <chrono>
 #include <cmath>

@@ -3,7 +3,7 @@
 // designed runs are at another resolution ([design]), that resolution is coarser than the
 // template's (a larger element size of the same part), or the surrogates would cost more than
 // the runs they stand for.
-#include "app/calibration_set.hpp"
+#include "app/studies/calibration_set.hpp"
 #include "model/core/units.hpp"
 
 #include <algorithm>

@@ -1,8 +1,8 @@
 // Case files whose parts are imported surfaces and built-in shapes: the BodyParts3D liver scaled
 // to a mass and set down on z = 0, a rotated liver, a cube surface given by a relative path,
 // and a rigid cylinder (with a deformable plate beside it) run through `blunt run`.
-#include "app/case_file.hpp"
-#include "app/cli.hpp"
+#include "app/case/case_file.hpp"
+#include "app/commands/cli.hpp"
 #include "model/build/build_model.hpp"
 #include "tests/support/scratch_folder.hpp"
 

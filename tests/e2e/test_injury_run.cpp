@@ -3,7 +3,7 @@
 // summary line. Bad [injury] input is refused with exit 2 before anything is written.
 #include "../support/pulled_bar_case.hpp"
 #include "../support/scratch_folder.hpp"
-#include "app/cli.hpp"
+#include "app/commands/cli.hpp"
 
 #include <cmath>
 #include <filesystem>

@@ -2,8 +2,8 @@
 // 2.4 m/s): the boundary cap sliver Gmsh leaves on it (altitude 0.195 mm under 3.8-6.1 mm edges,
 // docs/kidney5_time_step.md) is gone, so the stable step is set by the regular tets (423 ns
 // before the 0.9 safety factor, measured on the frames) instead of the cap (73 ns).
-#include "app/case_file.hpp"
-#include "app/validation_set.hpp"
+#include "app/case/case_file.hpp"
+#include "app/studies/validation_set.hpp"
 #include "model/build/build_model.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 // A case built on a Gmsh mesh: two parts from two volume groups of one file (sharing nodes), a
 // length scale, and a fix on a named node set (a physical surface), run under gravity.
-#include "app/case_file.hpp"
+#include "app/case/case_file.hpp"
 #include "model/data/model.hpp"
 #include "tests/support/model_cases.hpp"
 #include "tests/support/scratch_folder.hpp"

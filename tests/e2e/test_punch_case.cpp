@@ -1,7 +1,7 @@
 // [punch]: the fist it adds has the preset's mass and the blow's velocity, starts `gap` short of
 // the skin on the line through the aim point, and strikes it; bad punch input is refused.
-#include "app/case_file.hpp"
-#include "app/cli.hpp"
+#include "app/case/case_file.hpp"
+#include "app/commands/cli.hpp"
 #include "model/build/build_model.hpp"
 #include "tests/support/scratch_folder.hpp"
 

@@ -2,8 +2,8 @@
 // asked, moving at the speed asked with its rotations locked, placed `gap` short of the skin on
 // the line through the aim point, with its face (a hub's rounded) square to the blow; a bar lies
 // across the blow. Their keys are refused on a fist and the fist's on them.
-#include "app/case_file.hpp"
-#include "app/cli.hpp"
+#include "app/case/case_file.hpp"
+#include "app/commands/cli.hpp"
 #include "model/build/build_model.hpp"
 #include "model/mesh/shape_mesher.hpp"
 #include "tests/support/scratch_folder.hpp"

@@ -1,6 +1,6 @@
 // `blunt run` writes its figures and report.html; `blunt render RESULT` draws them again from
 // the saved frames, at the strain the physics predicts; bad input exits 2 and leaves no image.
-#include "app/cli.hpp"
+#include "app/commands/cli.hpp"
 #include "render/colormap.hpp"
 #include "render/png_file.hpp"
 #include "render/video.hpp"

@@ -1,5 +1,5 @@
 // The `run` object of report.json accounts for the run's wall time phase by phase.
-#include "app/cli.hpp"
+#include "app/commands/cli.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 #include <cstdlib>
@@ -42,7 +42,7 @@ TEST(RunReport, PhaseSecondsArePresentNonNegativeAndWithinTheWallTime) {
 }
 
 // The blunt executable waits passively at OpenMP barriers unless the user chose a policy or a
-// spin count (app/main.cpp): the run's report says which policy it saw.
+// spin count (app/commands/main.cpp): the run's report says which policy it saw.
 std::string wait_policy_of_a_run(const std::vector<std::pair<const char*, const char*>>& env) {
   const testing::ScratchFolder scratch("wait_policy");
   const fs::path dir = scratch.path / "out"; // not there yet: the run makes it

@@ -3,8 +3,8 @@
 // outcomes, and resumes without rerunning finished cases. Overrides change exactly the key named.
 #include "../support/pulled_bar_case.hpp"
 #include "../support/scratch_folder.hpp"
-#include "app/case_file.hpp"
-#include "app/cli.hpp"
+#include "app/case/case_file.hpp"
+#include "app/commands/cli.hpp"
 #include "model/core/error.hpp"
 
 #include <filesystem>

@@ -2,8 +2,8 @@
 // non-overlapping parts of plausible masses and size for the seed 001 subject (adult male,
 // 175 cm, 75 kg), its mesh is cached, the soft tissue may slide, and the shipped case runs. The
 // anatomy is the repository's (cases/data/anatomy); the tests skip only where it was removed.
-#include "app/case_file.hpp"
-#include "app/cli.hpp"
+#include "app/case/case_file.hpp"
+#include "app/commands/cli.hpp"
 #include "model/anatomy/torso_cache.hpp"
 #include "model/build/build_model.hpp"
 #include "tests/support/model_cases.hpp"

@@ -2,7 +2,7 @@
 // above the default window, which ends at the top of T6). The taller torso reaches the new cut,
 // holds more of the rib cage, is its own cache entry, and a free body's upper mass sits on the
 // new cut.
-#include "app/case_file.hpp"
+#include "app/case/case_file.hpp"
 #include "model/anatomy/torso_cache.hpp"
 #include "model/build/build_model.hpp"
 #include "tests/support/torso_case_text.hpp"

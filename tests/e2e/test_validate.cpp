@@ -2,9 +2,9 @@
 // rigid body in free flight, 1/2 m v^2) comes back with zero error, a row whose measurement is
 // deliberately doubled comes back at exactly -50 %, and the summary statistics follow; the
 // at_strain comparison interpolates the value at the measured compression.
-#include "app/cli.hpp"
-#include "app/validation_metrics.hpp"
-#include "app/validation_set.hpp"
+#include "app/commands/cli.hpp"
+#include "app/studies/validation_metrics.hpp"
+#include "app/studies/validation_set.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 #include <filesystem>

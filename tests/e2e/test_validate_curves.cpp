@@ -9,8 +9,8 @@
 //   only, so the slope error is |1 - 0.8| / 0.8 and the measured peak 0.8 times blunt's; and the
 //   reported rating is what calibrate/curve_rating gives for those curves;
 // - force against deflection, the model's own loading branch: rating 1.
-#include "app/cli.hpp"
-#include "app/csv_table.hpp"
+#include "app/case/csv_table.hpp"
+#include "app/commands/cli.hpp"
 #include "calibrate/curve_rating.hpp"
 #include "tests/support/scratch_folder.hpp"
 

@@ -1,6 +1,6 @@
 // Validation plots: one simulated-against-measured plot per comparison and one residual plot per
 // numeric covariate; a column that is not numeric is named in a note instead.
-#include "app/validation_plots.hpp"
+#include "app/studies/validation_plots.hpp"
 #include "render/plot.hpp"
 #include "render/png_file.hpp"
 #include "tests/support/scratch_folder.hpp"

@@ -5,9 +5,9 @@
 // written in ms and kN with the data table that names the files.
 #pragma once
 
-#include "app/cli.hpp"
-#include "app/csv_table.hpp"
-#include "app/validation_curves.hpp"
+#include "app/case/csv_table.hpp"
+#include "app/commands/cli.hpp"
+#include "app/studies/validation_curves.hpp"
 #include "crushed_block_set.hpp"
 
 #include <array>

@@ -4,7 +4,7 @@
 // ln(1 + 0.5 m/s (18 - 1.3) ms / 20 mm) = 0.349, nearly uniform.
 #pragma once
 
-#include "app/cli.hpp"
+#include "app/commands/cli.hpp"
 #include "tests/support/pulled_bar_case.hpp"
 #include "tests/support/scratch_folder.hpp"
 

@@ -2,7 +2,7 @@
 // row per kind, is in test_case_file_errors.cpp.
 #include "../support/case_texts.hpp"
 #include "../support/scratch_folder.hpp"
-#include "app/case_file.hpp"
+#include "app/case/case_file.hpp"
 #include "model/core/error.hpp"
 #include "model/core/sha256.hpp"
 

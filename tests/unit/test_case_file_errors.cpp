@@ -2,7 +2,7 @@
 // of its message and the line it must point at. Every row also checks that the error names the
 // file, a line and a fix.
 #include "../support/case_texts.hpp"
-#include "app/case_file.hpp"
+#include "app/case/case_file.hpp"
 #include "model/core/error.hpp"
 
 #include <gtest/gtest.h>

@@ -1,14 +1,14 @@
-// The key declarations (app/case_keys.hpp) against what the parser accepts and what the input
+// The key declarations (app/case/case_keys.hpp) against what the parser accepts and what the input
 // echo writes, for every shipped case and one that gives every section: every key in a case file is
 // declared, every declared key of every section read is in the echo with its unit, range and
 // description, and an undeclared key is rejected in every table. Also the calibration bounds,
 // `blunt help <section>` and the defaults that case.hpp and the declarations share.
 #include "../support/every_section_case.hpp"
-#include "app/case_file.hpp"
-#include "app/case_keys.hpp"
-#include "app/cli.hpp"
-#include "app/input_echo.hpp"
-#include "app/validation_set.hpp"
+#include "app/case/case_file.hpp"
+#include "app/case/case_keys.hpp"
+#include "app/commands/cli.hpp"
+#include "app/output/input_echo.hpp"
+#include "app/studies/validation_set.hpp"
 #include "model/materials/law_registry.hpp"
 
 #include <algorithm>

@@ -1,10 +1,10 @@
-// The deflection of a force-deflection comparison (app/validation_curves.hpp): the impactor's
-// travel projected on the comparison's direction, less the spine's (Lebarbé 2012: the hub's
-// displacement relative to the spine), from the first row the force pushes. A hub that moves at
-// 5 m/s along -y against a linear spring, while the spine moves at 1 m/s the same way, gives
-// the spring's own line F = k (4 m/s) (t - t_contact) against the relative travel.
-#include "app/csv_table.hpp"
-#include "app/validation_curves.hpp"
+// The deflection of a force-deflection comparison (app/studies/validation_curves.hpp): the
+// impactor's travel projected on the comparison's direction, less the spine's (Lebarbé 2012: the
+// hub's displacement relative to the spine), from the first row the force pushes. A hub that moves
+// at 5 m/s along -y against a linear spring, while the spine moves at 1 m/s the same way, gives the
+// spring's own line F = k (4 m/s) (t - t_contact) against the relative travel.
+#include "app/case/csv_table.hpp"
+#include "app/studies/validation_curves.hpp"
 
 #include <gtest/gtest.h>
 #include <sstream>

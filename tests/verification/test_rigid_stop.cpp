@@ -2,7 +2,7 @@
 // body in free flight is arrested exactly at its travel, the stop takes its kinetic energy as
 // (negative) external work, and a plate stopped at a set compression of the block it strikes
 // compresses it no further and then rebounds freely.
-#include "app/case_file.hpp"
+#include "app/case/case_file.hpp"
 #include "model/build/build_model.hpp"
 #include "model/core/error.hpp"
 #include "tests/support/crushed_block_set.hpp"

@@ -1,0 +1,58 @@
+// Declarations of [torso] (model/data/case.hpp TorsoCase, docs/torso.md).
+#include "app/case/case_keys.hpp"
+#include "model/materials/param_builders.hpp"
+
+namespace blunt {
+namespace {
+
+using namespace key_builders;
+
+constexpr std::string_view resolution_choices[] = {"coarse", "default", "paper"};
+constexpr std::string_view liver_contact_choices[] = {"penalty", "kinematic", "tied"};
+constexpr std::string_view support_choices[] = {"held", "free"};
+constexpr std::string_view soft_tissue_contact_choices[] = {"bonded", "kinematic"};
+
+constexpr ParamSpec torso_specs[] = {
+    choice("resolution", resolution_choices, "coarse",
+           "mesh preset: coarse (tests, under 60k tetrahedra), default, paper (near seed 001's "
+           "1.7 million elements)"),
+    text("data", "$BLUNT_ANATOMY_DATA",
+         "folder holding bp3d4/ (BodyParts3D 4.0) and FMA7197_Liver-welded.obj, relative to the "
+         "case file"),
+    text("cache", "$BLUNT_CACHE, else $XDG_CACHE_HOME/blunt, else ~/.cache/blunt",
+         "folder of generated meshes, keyed by the SHA-256 of their inputs, relative to the case "
+         "file"),
+    choice("liver_contact", liver_contact_choices, "kinematic",
+           "method of the liver's frictionless pairs with its neighbours (docs/torso.md, "
+           "\"The liver's contacts\"): penalty (element stiffness), kinematic (impulses, no "
+           "stiffness, sliding), tied (bonded, no sliding)"),
+    choice("support", support_choices, "held",
+           "held: the lower spine fixed (seed 001); free: nothing fixed, the rest of the body's "
+           "mass on the window's top and bottom cuts (mass_above, mass_below), a free body as "
+           "the PMHS of the impact tests"),
+    choice("soft_tissue_contact", soft_tissue_contact_choices, "bonded",
+           "how the soft tissue meets the bones and organs under it (docs/torso.md, \"Soft "
+           "tissue on bone\"): bonded (shared nodes) or kinematic (its own nodes, sliding on them "
+           "through frictionless kinematic pairs, as seed 001 lets it slide)"),
+    // The data reach the top of T1 (1.377 m); below 1.15 m the window would cut the liver.
+    number("top", dim::length, closed(1.15, 1.37), 1.265,
+           "the height of the window's top cut in the BodyParts3D frame: 1.265 m is the top of T6 "
+           "(seed 001's window); higher takes more of the rib cage (the upper sternum and ribs "
+           "for a hub at the 4th intercostal space); with support = free lower mass_above to the "
+           "body above the new cut"),
+    // de Leva 1996 (J. Biomech. 29:1223-1230), male segment masses, of a 75 kg subject.
+    number("mass_above", dim::mass, non_negative, 18.6,
+           "with support = free: mass on the top cut, the head, neck, arms and upper trunk above "
+           "T6 (de Leva 1996: 6.94 + 2 x 4.94 + 7.98 % of 75 kg)"),
+    number("mass_below", dim::mass, non_negative, 38.2,
+           "with support = free: mass on the bottom cut, the pelvis, lower trunk and legs below "
+           "L3 (de Leva 1996: 11.17 + 2 x 19.86 % of 75 kg)"),
+};
+
+} // namespace
+
+std::span<const ParamSpec> torso_keys() {
+  return torso_specs;
+}
+
+} // namespace blunt

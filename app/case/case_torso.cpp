@@ -1,0 +1,69 @@
+// [torso]: the BodyParts3D torso (docs/torso.md), read through its declarations
+// (app/case/case_keys_torso.cpp). Reading it meshes the torso, or finds it in the cache, and adds
+// its materials, parts, held spine and liver contacts to the case (model/build/torso_case.hpp).
+//
+//   [torso]
+//   resolution = "coarse"                      # or "default", "paper"
+//   data = "../../../shared/data/anatomy"      # default: $BLUNT_ANATOMY_DATA
+//   cache = "cache"                            # default: $BLUNT_CACHE, ~/.cache/blunt
+#include "app/case/case_sections.hpp"
+#include "model/build/torso_case.hpp"
+
+#include <cstdlib>
+
+namespace blunt {
+namespace {
+
+std::string environment(const char* name) {
+  const char* v = std::getenv(name);
+  return v ? std::string(v) : std::string();
+}
+
+std::string default_cache() {
+  if (std::string c = environment("BLUNT_CACHE"); !c.empty()) return c;
+  if (std::string x = environment("XDG_CACHE_HOME"); !x.empty()) return x + "/blunt";
+  if (std::string h = environment("HOME"); !h.empty()) return h + "/.cache/blunt";
+  return ".blunt-cache";
+}
+
+std::string resolved(const std::string& path, const std::filesystem::path& case_dir) {
+  std::filesystem::path p(path);
+  if (p.is_relative()) p = case_dir / p;
+  return p.lexically_normal().string();
+}
+
+} // namespace
+
+void read_torso(TableReader& t, Case& c, const std::filesystem::path& case_dir) {
+  t.bind(torso_keys());
+  TorsoCase torso;
+  torso.where = t.where();
+  torso.resolution = t.string("resolution").value_or("coarse");
+  torso.liver_contact = t.choice("liver_contact", "liver contact method");
+  torso.support = t.choice("support", "torso support");
+  torso.top = t.number("top");
+  torso.mass_above = t.number("mass_above");
+  torso.mass_below = t.number("mass_below");
+  torso.soft_tissue_contact = t.choice("soft_tissue_contact", "soft tissue contact");
+  const std::optional<std::string> data = t.string("data");
+  if (data) {
+    torso.data = resolved(*data, case_dir);
+  } else {
+    torso.data = environment("BLUNT_ANATOMY_DATA");
+    if (torso.data.empty())
+      t.fail_missing("data", "[torso] has no data folder and BLUNT_ANATOMY_DATA is not set",
+                     "give data = \"<folder with bp3d4/ and FMA7197_Liver-welded.obj>\" or set "
+                     "BLUNT_ANATOMY_DATA");
+  }
+  const std::optional<std::string> cache = t.string("cache");
+  torso.cache = cache ? resolved(*cache, case_dir) : default_cache();
+  t.check_unknown_keys();
+  std::error_code ec;
+  if (!std::filesystem::is_directory(std::filesystem::path(torso.data) / "bp3d4", ec))
+    t.fail(data ? "data" : "", "anatomy folder '" + torso.data + "' has no bp3d4/ folder",
+           "point data (or BLUNT_ANATOMY_DATA) at shared/data/anatomy");
+  add_torso(torso, c);
+  c.torso = torso;
+}
+
+} // namespace blunt

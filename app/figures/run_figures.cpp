@@ -1,0 +1,96 @@
+#include "app/figures/run_figures.hpp"
+
+#include "app/figures/render_command.hpp"
+#include "app/figures/report_html.hpp"
+
+#include <algorithm>
+
+namespace blunt {
+namespace {
+
+bool has_part_like(const ResultDir& r, const std::string& prefix) {
+  return std::any_of(r.part_names.begin(), r.part_names.end(),
+                     [&](const std::string& n) { return n.rfind(prefix, 0) == 0; });
+}
+
+void add_map(const ResultDir& r, RenderOptions o, const std::string& stem,
+             const std::string& caption, RunFigures& out) {
+  o.output = (r.dir / "figures" / (stem + ".png")).string();
+  try {
+    render_to_file(r, o);
+    out.figures.push_back({"figures/" + stem + ".png", caption, "map"});
+  } catch (const std::exception& e) {
+    out.notes.push_back(stem + " left out: " + e.what());
+  }
+}
+
+} // namespace
+
+RunFigures write_run_figures(const ResultDir& r, const FigureSettings& s) {
+  RunFigures out;
+  RenderOptions base;
+  base.result_dir = r.dir.string();
+  base.size = std::to_string(s.width) + "x" + std::to_string(s.height);
+  base.camera = r.punch_direction ? "along_punch" : "anterior";
+  const std::string view = r.punch_direction ? "seen along the punch" : "seen from in front";
+  const std::string organ = r.organ;
+  if (!organ.empty()) {
+    RenderOptions o = base;
+    o.parts = {organ};
+    add_map(r, o, "organ_strain",
+            "Maximum principal strain of the " + organ + " at its peak-strain frame, " + view +
+                "; the threshold is marked on the colour bar.",
+            out);
+    if (has_part_like(r, "rib")) {
+      o.translucent = {"rib*"};
+      add_map(r, o, "organ_in_ribs",
+              "The " + organ + " inside the translucent ribs at the same frame.", out);
+      o.translucent.clear();
+    }
+    o.section = true;
+    add_map(r, o, "organ_section",
+            "Section of the " + organ +
+                " through its peak-strain element, normal to the impact direction.",
+            out);
+    o.section = false;
+    o.montage = 6;
+    add_map(r, o, "organ_montage",
+            "The " + organ + " at six times on one colour scale (time course).", out);
+  }
+  RenderOptions whole = base;
+  add_map(r, whole, "model_strain",
+          "The whole model" + std::string(r.punch_direction ? " with the fist" : "") +
+              " at the frame of the largest strain, " + view + ".",
+          out);
+  if (organ.empty()) {
+    whole.section = true;
+    add_map(r, whole, "model_section",
+            "Section through the peak-strain element, normal to the view.", out);
+    whole.section = false;
+    whole.montage = 6;
+    add_map(r, whole, "model_montage", "Six times on one colour scale (time course).", out);
+  }
+  try {
+    write_run_plots(r, s, out);
+  } catch (const std::exception& e) {
+    out.notes.push_back(std::string("plots left out: ") + e.what());
+  }
+  return out;
+}
+
+std::vector<std::string> write_figures_and_report(const std::filesystem::path& dir,
+                                                  const FigureSettings& settings) {
+  std::vector<std::string> warnings;
+  try {
+    const ResultDir result = open_result_dir(dir);
+    const RunFigures figures = write_run_figures(result, settings);
+    write_report_html(result, figures);
+    for (const std::string& n : figures.notes)
+      if (n.find("left out") != std::string::npos) warnings.push_back("figures: " + n);
+  } catch (const std::exception& e) {
+    warnings.push_back(std::string("figures and report.html not written: ") + e.what());
+  }
+  return warnings;
+}
+
+} // namespace blunt

@@ -1,0 +1,135 @@
+#include "app/studies/calibrate_runs.hpp"
+
+#include "app/case/case_file.hpp"
+#include "app/studies/validation_runner.hpp"
+#include "model/core/sha256.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace blunt {
+
+namespace fs = std::filesystem;
+
+CalibrationRuns::CalibrationRuns(const CalibrationSet& set, fs::path cache_dir)
+    : set_(set), cache_(std::move(cache_dir)) {}
+
+size_t CalibrationRuns::add(size_t row, const std::vector<CaseOverride>& overrides) {
+  CalibrationRun r;
+  r.row = row;
+  r.overrides = overrides;
+  r.text = expand_template(set_.validation, row);
+  r.sha256 = sha256_hex(parse_case_text(r.text, set_.validation.template_path, overrides).text);
+  for (size_t k = 0; k < runs_.size(); ++k)
+    if (runs_[k].sha256 == r.sha256) return k;
+  runs_.push_back(std::move(r));
+  return runs_.size() - 1;
+}
+
+fs::path CalibrationRuns::folder(const CalibrationRun& r) const {
+  return cache_ / r.sha256.substr(0, 16);
+}
+
+void CalibrationRuns::read_result(CalibrationRun& r) const {
+  const fs::path dir = folder(r) / "out";
+  r.finished = r.ok = false;
+  r.note.clear();
+  r.height.reset();
+  r.curves.clear();
+  r.targets.assign(set_.targets.size(), std::nullopt);
+  std::ifstream f(dir / "report.json");
+  if (!f) {
+    r.note = "no report.json (see " + (folder(r) / "run.log").string() + ")";
+    return;
+  }
+  nlohmann::json report;
+  try {
+    f >> report;
+  } catch (const nlohmann::json::exception&) {
+    r.note = "unreadable report.json";
+    return;
+  }
+  if (!report.is_object() || !report.contains("provenance") || !report.contains("run") ||
+      report["provenance"].value("case_sha256", std::string()) != r.sha256) {
+    r.note = "report.json of another case";
+    return;
+  }
+  r.finished = true;
+  r.height = part_height(report, set_.covariates.height_part);
+  if (!report["run"].value("completed", false)) {
+    r.note = "stopped: " + report["run"].value("stop_reason", std::string("unknown reason"));
+    return;
+  }
+  const CsvTable histories = read_csv((dir / "histories.csv").string());
+  const ValidationSet& v = set_.validation;
+  r.ok = true;
+  for (size_t t = 0; t < set_.targets.size(); ++t) {
+    const Simulated s = simulated_value(v, set_.targets[t], r.row, histories, report);
+    r.targets[t] = s.value;
+    if (!s.value) {
+      r.ok = false;
+      r.note = set_.targets[t].name + ": " + s.note;
+    }
+  }
+  r.curves = rate_run_curves(v, r.row, histories);
+}
+
+RunTally CalibrationRuns::run(const std::string& executable, int jobs, std::ostream& out) {
+  RunTally tally;
+  std::vector<CaseRun> pending;
+  std::vector<size_t> index_of;
+  for (size_t k = read_up_to_; k < runs_.size(); ++k) {
+    CalibrationRun& r = runs_[k];
+    read_result(r);
+    if (r.finished) {
+      r.cached = true;
+      continue;
+    }
+    const fs::path dir = folder(r);
+    fs::create_directories(dir);
+    CaseRun c;
+    const int id = set_.validation.data.column(set_.validation.id_column);
+    c.id = set_.validation.data.rows[r.row][id] + " " + r.sha256.substr(0, 8);
+    c.row = r.row;
+    c.input = dir / "input.toml";
+    c.output = dir / "out";
+    c.log = dir / "run.log";
+    c.threads = set_.threads;
+    for (const CaseOverride& o : r.overrides) {
+      c.extra_args.push_back("--set");
+      c.extra_args.push_back(o.key + "=" + o.value);
+    }
+    std::ofstream(c.input) << r.text;
+    pending.push_back(std::move(c));
+    index_of.push_back(k);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  if (!pending.empty()) run_all(executable, pending, jobs, out);
+  tally.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (size_t p = 0; p < pending.size(); ++p) {
+    CalibrationRun& r = runs_[index_of[p]];
+    r.wall_seconds = pending[p].wall_seconds;
+    read_result(r);
+    if (!r.finished) {
+      // The run's own error line, so the report says why without opening the log.
+      std::ifstream log(pending[p].log);
+      std::string line, error;
+      while (std::getline(log, line))
+        if (error.empty() && line.rfind("error: ", 0) == 0) error = line.substr(7);
+      r.note = "exit " + std::to_string(pending[p].exit_status) +
+               (error.empty() ? "" : ": " + error) + " (" + pending[p].log.string() + ")";
+    }
+  }
+  for (size_t k = read_up_to_; k < runs_.size(); ++k) {
+    ++tally.total;
+    tally.cached += runs_[k].cached;
+    tally.failed += !runs_[k].ok;
+  }
+  tally.ran = pending.size();
+  read_up_to_ = runs_.size();
+  return tally;
+}
+
+} // namespace blunt

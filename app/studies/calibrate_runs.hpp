@@ -1,0 +1,68 @@
+// The solver runs of a calibration: each one a case of the validation set (its row's template
+// expansion, as `blunt validate` makes it) with case-key overrides, run as a separate `blunt run`
+// process and cached by the SHA-256 of its expanded case (the case_sha256 of its report.json).
+// A second calibration with the same inputs finds every run in the cache and starts none.
+//
+// Cache layout: <cache>/<first 16 hex digits of the hash>/{input.toml, run.log, out/}; out/ is
+// written by `blunt run` through its staged output directory, so a killed run leaves no result
+// that could be taken for a finished one.
+#pragma once
+
+#include "app/studies/calibration_set.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace blunt {
+
+struct CalibrationRun {
+  size_t row = 0; // in the data table
+  std::vector<CaseOverride> overrides;
+  std::string text, sha256; // expanded case (before overrides) and the hash of case + overrides
+  // After the run:
+  bool finished = false;                      // report.json read
+  bool ok = false;                            // completed and every target evaluated
+  bool cached = false;                        // found in the cache, not run now
+  std::vector<std::optional<double>> targets; // per set.targets
+  std::optional<double> height;               // of covariates.height_part, m
+  std::vector<RunCurve> curves;               // every curve comparison of the set, rated
+  std::string note;                           // why not ok
+  double wall_seconds = 0;
+};
+
+struct RunTally {
+  size_t total = 0, cached = 0, ran = 0, failed = 0;
+  double wall_seconds = 0;
+};
+
+class CalibrationRuns {
+public:
+  CalibrationRuns(const CalibrationSet& set, std::filesystem::path cache_dir);
+
+  // Registers the run of `row` with `overrides` (or finds the same case registered before) and
+  // returns its index. Parses the case: a bad override or value is an InputError here, before
+  // anything runs.
+  size_t add(size_t row, const std::vector<CaseOverride>& overrides);
+
+  // Runs every registered run without a result, `jobs` processes at a time, then reads every
+  // result. Prints a line per started run to `out`.
+  RunTally run(const std::string& executable, int jobs, std::ostream& out);
+
+  const CalibrationRun& operator[](size_t index) const { return runs_[index]; }
+  size_t size() const { return runs_.size(); }
+  const std::filesystem::path& cache_dir() const { return cache_; }
+
+private:
+  std::filesystem::path folder(const CalibrationRun& r) const;
+  void read_result(CalibrationRun& r) const;
+
+  const CalibrationSet& set_;
+  std::filesystem::path cache_;
+  std::vector<CalibrationRun> runs_;
+  size_t read_up_to_ = 0; // runs before this index have their results read
+};
+
+} // namespace blunt
