@@ -33,16 +33,24 @@ blunt_layer(mesh PUBLIC blunt_io PRIVATE gmsh::gmsh)
 blunt_layer(anatomy PUBLIC blunt_mesh PRIVATE CGAL::CGAL)
 blunt_layer(contact PUBLIC blunt_data)
 blunt_layer(solver PUBLIC blunt_contact)
+# The batch element kernel, one translation unit per instruction set, generated from one source
+# (solver/element_batch_isa.cpp.in): they differ only in the lane count and the target.
+foreach(isa_spec "sse2;2;sse2" "avx2;4;avx2" "avx512;8;avx512f")
+  list(GET isa_spec 0 BATCH_ISA)
+  list(GET isa_spec 1 BATCH_LANES)
+  list(GET isa_spec 2 BATCH_TARGET)
+  set(generated ${CMAKE_BINARY_DIR}/generated/model/solver/element_batch_${BATCH_ISA}.cpp)
+  configure_file(solver/element_batch_isa.cpp.in ${generated} @ONLY)
+  target_sources(blunt_solver PRIVATE ${generated})
+  list(APPEND batch_sources ${generated})
+endforeach()
 # The batch element kernels compute each lane as the scalar kernel computes that element; g++
 # contracts a * b + c into a fused multiply-add wherever the target has one (AVX-512F implies
 # FMA; so does BLUNT_ARCH=x86-64-v3), which rounds once instead of twice. Kept off in both
 # kernels and in the scalar update of plastic_kinematic (its lanes share its code), so that every
-# instruction set gives the same bits (tests/verification/
-# test_batch_kernel.cpp).
+# instruction set gives the same bits (tests/verification/test_batch_kernel.cpp).
 set_source_files_properties(solver/element_forces.cpp materials/plastic_kinematic.cpp
-  solver/element_batch_sse2.cpp
-  solver/element_batch_avx2.cpp solver/element_batch_avx512.cpp
-  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+  ${batch_sources} PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 blunt_layer(build PUBLIC blunt_solver blunt_mesh blunt_anatomy)
 
 # Everything the app needs from the model.

@@ -18,6 +18,7 @@
 #include "model/build/rigid_parts.hpp"
 #include "model/build/strike_placement.hpp"
 #include "model/build/surface_effects.hpp"
+#include "model/materials/law_registry.hpp"
 
 #include <map>
 

@@ -10,7 +10,8 @@
 #include "model/data/summary.hpp"
 #include "model/data/surface_effects.hpp"
 #include "model/elements/tet4.hpp"
-#include "model/materials/law_registry.hpp"
+#include "model/materials/failure.hpp"
+#include "model/materials/law_list.hpp"
 
 #include <array>
 #include <optional>

@@ -8,14 +8,9 @@
 // `max_principal_strain`) belong to any deformable law.
 #pragma once
 
-#include "model/materials/damage.hpp"
-#include "model/materials/elastic.hpp"
-#include "model/materials/mooney_rivlin.hpp"
-#include "model/materials/ogden.hpp"
+#include "model/materials/law_list.hpp"
 #include "model/materials/param_spec.hpp"
-#include "model/materials/plastic_kinematic.hpp"
 #include "model/materials/prony_term.hpp"
-#include "model/materials/viscoelastic.hpp"
 
 #include <limits>
 #include <optional>
@@ -25,11 +20,7 @@
 
 namespace blunt {
 
-using AnyLaw = std::variant<ElasticLaw, MooneyRivlinLaw, OgdenLaw, Viscoelastic<ElasticLaw>,
-                            Viscoelastic<MooneyRivlinLaw>, Viscoelastic<OgdenLaw>,
-                            PlasticKinematicLaw, Damage<ElasticLaw>, Damage<MooneyRivlinLaw>,
-                            Damage<OgdenLaw>, Damage<Viscoelastic<ElasticLaw>>,
-                            Damage<Viscoelastic<MooneyRivlinLaw>>, Damage<Viscoelastic<OgdenLaw>>>;
+// AnyLaw, the variant of every law: model/materials/law_list.hpp.
 
 // What a law's factory receives from make_law: the density and every parameter of the law,
 // each inside its declared range, defaults filled in.

@@ -9,11 +9,8 @@
 // instruction set wherever the linker takes them from.
 #pragma once
 
-#include "model/materials/elastic.hpp"
-#include "model/materials/mooney_rivlin.hpp"
-#include "model/materials/plastic_kinematic.hpp"
+#include "model/materials/law_list.hpp"
 #include "model/materials/tensor_ops.hpp"
-#include "model/materials/viscoelastic.hpp"
 #include "model/solver/element_forces.hpp"
 
 #include <array>
@@ -22,6 +19,8 @@
 #include <cstdint>
 #include <limits>
 #include <type_traits>
+#include <utility>
+#include <variant>
 
 namespace blunt {
 
@@ -67,54 +66,25 @@ struct DeferredRanges {
 
 enum class BatchIsa { sse2, avx2, avx512 };
 
-// The batch kernel over one chunk, per instruction set: 2 lanes (SSE2), 4 (AVX2), 8 (AVX-512F).
-// `states` are the block's law states (element 0 first). The caller checks that the processor
-// has the instructions (element_forces.cpp) and that the material has no failure criterion
-// other than by plastic strain (which only plastic_kinematic's lanes return).
-// Defined in element_batch_<isa>.cpp.
-ElementPassResult batch_chunk_forces_sse2(const MooneyRivlinLaw& law,
-                                          MooneyRivlinLaw::State* states, const BatchChunk& chunk,
-                                          DeferredRanges& deferred);
-ElementPassResult batch_chunk_forces_sse2(const ElasticLaw& law, ElasticLaw::State* states,
-                                          const BatchChunk& chunk, DeferredRanges& deferred);
-ElementPassResult batch_chunk_forces_sse2(const Viscoelastic<MooneyRivlinLaw>& law,
-                                          Viscoelastic<MooneyRivlinLaw>::State* states,
-                                          const BatchChunk& chunk, DeferredRanges& deferred);
-ElementPassResult batch_chunk_forces_sse2(const Viscoelastic<ElasticLaw>& law,
-                                          Viscoelastic<ElasticLaw>::State* states,
-                                          const BatchChunk& chunk, DeferredRanges& deferred);
-ElementPassResult batch_chunk_forces_sse2(const PlasticKinematicLaw& law,
-                                          PlasticKinematicLaw::State* states,
-                                          const BatchChunk& chunk, DeferredRanges& deferred);
-ElementPassResult batch_chunk_forces_avx2(const MooneyRivlinLaw& law,
-                                          MooneyRivlinLaw::State* states, const BatchChunk& chunk,
-                                          DeferredRanges& deferred);
-ElementPassResult batch_chunk_forces_avx2(const ElasticLaw& law, ElasticLaw::State* states,
-                                          const BatchChunk& chunk, DeferredRanges& deferred);
-ElementPassResult batch_chunk_forces_avx2(const Viscoelastic<MooneyRivlinLaw>& law,
-                                          Viscoelastic<MooneyRivlinLaw>::State* states,
-                                          const BatchChunk& chunk, DeferredRanges& deferred);
-ElementPassResult batch_chunk_forces_avx2(const Viscoelastic<ElasticLaw>& law,
-                                          Viscoelastic<ElasticLaw>::State* states,
-                                          const BatchChunk& chunk, DeferredRanges& deferred);
-ElementPassResult batch_chunk_forces_avx2(const PlasticKinematicLaw& law,
-                                          PlasticKinematicLaw::State* states,
-                                          const BatchChunk& chunk, DeferredRanges& deferred);
-ElementPassResult batch_chunk_forces_avx512(const MooneyRivlinLaw& law,
-                                            MooneyRivlinLaw::State* states, const BatchChunk& chunk,
-                                            DeferredRanges& deferred);
-ElementPassResult batch_chunk_forces_avx512(const ElasticLaw& law, ElasticLaw::State* states,
-                                            const BatchChunk& chunk, DeferredRanges& deferred);
-ElementPassResult batch_chunk_forces_avx512(const Viscoelastic<MooneyRivlinLaw>& law,
-                                            Viscoelastic<MooneyRivlinLaw>::State* states,
-                                            const BatchChunk& chunk, DeferredRanges& deferred);
-ElementPassResult batch_chunk_forces_avx512(const Viscoelastic<ElasticLaw>& law,
-                                            Viscoelastic<ElasticLaw>::State* states,
-                                            const BatchChunk& chunk, DeferredRanges& deferred);
+// A law of LaneLaws with its block's states (element 0 first), as the entry points take it.
+template <class List> struct LaneLawRefOf;
+template <class... Laws> struct LaneLawRefOf<LawList<Laws...>> {
+  using type = std::variant<std::pair<const Laws*, typename Laws::State*>...>;
+};
+using LaneLawRef = LaneLawRefOf<LaneLaws>::type;
 
-ElementPassResult batch_chunk_forces_avx512(const PlasticKinematicLaw& law,
-                                            PlasticKinematicLaw::State* states,
-                                            const BatchChunk& chunk, DeferredRanges& deferred);
+// The batch kernel over one chunk, per instruction set: 2 lanes (SSE2), 4 (AVX2), 8 (AVX-512F),
+// for every law of LaneLaws (model/materials/law_list.hpp). The caller checks that the processor
+// has the instructions (element_forces.cpp) and that the material has no failure criterion
+// other than by plastic strain (which only plastic_kinematic's lanes return). Defined in
+// element_batch_<isa>.cpp, which the build generates from element_batch_isa.cpp.in.
+ElementPassResult batch_chunk_forces_sse2(const LaneLawRef& law, const BatchChunk& chunk,
+                                          DeferredRanges& deferred);
+ElementPassResult batch_chunk_forces_avx2(const LaneLawRef& law, const BatchChunk& chunk,
+                                          DeferredRanges& deferred);
+ElementPassResult batch_chunk_forces_avx512(const LaneLawRef& law, const BatchChunk& chunk,
+                                            DeferredRanges& deferred);
+
 // The current volume of the chunk's elements (0 once eroded) into volume[first, last), as
 // compute_chunk_volumes computes it (it reads nodes, alive and x of the chunk).
 void batch_chunk_volumes_sse2(const BatchChunk& chunk, real* volume);

@@ -221,11 +221,7 @@ ElementPassResult chunk_kernel(const Law& law, std::vector<typename Law::State>&
 namespace {
 
 // The laws with a lane-wise update (model/materials/*_lanes.hpp).
-template <class Law>
-constexpr bool has_batch_kernel =
-    std::is_same_v<Law, MooneyRivlinLaw> || std::is_same_v<Law, ElasticLaw> ||
-    std::is_same_v<Law, Viscoelastic<MooneyRivlinLaw>> ||
-    std::is_same_v<Law, Viscoelastic<ElasticLaw>> || std::is_same_v<Law, PlasticKinematicLaw>;
+template <class Law> constexpr bool has_batch_kernel = LaneLaws::contains<Law>;
 
 // Whether the batch kernel runs a material's failure criterion: none, or failure by plastic
 // strain for the law whose lanes return it (the scalar kernel takes the rest).
@@ -237,15 +233,16 @@ template <class Law> bool batch_runs_failure(const FailureCriterion& failure) {
 template <class Law>
 ElementPassResult run_batch(BatchIsa isa, const Law& law, typename Law::State* states,
                             const BatchChunk& c, DeferredRanges& deferred) {
+  const LaneLawRef ref = std::pair<const Law*, typename Law::State*>(&law, states);
   switch (isa) {
   case BatchIsa::avx512:
-    return batch_chunk_forces_avx512(law, states, c, deferred);
+    return batch_chunk_forces_avx512(ref, c, deferred);
   case BatchIsa::avx2:
-    return batch_chunk_forces_avx2(law, states, c, deferred);
+    return batch_chunk_forces_avx2(ref, c, deferred);
   case BatchIsa::sse2:
     break;
   }
-  return batch_chunk_forces_sse2(law, states, c, deferred);
+  return batch_chunk_forces_sse2(ref, c, deferred);
 }
 
 static_assert(sizeof(tet4::ShapeGradients) == 9 * sizeof(real) && sizeof(Vec3) == 3 * sizeof(real),

@@ -2,6 +2,7 @@
 // that never asks a question on the terminal.
 #include "model/build/element_budget.hpp"
 #include "model/io/gmsh_session.hpp"
+#include "model/materials/law_registry.hpp"
 #include "model/mesh/mesh_estimate.hpp"
 #include "model/mesh/shape_mesher.hpp"
 #include "tests/support/input_error.hpp"
