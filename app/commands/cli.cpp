@@ -28,6 +28,8 @@ constexpr CommandEntry kCommands[] = {
      declare_render},
     {"calibrate", "fit the candidate effects of a calibration set to its measurements, held out",
      declare_calibrate},
+    {"verify", "run the solver's verification cases and print each against its closed form",
+     declare_verify},
     {"help",
      "reference: `blunt help` lists the sections of a case file, `blunt help <section>` its keys",
      declare_help},

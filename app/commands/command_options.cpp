@@ -7,6 +7,7 @@
 #include "app/studies/calibrate_command.hpp"
 #include "app/studies/sweep_command.hpp"
 #include "app/studies/validate_command.hpp"
+#include "app/studies/verify_command.hpp"
 
 #include <CLI/CLI.hpp>
 #include <memory>
@@ -135,6 +136,12 @@ CommandRunner declare_calibrate(CLI::App& command, const Invocation& call) {
     o->command_line = command_line;
     return calibrate_command(*o, out, err);
   };
+}
+
+CommandRunner declare_verify(CLI::App& command, const Invocation&) {
+  auto o = std::make_shared<VerifyOptions>();
+  command.add_option("case", o->cases, "verification cases to run (default: all of them)");
+  return [o](std::ostream& out, std::ostream& err) { return verify_command(*o, out, err); };
 }
 
 CommandRunner declare_help(CLI::App& command, const Invocation&) {

@@ -29,6 +29,7 @@ CommandRunner declare_validate(CLI::App& command, const Invocation& call);
 CommandRunner declare_sweep(CLI::App& command, const Invocation& call);
 CommandRunner declare_render(CLI::App& command, const Invocation& call);
 CommandRunner declare_calibrate(CLI::App& command, const Invocation& call);
+CommandRunner declare_verify(CLI::App& command, const Invocation& call);
 CommandRunner declare_help(CLI::App& command, const Invocation& call);
 
 } // namespace blunt
