@@ -83,6 +83,13 @@ PatchLaw cortical_bone_tet4() {
 // Without rate effects (C = 0): the seed's Cowper-Symonds scaling of the yield stress by the
 // total strain rate acts, once the element yields, as a viscosity that the explicit step does
 // not resolve (see patch_dynamic_bone_rate_tet4 below and docs/time_loop.md).
+// With the rate taken from the plastic strain and solved within the step (VP = 1).
+PatchLaw cortical_bone_viscoplastic_tet4() {
+  PatchLaw law = cortical_bone_tet4();
+  law.params["VP"] = 1;
+  return law;
+}
+
 PatchLaw cortical_bone_no_rate_tet4() {
   PatchLaw law = cortical_bone_tet4();
   law.params["C"] = 0;
@@ -327,6 +334,9 @@ constexpr VerificationCase cases[] = {
      "the same with seed 001's rate effects (C = 2.5 /s, P = 7) at 1/30 of the step: the rate "
      "term's explicit limit (at the full step the interior leaves the field by 3e-4 in F)",
      [] { return dynamic_patch(cortical_bone_tet4(), 0.02, 2000, 1.0 / 30); }},
+    {"patch_dynamic_bone_viscoplastic_tet4",
+     "the same with seed 001's rate effects in the viscoplastic form (VP = 1) at the full step",
+     [] { return dynamic_patch(cortical_bone_viscoplastic_tet4(), 0.02, 2000); }},
     {"bar_wave_speed",
      "a confined steel bar struck at one end: the front travels at the dilatational speed",
      bar_wave_speed},

@@ -77,7 +77,8 @@ AnyLaw build_plastic_kinematic(const LawArguments& a) {
                               .E_t = a["E_t"],
                               .beta = a["beta"],
                               .C = a["C"],
-                              .P = a["P"]});
+                              .P = a["P"],
+                              .VP = a["VP"]});
 }
 
 AnyLaw build_rigid(const LawArguments&) {

@@ -31,7 +31,12 @@ PlasticKinematicLaw::PlasticKinematicLaw(const Params& p) : params_(p) {
                 {"E_t", p.E_t},
                 {"beta", p.beta},
                 {"C", p.C},
-                {"P", p.P}});
+                {"P", p.P},
+                {"VP", p.VP}});
+  if (p.VP != 0 && p.VP != 1)
+    throw std::invalid_argument("plastic_kinematic: VP is 0 (the yield stress scaled by the total "
+                                "strain rate) or 1 (viscoplastic), not " +
+                                std::to_string(p.VP) + ".");
   if (!(p.E_t < p.E)) // the relation between two parameters, which no single range can say
     throw std::invalid_argument("plastic_kinematic: the tangent modulus E_t (" + pa(p.E_t) +
                                 ") must be at least 0 and smaller than E (" + pa(p.E) +
@@ -45,6 +50,7 @@ PlasticKinematicLaw::PlasticKinematicLaw(const Params& p) : params_(p) {
   k.H_kin = (1 - p.beta) * E_p_;
   k.C = p.C;
   k.inv_P = 1 / p.P;
+  k.viscoplastic = p.VP == 1;
   k.inv_density = 1 / p.density;
   c_ref_ = std::sqrt((k.K + 4.0 / 3.0 * k.G) / p.density);
 }

@@ -9,6 +9,9 @@
 //          sigma_Y = [1 + (rate / C)^(1/P)] (sigma_y + beta E_p epbar),  E_p = E E_t / (E - E_t)
 //   rate = sqrt(2/3 dev(deps) : dev(deps)) / dt, deps = eps - eps_prev (effective total strain
 //          rate; C = 0 switches rate effects off)
+//   (VP = 1, viscoplastic: rate = Delta epbar / dt, the rate of plastic strain, and the return
+//    below solved for Delta epbar with phi(Delta epbar / dt) inside the step: backward Euler in
+//    the rate, so the rate term adds no step limit; LS-DYNA MAT_003's VP = 1)
 //   radial return (exact for linear hardening):
 //          Delta epbar = f_trial / (3 G + (1 - beta) E_p + phi beta E_p),  phi = rate factor
 //          Delta eps_p = sqrt(3/2) Delta epbar xi / |xi|,  alpha += 2/3 (1 - beta) E_p Delta eps_p
@@ -51,6 +54,10 @@ inline constexpr ParamSpec plastic_kinematic[] = {
     number("C", dim::rate, non_negative, 0.0,
            "Cowper-Symonds strain-rate constant; 0: no rate effect"),
     number("P", dim::none, positive, 1.0, "Cowper-Symonds exponent"),
+    number("VP", dim::none, unit_interval, 0.0,
+           "rate formulation, 0 or 1: 0 scales the yield stress by the total strain rate "
+           "(LS-DYNA's default); 1 viscoplastic, the rate of plastic strain solved within the "
+           "step (stable at any step; docs/time_loop.md)"),
 };
 } // namespace law_parameters
 
@@ -65,6 +72,7 @@ public:
     real beta = 0;    // hardening parameter: 0 kinematic, 1 isotropic
     real C = 0;       // Cowper-Symonds rate constant, 1/s (0: no rate effect)
     real P = 1;       // Cowper-Symonds exponent
+    real VP = 0;      // 0: rate of total strain scales the yield stress; 1: viscoplastic
   };
   // eps_p, alpha, eps_prev (symmetric, six components: xx, yy, zz, yz, xz, xy) and epbar.
   using State = PlasticKinematicValues<real>;

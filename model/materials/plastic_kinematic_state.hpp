@@ -12,6 +12,7 @@ struct PlasticKinematicConstants {
   double sigma_y = 0;          // initial yield stress, Pa
   double H_iso = 0, H_kin = 0; // beta E_p and (1 - beta) E_p, Pa
   double C = 0, inv_P = 1;     // Cowper-Symonds rate constant (1/s; 0: none) and 1 / P
+  bool viscoplastic = false;   // VP = 1: the rate of plastic strain, solved within the step
   double inv_density = 0;      // 1 / rho0, m^3/kg
 };
 

@@ -13,6 +13,32 @@
 
 namespace blunt {
 
+// The viscoplastic (VP = 1) plastic increment: the root d of
+//   q - (3 G + H_kin) d = (sigma_y + H_iso (epbar + d)) (1 + (d / (dt C))^(1/P)),
+// which lies between 0 (the left side exceeds the static yield stress there) and the rate-free
+// increment (the right side is larger for any rate). The residual decreases with d, so bisection
+// finds it; a fixed count of 64 halvings (to the last bit of the bracket) keeps every lane on the
+// same arithmetic as the scalar call.
+template <class Ops>
+[[gnu::always_inline]] inline typename Ops::Real
+viscoplastic_increment(const PlasticKinematicConstants& k, typename Ops::Real q,
+                       typename Ops::Real epbar, double dt) {
+  using R = typename Ops::Real;
+  const R zero{};
+  const double scale = 1 / (dt * k.C);
+  R lo = zero;
+  R hi = Ops::max(zero, (q - (k.sigma_y + k.H_iso * epbar)) / (3 * k.G + k.H_kin + k.H_iso));
+  for (int i = 0; i < 64; ++i) {
+    const R d = 0.5 * (lo + hi);
+    const R factor = Ops::each(d * scale, [&](double x) { return 1 + std::pow(x, k.inv_P); });
+    const R residual = q - (3 * k.G + k.H_kin) * d - (k.sigma_y + k.H_iso * (epbar + d)) * factor;
+    const auto above = residual > zero;
+    lo = Ops::select(above, d, lo);
+    hi = Ops::select(above, hi, d);
+  }
+  return 0.5 * (lo + hi);
+}
+
 template <class Ops>
 [[gnu::always_inline]] inline void
 plastic_kinematic_step(const PlasticKinematicConstants& k, const Full9<typename Ops::Real>& F,
@@ -26,7 +52,7 @@ plastic_kinematic_step(const PlasticKinematicConstants& k, const Full9<typename 
   const Sym6T<R> eps_dev = sym6_deviator(hk.log_U);
 
   R phi = one; // Cowper-Symonds factor
-  if (k.C > 0) {
+  if (k.C > 0 && !k.viscoplastic) {
     const Sym6T<R> prev_dev = sym6_deviator(s.eps_prev);
     Sym6T<R> deps;
     for (int i = 0; i < 6; ++i)
@@ -47,7 +73,9 @@ plastic_kinematic_step(const PlasticKinematicConstants& k, const Full9<typename 
   out.dissipation = zero;
   const auto yielding = q > sigma_Y;
   if (Ops::any(yielding)) { // radial return, exact for linear hardening
-    const R d_epbar = (q - sigma_Y) / (3 * k.G + k.H_kin + phi * k.H_iso);
+    const R d_epbar = k.viscoplastic && k.C > 0
+                          ? viscoplastic_increment<Ops>(k, q, s.epbar, dt)
+                          : (q - sigma_Y) / (3 * k.G + k.H_kin + phi * k.H_iso);
     const R along_xi = sqrt_3_2 * d_epbar / xi_norm;
     Sym6T<R> d_eps_p;
     for (int i = 0; i < 6; ++i) {

@@ -210,6 +210,52 @@ TEST(MaterialsPlastic, CowperSymondsFactorAtTwoRates) {
   EXPECT_NEAR(slow.cauchy(0, 0) - slow.cauchy(1, 1), p.sigma_y, 1e-9 * p.sigma_y);
 }
 
+// Viscoplastic (VP = 1): the rate in the Cowper-Symonds factor is that of plastic strain, solved
+// within the step. At a constant rate of total strain, once the flow is steady (E_t = 0: the
+// elastic strain stops changing) the plastic rate equals the total rate, so the flow stress is
+// the same [1 + (rate / C)^(1/P)] sigma_y as with VP = 0; in a single step from rest, part of the
+// step's strain is elastic, the plastic rate is lower and so is the stress.
+TEST(MaterialsPlastic, ViscoplasticFlowStressAtSteadyRateAndBelowItInOneStep) {
+  const PlasticKinematicLaw::Params p{.density = 2000,
+                                      .E = 11.5e9,
+                                      .nu = 0.3,
+                                      .sigma_y = 88e6,
+                                      .E_t = 0,
+                                      .beta = 0.1,
+                                      .C = 2.5,
+                                      .P = 7,
+                                      .VP = 1};
+  const PlasticKinematicLaw law(p);
+  const real rate = 100, da = 2e-3;
+  const real factor = 1 + std::pow(rate / p.C, 1 / p.P);
+  PlasticKinematicLaw::State s{};
+  LawOutput out;
+  for (int k = 1; k <= 30; ++k) {
+    const real ak = k * da;
+    const Mat3 F = Vec3(std::exp(ak), std::exp(-ak / 2), std::exp(-ak / 2)).asDiagonal();
+    out = test::step(law, s, F, Mat3::Identity(), da / rate);
+  }
+  // The start's elastic overshoot decays step by step: 3e-9 of sigma_y is left after 30 steps.
+  EXPECT_NEAR(out.cauchy(0, 0) - out.cauchy(1, 1), factor * p.sigma_y, 1e-7 * p.sigma_y);
+  EXPECT_NEAR(out.cauchy.trace(), 0, 1e-6 * p.sigma_y);
+
+  const real a = 0.05; // one step: the plastic part a - q / E' of the strain at rate a / dt
+  PlasticKinematicLaw::State s1{};
+  const Mat3 F = Vec3(std::exp(a), std::exp(-a / 2), std::exp(-a / 2)).asDiagonal();
+  const real dt = a / 2500;
+  const LawOutput one = test::step(law, s1, F, Mat3::Identity(), dt);
+  const real q = one.cauchy(0, 0) - one.cauchy(1, 1);
+  const real plastic_rate = s1.epbar / dt;
+  EXPECT_NEAR(q, (1 + std::pow(plastic_rate / p.C, 1 / p.P)) * p.sigma_y, 1e-9 * p.sigma_y)
+      << "the stress and the plastic rate of the step satisfy the rate law together";
+  EXPECT_LT(plastic_rate, a / dt);
+  EXPECT_LT(q, (1 + std::pow(2500 / p.C, 1 / p.P)) * p.sigma_y);
+  // VP must be 0 or 1
+  auto bad = p;
+  bad.VP = 0.5;
+  EXPECT_THROW(PlasticKinematicLaw{bad}, std::invalid_argument);
+}
+
 // The rate factor scales the hardened yield stress, sigma_Y = phi (sigma_y + beta E_p epbar),
 // and not the kinematic part. For the isochoric one-step extension of amplitude a, the final
 // state must satisfy (equivalent stress q = sigma_11 - sigma_22, epbar from the law):

@@ -205,8 +205,11 @@ const ParamValues plastic{{"E", 1e7},    {"nu", 0.3}, {"sigma_y", 4e5}, {"E_t", 
                           {"beta", 0.5}, {"C", 0},    {"P", 1}};
 const ParamValues plastic_rate{{"E", 1e7},    {"nu", 0.3}, {"sigma_y", 4e5}, {"E_t", 1e6},
                                {"beta", 0.2}, {"C", 2e4},  {"P", 4}};
+// The same rate factor in the viscoplastic form (VP = 1: the return's bisection in every lane).
+const ParamValues plastic_viscoplastic{{"E", 1e7},    {"nu", 0.3}, {"sigma_y", 4e5}, {"E_t", 1e6},
+                                       {"beta", 0.2}, {"C", 2e4},  {"P", 4},         {"VP", 1}};
 const FailureCriterion plastic_failure{FailureCriterion::Kind::plastic_strain, 0.12};
-const std::array<BatchCase, 10> laws{
+const std::array<BatchCase, 11> laws{
     BatchCase{"elastic_tet4", "elastic", {{"E", 1e6}, {"nu", 0.3}}, Formulation::tet4},
     BatchCase{"elastic_anp", "elastic", {{"E", 1e6}, {"nu", 0.49}}, Formulation::tet4_anp},
     BatchCase{"mooney_rivlin_tet4", "mooney_rivlin", seed_liver_mooney_rivlin(), Formulation::tet4},
@@ -218,6 +221,8 @@ const std::array<BatchCase, 10> laws{
               prony_yield},
     BatchCase{"plastic_tet4", "plastic_kinematic", plastic, Formulation::tet4},
     BatchCase{"plastic_rate_anp", "plastic_kinematic", plastic_rate, Formulation::tet4_anp},
+    BatchCase{"plastic_viscoplastic_tet4", "plastic_kinematic", plastic_viscoplastic,
+              Formulation::tet4},
     BatchCase{"plastic_failure_tet4",
               "plastic_kinematic",
               plastic,
