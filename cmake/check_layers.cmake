@@ -16,11 +16,13 @@ set(allowed_anatomy  core materials elements data io mesh anatomy)
 set(allowed_contact   core materials elements data contact)
 set(allowed_solver    core materials elements data contact solver)
 set(allowed_build     core materials elements data io mesh anatomy contact solver build)
-# Outside model/: injury and render see the data model, frames and run_model, never the builders.
+# Outside model/: injury and render see the data model (frames, the injury case) and core only,
+# as they link it (injury/CMakeLists.txt, render/CMakeLists.txt).
 set(model_below_build model/core model/materials model/elements model/data model/io model/mesh
     model/contact model/solver)
-set(allowed_injury ${model_below_build} injury)
-set(allowed_render ${model_below_build} injury render)
+set(model_data model/core model/materials model/elements model/data)
+set(allowed_injury ${model_data} injury)
+set(allowed_render ${model_data} injury render)
 # calibrate: the calibration loop's mathematics, unit-tested without the solver.
 set(allowed_calibrate model/core calibrate)
 # app/, in rooms (app/CMakeLists.txt): case -> output -> figures -> studies -> commands.

@@ -7,7 +7,7 @@ find_package(PNG REQUIRED)
 file(GLOB_RECURSE render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER render_sources EXCLUDE REGEX ".*/video_module/.*")
 add_library(blunt_render STATIC ${render_sources})
-target_link_libraries(blunt_render PUBLIC blunt_injury blunt_io opencv_core opencv_imgproc
+target_link_libraries(blunt_render PUBLIC blunt_injury opencv_core opencv_imgproc
   PRIVATE PkgConfig::OSMESA PNG::PNG ${CMAKE_DL_LIBS})
 target_include_directories(blunt_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
