@@ -8,7 +8,7 @@
 // is a section of its own ("part.shape" with variant "fist", "material" with variant "ogden").
 #pragma once
 
-#include "model/materials/param_spec.hpp"
+#include "model/core/param_spec.hpp"
 
 #include <optional>
 #include <span>

@@ -1,8 +1,8 @@
 // Declarations of the top level of a case file, [[contact]] with its friction table, and
 // [settle].
 #include "app/case/case_keys.hpp"
+#include "model/core/param_builders.hpp"
 #include "model/data/case.hpp"
-#include "model/materials/param_builders.hpp"
 
 namespace blunt {
 namespace {

@@ -2,7 +2,7 @@
 // fluid volume in a part) and [[capsule]] (a membrane over a part's surface); damage softening
 // is a material table (model/materials/damage.hpp). Physics, signatures: docs/effects.md.
 #include "app/case/case_keys.hpp"
-#include "model/materials/param_builders.hpp"
+#include "model/core/param_builders.hpp"
 
 namespace blunt {
 namespace {

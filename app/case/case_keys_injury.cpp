@@ -1,7 +1,7 @@
 // Declarations of [injury]: the organ assessed by strain and pressure, the fracture parts and the
 // pressure reference (model/data/injury_case.hpp; evaluated by injury/injury_observer).
 #include "app/case/case_keys.hpp"
-#include "model/materials/param_builders.hpp"
+#include "model/core/param_builders.hpp"
 
 namespace blunt {
 namespace {

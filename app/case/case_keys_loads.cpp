@@ -1,7 +1,7 @@
 // Declarations of what acts on nodes and what is recorded: [[fix]], [[initial_velocity]],
 // [[prescribed_velocity]] (with their node selections), [gravity] and [[history]].
 #include "app/case/case_keys.hpp"
-#include "model/materials/param_builders.hpp"
+#include "model/core/param_builders.hpp"
 
 namespace blunt {
 namespace {

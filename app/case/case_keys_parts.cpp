@@ -1,9 +1,9 @@
 // Declarations of [[material]] (its common keys; law parameters are in the law catalogue) and of
 // [[part]] with its geometry (block, mesh, surface, shape by kind), rigid and place tables.
 #include "app/case/case_keys.hpp"
+#include "model/core/param_builders.hpp"
 #include "model/data/case.hpp"
 #include "model/materials/law_registry.hpp"
-#include "model/materials/param_builders.hpp"
 
 namespace blunt {
 namespace {

@@ -1,7 +1,7 @@
 // Declarations of [punch]: direction, speed, impactor and aim of a blow
 // (model/data/punch_case.hpp).
 #include "app/case/case_keys.hpp"
-#include "model/materials/param_builders.hpp"
+#include "model/core/param_builders.hpp"
 
 namespace blunt {
 namespace {

@@ -1,6 +1,6 @@
 // Declarations of [torso] (model/data/case.hpp TorsoCase, docs/torso.md).
 #include "app/case/case_keys.hpp"
-#include "model/materials/param_builders.hpp"
+#include "model/core/param_builders.hpp"
 
 namespace blunt {
 namespace {

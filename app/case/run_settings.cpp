@@ -2,8 +2,8 @@
 // Defaults that RunCase also starts from come from model/data/case.hpp case_defaults.
 #include "app/case/run_settings.hpp"
 
+#include "model/core/param_builders.hpp"
 #include "model/data/case.hpp"
-#include "model/materials/param_builders.hpp"
 
 namespace blunt {
 namespace {

@@ -13,9 +13,9 @@
 #pragma once
 
 #include "model/core/error.hpp"
+#include "model/core/param_spec.hpp"
 #include "model/core/types.hpp"
 #include "model/core/units.hpp"
-#include "model/materials/param_spec.hpp"
 
 #include <array>
 #include <optional>

@@ -9,8 +9,8 @@
 // declarations, in the [[material]] entry.
 #pragma once
 
+#include "model/core/param_spec.hpp"
 #include "model/data/case.hpp"
-#include "model/materials/param_spec.hpp"
 
 #include <nlohmann/json.hpp>
 #include <span>

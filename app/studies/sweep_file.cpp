@@ -3,8 +3,8 @@
 #include "app/case/case_file.hpp"
 #include "app/case/case_keys.hpp"
 #include "app/case/toml_reader.hpp"
+#include "model/core/param_builders.hpp"
 #include "model/core/sha256.hpp"
-#include "model/materials/param_builders.hpp"
 
 #include <filesystem>
 #include <fstream>

@@ -15,7 +15,7 @@
 
 #include "app/case/case_overrides.hpp"
 #include "model/core/error.hpp"
-#include "model/materials/param_spec.hpp"
+#include "model/core/param_spec.hpp"
 
 #include <span>
 #include <string>

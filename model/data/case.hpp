@@ -5,13 +5,13 @@
 #pragma once
 
 #include "model/core/error.hpp"
+#include "model/core/param_spec.hpp"
 #include "model/core/types.hpp"
 #include "model/data/injury_case.hpp"
 #include "model/data/punch_case.hpp"
 #include "model/data/shapes.hpp"
 #include "model/materials/damage_term.hpp"
 #include "model/materials/failure.hpp"
-#include "model/materials/param_spec.hpp"
 #include "model/materials/prony_term.hpp"
 
 #include <array>

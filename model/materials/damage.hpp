@@ -29,9 +29,9 @@
 // Wave speed: the base's (the undamaged material's, an upper bound: d only softens the shear).
 #pragma once
 
+#include "model/core/param_builders.hpp"
 #include "model/materials/damage_term.hpp"
 #include "model/materials/law.hpp"
-#include "model/materials/param_builders.hpp"
 
 #include <algorithm>
 #include <cmath>

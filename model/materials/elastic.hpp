@@ -23,8 +23,8 @@
 //   speed sqrt((K + 4/3 mu) / rho0).
 #pragma once
 
+#include "model/core/param_builders.hpp"
 #include "model/materials/law.hpp"
-#include "model/materials/param_builders.hpp"
 #include "model/materials/tensor_ops.hpp"
 
 #include <cmath>

@@ -8,8 +8,8 @@
 // `max_principal_strain`) belong to any deformable law.
 #pragma once
 
+#include "model/core/param_spec.hpp"
 #include "model/materials/law_list.hpp"
-#include "model/materials/param_spec.hpp"
 #include "model/materials/prony_term.hpp"
 
 #include <limits>

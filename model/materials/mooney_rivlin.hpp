@@ -25,8 +25,8 @@
 // the reference state, and c is never below the reference speed sqrt((K + 4/3 G0) / rho0).
 #pragma once
 
+#include "model/core/param_builders.hpp"
 #include "model/materials/law.hpp"
-#include "model/materials/param_builders.hpp"
 #include "model/materials/tensor_ops.hpp"
 
 #include <cmath>

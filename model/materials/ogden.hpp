@@ -52,8 +52,8 @@
 // gamma0 = sum_p mu_p alpha_p (max_a L_pa + min_a L_pa) / 4. B = 4/3 G0 at the reference state.
 #pragma once
 
+#include "model/core/param_builders.hpp"
 #include "model/materials/law.hpp"
-#include "model/materials/param_builders.hpp"
 #include "model/materials/tensor_ops.hpp"
 
 #include <Eigen/Eigenvalues>

@@ -31,8 +31,8 @@
 //   reference speed sqrt((K + 4/3 G) / rho0) at the reference state.
 #pragma once
 
+#include "model/core/param_builders.hpp"
 #include "model/materials/law.hpp"
-#include "model/materials/param_builders.hpp"
 #include "model/materials/plastic_kinematic_state.hpp"
 
 #include <cmath>

@@ -35,8 +35,8 @@
 //   c^2 = c_base^2 + 4/3 sum_i G_i s^2 / rho0, s = max(1, lambda_max(C)) (invariant bound).
 #pragma once
 
+#include "model/core/param_builders.hpp"
 #include "model/materials/law.hpp"
-#include "model/materials/param_builders.hpp"
 #include "model/materials/prony_term.hpp"
 #include "model/materials/tensor_ops.hpp"
 

@@ -1,5 +1,5 @@
 // Range checks and range text for ParamSpec (see param_spec.hpp).
-#include "model/materials/param_spec.hpp"
+#include "model/core/param_spec.hpp"
 
 #include <cmath>
 #include <cstdio>

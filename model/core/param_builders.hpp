@@ -3,7 +3,7 @@
 //   number("penalty_scale", dim::none, open_closed(0, 10), 0.1, "...").
 #pragma once
 
-#include "model/materials/param_spec.hpp"
+#include "model/core/param_spec.hpp"
 
 #include <array>
 #include <limits>
