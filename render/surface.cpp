@@ -1,14 +1,15 @@
 #include "render/surface.hpp"
 
+#include "model/elements/tet4.hpp"
+
 #include <algorithm>
 #include <unordered_map>
 
 namespace blunt {
 namespace {
 
-// The faces of a tet opposite each of its nodes, counter-clockwise seen from outside for a
-// positively oriented tet (node 3 above the face 0 1 2).
-constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+// The faces of a tet opposite each of its nodes, counter-clockwise seen from outside.
+constexpr auto kFace = tet4::outward_faces;
 
 struct FaceKey {
   std::array<index_t, 3> sorted;

@@ -1,6 +1,7 @@
 #include "app/commands/help.hpp"
 
 #include "app/case/case_keys.hpp"
+#include "model/core/number_text.hpp"
 #include "model/materials/law_registry.hpp"
 
 #include <algorithm>
@@ -10,24 +11,18 @@
 namespace blunt {
 namespace {
 
-std::string number_text(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", v);
-  return buffer;
-}
-
 std::string triple_text(const std::array<double, 3>& v, bool booleans) {
   std::string s = "[";
   for (int i = 0; i < 3; ++i)
     s += (i ? ", " : "") +
-         (booleans ? std::string(v[i] != 0 ? "true" : "false") : number_text(v[i]));
+         (booleans ? std::string(v[i] != 0 ? "true" : "false") : number_text("%g", v[i]));
   return s + "]";
 }
 
 std::string default_text(const ParamSpec& s) {
   if (s.kind == KeyKind::boolean && s.default_value)
     return *s.default_value != 0 ? "true" : "false";
-  if (s.default_value) return number_text(*s.default_value);
+  if (s.default_value) return number_text("%g", *s.default_value);
   if (s.default_vector) return triple_text(*s.default_vector, s.kind == KeyKind::booleans3);
   if (!s.default_text.empty()) return std::string(s.default_text);
   return "required";

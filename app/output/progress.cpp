@@ -1,28 +1,24 @@
 #include "app/output/progress.hpp"
 
+#include "model/core/number_text.hpp"
+
 #include <cmath>
 #include <cstdio>
 
 namespace blunt {
 namespace {
 
-std::string format(const char* fmt, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, fmt, value);
-  return buffer;
-}
-
 std::string readable_rate(double per_second) {
-  if (per_second >= 1e6) return format("%.1fM", per_second / 1e6);
-  if (per_second >= 1e4) return format("%.0fk", per_second / 1e3);
-  if (per_second >= 1e3) return format("%.1fk", per_second / 1e3);
-  return format("%.0f", per_second);
+  if (per_second >= 1e6) return number_text("%.1fM", per_second / 1e6);
+  if (per_second >= 1e4) return number_text("%.0fk", per_second / 1e3);
+  if (per_second >= 1e3) return number_text("%.1fk", per_second / 1e3);
+  return number_text("%.0f", per_second);
 }
 
 std::string readable_wall(double seconds) {
-  if (seconds < 60) return format("%.0f s", seconds);
-  if (seconds < 3600) return format("%.0f min", seconds / 60);
-  return format("%.1f h", seconds / 3600);
+  if (seconds < 60) return number_text("%.0f s", seconds);
+  if (seconds < 3600) return number_text("%.0f min", seconds / 60);
+  return number_text("%.1f h", seconds / 3600);
 }
 
 } // namespace
@@ -30,14 +26,14 @@ std::string readable_wall(double seconds) {
 std::string readable_time(double seconds) {
   const double a = std::abs(seconds);
   if (a == 0) return "0 s";
-  if (a < 1e-3) return format("%.4g us", seconds * 1e6);
-  if (a < 1) return format("%.4g ms", seconds * 1e3);
-  return format("%.4g s", seconds);
+  if (a < 1e-3) return number_text("%.4g us", seconds * 1e6);
+  if (a < 1) return number_text("%.4g ms", seconds * 1e3);
+  return number_text("%.4g s", seconds);
 }
 
 std::string progress_text(const Progress& p) {
   std::string s = "t = " + readable_time(p.time) + " / " + readable_time(p.end_time);
-  if (p.end_time > 0) s += format(" (%.0f%%)", 100 * p.time / p.end_time);
+  if (p.end_time > 0) s += number_text(" (%.0f%%)", 100 * p.time / p.end_time);
   s += "  " + std::to_string(p.steps) + " steps";
   if (p.wall_seconds > 0) {
     s += "  " + readable_rate(p.steps / p.wall_seconds) + " steps/s";

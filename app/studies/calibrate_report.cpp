@@ -5,6 +5,7 @@
 #include "app/studies/calibrate_plots.hpp"
 #include "blunt_version.hpp"
 #include "calibrate/statistics.hpp"
+#include "model/core/number_text.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -46,17 +47,11 @@ double pct(double fraction) {
 }
 
 std::string f1(double v) {
-  if (!std::isfinite(v)) return "-";
-  char s[32];
-  std::snprintf(s, sizeof s, "%.1f", v);
-  return s;
+  return std::isfinite(v) ? number_text("%.1f", v) : "-";
 }
 
 std::string g4(double v) {
-  if (!std::isfinite(v)) return "-";
-  char s[32];
-  std::snprintf(s, sizeof s, "%.4g", v);
-  return s;
+  return std::isfinite(v) ? number_text("%.4g", v) : "-";
 }
 
 std::vector<double> target_column(const std::vector<std::vector<double>>& e, size_t t) {

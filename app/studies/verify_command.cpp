@@ -2,6 +2,7 @@
 
 #include "app/output/exit_codes.hpp"
 #include "app/studies/verification_cases.hpp"
+#include "model/core/number_text.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -11,9 +12,7 @@ namespace blunt {
 namespace {
 
 std::string number(double v) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.4g", v);
-  return s;
+  return number_text("%.4g", v);
 }
 
 const VerificationCase* find_case(std::string_view name) {

@@ -1,6 +1,7 @@
 #include "model/anatomy/torso_mesh.hpp"
 
 #include "model/anatomy/torso_labels.hpp"
+#include "model/elements/tet4.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -22,7 +23,7 @@ struct FaceEntry {
 };
 
 std::vector<FaceEntry> sorted_faces(const std::vector<std::array<index_t, 4>>& tets) {
-  constexpr int kFace[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  constexpr auto kFace = tet4::outward_faces; // sorted below: orientation unused
   std::vector<FaceEntry> faces;
   faces.reserve(tets.size() * 4);
   for (std::size_t t = 0; t < tets.size(); ++t)

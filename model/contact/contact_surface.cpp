@@ -10,10 +10,9 @@ namespace blunt {
 
 namespace {
 
-// Outward faces of a positively oriented tet (x1-x0) x (x2-x0) . (x3-x0) > 0: each triple's
-// normal (b-a) x (c-a) points away from the fourth node.
-constexpr std::array<std::array<int, 3>, 4> outward_faces{
-    {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}}};
+// Outward faces of a positively oriented tet; the face index only tells a tet's faces apart
+// (the boundary comes out in the order of its sorted node triples).
+using tet4::outward_faces;
 
 bool alive_at(const std::vector<unsigned char>& alive, size_t t) {
   return alive.empty() || alive[t] != 0;

@@ -1,6 +1,8 @@
 // Range checks and range text for ParamSpec (see param_spec.hpp).
 #include "model/core/param_spec.hpp"
 
+#include "model/core/number_text.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -8,11 +10,9 @@ namespace blunt {
 
 namespace {
 
-std::string number_text(double v) {
+std::string limit_text(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
+  return number_text("%.6g", v);
 }
 
 bool has_min(const ParamSpec& s) {
@@ -29,7 +29,7 @@ std::string range_text(const ParamSpec& spec) {
   const bool hi_closed = spec.max_inclusive && has_max(spec);
   // built by appending: GCC 12 gives a false -Wrestrict for "literal" + std::string chains
   std::string s(lo_closed ? "[" : "(");
-  s.append(number_text(spec.min)).append(", ").append(number_text(spec.max));
+  s.append(limit_text(spec.min)).append(", ").append(limit_text(spec.max));
   s.append(hi_closed ? "]" : ")");
   return s;
 }
@@ -39,16 +39,16 @@ std::string range_violation(const ParamSpec& spec, double value) {
   if (std::isnan(value)) return name + " is not a number.";
   std::string why;
   if (has_min(spec) && (spec.min_inclusive ? value < spec.min : value <= spec.min))
-    why = spec.min_inclusive ? "at least " + number_text(spec.min)
+    why = spec.min_inclusive ? "at least " + limit_text(spec.min)
           : spec.min == 0    ? std::string("positive (greater than 0)")
-                             : "greater than " + number_text(spec.min);
+                             : "greater than " + limit_text(spec.min);
   else if (has_max(spec) && (spec.max_inclusive ? value > spec.max : value >= spec.max))
-    why = spec.max_inclusive ? "at most " + number_text(spec.max)
-                             : "less than " + number_text(spec.max);
+    why = spec.max_inclusive ? "at most " + limit_text(spec.max)
+                             : "less than " + limit_text(spec.max);
   else if (std::isinf(value))
     why = "finite";
   if (why.empty()) return {};
-  return name + " = " + number_text(value) + " is out of range: it must be " + why +
+  return name + " = " + limit_text(value) + " is out of range: it must be " + why +
          " (allowed range " + range_text(spec) + ").";
 }
 

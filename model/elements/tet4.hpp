@@ -10,6 +10,13 @@
 
 namespace blunt::tet4 {
 
+// The face opposite each node (face f leaves out node f), its corners counter-clockwise seen
+// from outside a positively oriented tet (signed_volume > 0): the normal (b - a) x (c - a)
+// points away from the node left out. The one face table of the project: contact surfaces,
+// rendered surfaces, the torso's part boundaries and the sliver check all take theirs from it.
+inline constexpr std::array<std::array<int, 3>, 4> outward_faces{
+    {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}}};
+
 inline real signed_volume(const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& x3) {
   return (x1 - x0).dot((x2 - x0).cross(x3 - x0)) / 6;
 }

@@ -1,5 +1,7 @@
 #include "model/mesh/cap_slivers.hpp"
 
+#include "model/elements/tet4.hpp"
+
 #include <algorithm>
 #include <map>
 
@@ -8,7 +10,7 @@ namespace {
 
 using Face = std::array<index_t, 3>;
 
-constexpr int kFaceCorners[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+constexpr auto kFaceCorners = tet4::outward_faces; // sorted after: orientation unused
 
 Face sorted_face(const std::array<index_t, 4>& t, int f) {
   Face face{t[kFaceCorners[f][0]], t[kFaceCorners[f][1]], t[kFaceCorners[f][2]]};
