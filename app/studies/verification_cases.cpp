@@ -96,29 +96,13 @@ PatchLaw cortical_bone_no_rate_tet4() {
   return law;
 }
 
-// A unit cube of cells x cells x cells hexahedra (six tets each) whose interior nodes are moved
-// by up to a third of a tenth of a cell (fixed seed), with the reference geometry recomputed:
-// an irregular patch. `interior` marks the moved nodes.
+// A unit cube of cells x cells x cells hexahedra (six tets each), made irregular by
+// distort_unit_cube_interior.
 Model distorted_patch(Case c, const PatchLaw& law, int cells, std::vector<bool>& interior) {
   c.materials.push_back(material(law.law, law.density, law.params));
   c.parts.push_back(block(Vec3(1, 1, 1), {cells, cells, cells}, law.formulation));
   Model m = *build_model(c);
-  std::mt19937 rng(7);
-  const real h = 1.0 / cells;
-  std::uniform_real_distribution<real> jitter(-0.1 * h, 0.1 * h);
-  interior.assign(m.x0.size(), false);
-  for (size_t n = 0; n < m.x0.size(); ++n) {
-    const Vec3& X = m.x0[n];
-    interior[n] = (X.array() > 1e-9).all() && (X.array() < 1 - 1e-9).all();
-    if (interior[n]) m.x0[n] += Vec3(jitter(rng), jitter(rng), jitter(rng));
-  }
-  for (TetBlock& b : m.blocks)
-    for (index_t e = 0; e < b.size(); ++e) {
-      const auto& t = b.nodes[e];
-      const std::array<Vec3, 4> X{m.x0[t[0]], m.x0[t[1]], m.x0[t[2]], m.x0[t[3]]};
-      b.grad_N0[e] = tet4::shape_gradients(X);
-      b.volume0[e] = tet4::signed_volume(X[0], X[1], X[2], X[3]);
-    }
+  interior = distort_unit_cube_interior(m, cells);
   return m;
 }
 
@@ -346,6 +330,26 @@ constexpr VerificationCase cases[] = {
 };
 
 } // namespace
+
+std::vector<bool> distort_unit_cube_interior(Model& m, int cells) {
+  std::mt19937 rng(7);
+  const real h = 1.0 / cells;
+  std::uniform_real_distribution<real> jitter(-0.1 * h, 0.1 * h);
+  std::vector<bool> interior(m.x0.size(), false);
+  for (size_t n = 0; n < m.x0.size(); ++n) {
+    const Vec3& X = m.x0[n];
+    interior[n] = (X.array() > 1e-9).all() && (X.array() < 1 - 1e-9).all();
+    if (interior[n]) m.x0[n] += Vec3(jitter(rng), jitter(rng), jitter(rng));
+  }
+  for (TetBlock& b : m.blocks)
+    for (index_t e = 0; e < b.size(); ++e) {
+      const auto& t = b.nodes[e];
+      const std::array<Vec3, 4> X{m.x0[t[0]], m.x0[t[1]], m.x0[t[2]], m.x0[t[3]]};
+      b.grad_N0[e] = tet4::shape_gradients(X);
+      b.volume0[e] = tet4::signed_volume(X[0], X[1], X[2], X[3]);
+    }
+  return interior;
+}
 
 std::span<const VerificationCase> verification_cases() {
   return cases;

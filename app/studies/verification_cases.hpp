@@ -5,6 +5,8 @@
 // what the suite asserts.
 #pragma once
 
+#include "model/data/model.hpp"
+
 #include <span>
 #include <string>
 #include <string_view>
@@ -28,6 +30,11 @@ struct VerificationCase {
   std::string_view closed_form; // the answer and where it comes from, one sentence
   std::vector<VerificationCheck> (*run)();
 };
+
+// Moves the interior nodes of a model of the unit cube meshed as cells x cells x cells hexahedra
+// by up to a tenth of a cell in each direction (fixed seed) and recomputes the reference
+// gradients and volumes: an irregular patch. Returns which nodes are interior (moved).
+std::vector<bool> distort_unit_cube_interior(Model& m, int cells);
 
 // Every case, in the order `blunt verify` prints them.
 std::span<const VerificationCase> verification_cases();

@@ -1,12 +1,12 @@
 // Patch test: on an irregular tet mesh, a linear displacement field must give the exact constant
 // deformation gradient in every element, the same stress everywhere, and zero net internal force
 // at every interior node (the discrete equilibrium of a homogeneous stress field).
+#include "app/studies/verification_cases.hpp"
 #include "model/elements/tet4.hpp"
 #include "model/solver/step_phases.hpp"
 #include "tests/support/model_cases.hpp"
 
 #include <gtest/gtest.h>
-#include <random>
 
 namespace blunt {
 namespace {
@@ -41,22 +41,10 @@ TEST_P(PatchTest, LinearFieldGivesExactStrainAndInteriorEquilibrium) {
   Model m = *build_model(c);
 
   // Make the mesh irregular: move interior nodes by up to 10 % of the cell size.
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<real> jitter(-0.033, 0.033);
-  std::vector<bool> interior(m.x0.size());
-  for (size_t n = 0; n < m.x0.size(); ++n) {
-    const Vec3& X = m.x0[n];
-    interior[n] = (X.array() > 1e-9).all() && (X.array() < 1 - 1e-9).all();
-    if (interior[n]) m.x0[n] += Vec3(jitter(rng), jitter(rng), jitter(rng));
-  }
-  for (TetBlock& b : m.blocks)
-    for (index_t e = 0; e < b.size(); ++e) {
-      const auto& t = b.nodes[e];
-      const std::array<Vec3, 4> X{m.x0[t[0]], m.x0[t[1]], m.x0[t[2]], m.x0[t[3]]};
-      b.grad_N0[e] = tet4::shape_gradients(X);
-      b.volume0[e] = tet4::signed_volume(X[0], X[1], X[2], X[3]);
+  const std::vector<bool> interior = distort_unit_cube_interior(m, 3);
+  for (const TetBlock& b : m.blocks)
+    for (index_t e = 0; e < b.size(); ++e)
       ASSERT_GT(b.volume0[e], 0);
-    }
 
   Mat3 A;
   A << 1.05, 0.02, -0.01, 0.03, 0.97, 0.015, -0.02, 0.01, 1.02;
