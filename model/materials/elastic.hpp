@@ -25,6 +25,7 @@
 
 #include "model/core/param_builders.hpp"
 #include "model/materials/law.hpp"
+#include "model/materials/quadratic_volumetric.hpp"
 #include "model/materials/tensor_ops.hpp"
 
 #include <cmath>
@@ -56,9 +57,9 @@ public:
     check_density("elastic", p.density);
     check_ranges("elastic", law_parameters::elastic, {{"E", p.E}, {"nu", p.nu}});
     mu_ = p.E / (2 * (1 + p.nu));
-    K_ = p.E / (3 * (1 - 2 * p.nu));
+    volumetric_ = QuadraticVolumetric(p.E / (3 * (1 - 2 * p.nu)));
     inv_density_ = 1 / p.density;
-    c_ref_ = std::sqrt((K_ + 4.0 / 3.0 * mu_) / p.density);
+    c_ref_ = std::sqrt((volumetric_.bulk_modulus() + 4.0 / 3.0 * mu_) / p.density);
   }
 
   [[gnu::always_inline]] void update(const LawInput& in, State&, LawOutput& out) const {
@@ -68,30 +69,32 @@ public:
     const real I1b = trace(b);
     const real I1 = f * I1b;
     assign_scaled_deviator_plus_pressure(b, mu_ * f / J, pressure(in.J_vol), out.cauchy);
-    const real dJ = in.J_vol - 1;
-    out.stored_energy = 0.5 * mu_ * (I1 - 3) + 0.5 * K_ * dJ * dJ;
+    out.stored_energy = 0.5 * mu_ * (I1 - 3) + volumetric_.energy(in.J_vol);
     out.plastic_strain = 0;
     out.dissipation_increment = 0;
     // c^2 = (K_t + 4/3 G_t) J / rho0 with K_t = K J_vol, G_t = mu s / J, s >= lambda_max(bbar)
     const real dev2 = std::max(f * f * (ddot(b, b) - I1b * I1b * (1.0 / 3.0)), real(0));
     const real s = std::max(real(1), I1 * (1.0 / 3.0) + std::sqrt(2.0 / 3.0 * dev2));
-    const real c2 = (K_ * in.J_vol * J + 4.0 / 3.0 * mu_ * s) * inv_density_;
+    const real c2 =
+        (volumetric_.wave_modulus_times_J(in.J_vol, J) + 4.0 / 3.0 * mu_ * s) * inv_density_;
     out.wave_speed = std::sqrt(std::max(c2, c_ref_ * c_ref_));
   }
 
-  real pressure(real J) const { return K_ * (J - 1); }
+  real pressure(real J) const { return volumetric_.pressure(J); }
   real reference_wave_speed() const { return c_ref_; }
   // The volumetric part of the stored energy, U(J) with p = dU/dJ (per reference volume).
-  real volumetric_energy(real J) const { return 0.5 * K_ * (J - 1) * (J - 1); }
+  real volumetric_energy(real J) const { return volumetric_.energy(J); }
+  const QuadraticVolumetric& volumetric() const { return volumetric_; }
 
   const Params& params() const { return params_; }
   real density() const { return params_.density; }
   real shear_modulus() const { return mu_; }
-  real bulk_modulus() const { return K_; }
+  real bulk_modulus() const { return volumetric_.bulk_modulus(); }
 
 private:
   Params params_;
-  real mu_ = 0, K_ = 0, inv_density_ = 0, c_ref_ = 0;
+  QuadraticVolumetric volumetric_;
+  real mu_ = 0, inv_density_ = 0, c_ref_ = 0;
 };
 
 } // namespace blunt

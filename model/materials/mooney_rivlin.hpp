@@ -27,6 +27,7 @@
 
 #include "model/core/param_builders.hpp"
 #include "model/materials/law.hpp"
+#include "model/materials/quadratic_volumetric.hpp"
 #include "model/materials/tensor_ops.hpp"
 
 #include <cmath>
@@ -72,9 +73,9 @@ public:
     if (!(G0_ > 0))
       throw std::invalid_argument("mooney_rivlin: C10 + C01 must be positive (it is half the "
                                   "initial shear modulus).");
-    K_ = 2 * G0_ * (1 + p.nu) / (3 * (1 - 2 * p.nu));
+    volumetric_ = QuadraticVolumetric(2 * G0_ * (1 + p.nu) / (3 * (1 - 2 * p.nu)));
     inv_density_ = 1 / p.density;
-    c_ref_ = std::sqrt((K_ + 4.0 / 3.0 * G0_) / p.density);
+    c_ref_ = std::sqrt((volumetric_.bulk_modulus() + 4.0 / 3.0 * G0_) / p.density);
   }
 
   [[gnu::always_inline]] void update(const LawInput& in, State&, LawOutput& out) const {
@@ -98,9 +99,8 @@ public:
       X[k] = I1b * b[k] - bb[k];
     }
     assign_scaled_deviator_plus_pressure(A, 2.0 / J, pressure(in.J_vol), out.cauchy);
-    const real dJ = in.J_vol - 1;
     out.stored_energy = c.C10 * d1 + c.C01 * d2 + c.C20 * d1 * d1 + c.C02 * d2 * d2 +
-                        c.C11 * d1 * d2 + 0.5 * K_ * dJ * dJ;
+                        c.C11 * d1 * d2 + volumetric_.energy(in.J_vol);
     out.plastic_strain = 0;
     out.dissipation_increment = 0;
 
@@ -113,23 +113,25 @@ public:
     const real GJ =
         2 * s * (std::abs(W1) + s * std::abs(W2)) +
         3 * (2 * std::abs(c.C20) * a2 + std::abs(c.C11) * (a2 + b2) + 2 * std::abs(c.C02) * b2);
-    const real c2 = (K_ * in.J_vol * J + 4.0 / 3.0 * GJ) * inv_density_;
+    const real c2 = (volumetric_.wave_modulus_times_J(in.J_vol, J) + 4.0 / 3.0 * GJ) * inv_density_;
     out.wave_speed = std::sqrt(std::max(c2, c_ref_ * c_ref_));
   }
 
-  real pressure(real J) const { return K_ * (J - 1); }
+  real pressure(real J) const { return volumetric_.pressure(J); }
   real reference_wave_speed() const { return c_ref_; }
   // The volumetric part of the stored energy, U(J) with p = dU/dJ (per reference volume).
-  real volumetric_energy(real J) const { return 0.5 * K_ * (J - 1) * (J - 1); }
+  real volumetric_energy(real J) const { return volumetric_.energy(J); }
+  const QuadraticVolumetric& volumetric() const { return volumetric_; }
 
   const Params& params() const { return params_; }
   real density() const { return params_.density; }
   real shear_modulus() const { return G0_; }
-  real bulk_modulus() const { return K_; }
+  real bulk_modulus() const { return volumetric_.bulk_modulus(); }
 
 private:
   Params params_;
-  real G0_ = 0, K_ = 0, inv_density_ = 0, c_ref_ = 0;
+  QuadraticVolumetric volumetric_;
+  real G0_ = 0, inv_density_ = 0, c_ref_ = 0;
 };
 
 } // namespace blunt

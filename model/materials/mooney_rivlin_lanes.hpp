@@ -7,6 +7,7 @@
 
 #include "model/materials/lanes.hpp"
 #include "model/materials/mooney_rivlin.hpp"
+#include "model/materials/quadratic_volumetric_lanes.hpp"
 
 namespace blunt {
 namespace {
@@ -16,7 +17,8 @@ template <int W>
 update_lanes(const MooneyRivlinLaw& law, const LaneMat3<W>& F, Lanes<W> J_vol, real /*dt*/,
              MooneyRivlinLaw::State* /*none*/, LaneLawOutput<W>& out) {
   const MooneyRivlinLaw::Params& c = law.params();
-  const real K = law.bulk_modulus(), inv_density = 1 / c.density;
+  const QuadraticVolumetric& volumetric = law.volumetric();
+  const real inv_density = 1 / c.density;
   const real c_ref = law.reference_wave_speed();
   const Lanes<W> J = lanes_determinant<W>(F);
   const Lanes<W> f = lanes_isochoric_factor<W>(J), f2 = f * f;
@@ -34,7 +36,8 @@ update_lanes(const MooneyRivlinLaw& law, const LaneMat3<W>& F, Lanes<W> J_vol, r
     A[k] = kb * b[k] - kbb * bb[k];
     X[k] = I1b * b[k] - bb[k];
   }
-  out.cauchy = lanes_scaled_deviator_plus_pressure<W>(A, 2.0 / J, K * (J_vol - 1));
+  out.cauchy =
+      lanes_scaled_deviator_plus_pressure<W>(A, 2.0 / J, lanes_pressure<W>(volumetric, J_vol));
 
   const Lanes<W> trX = lanes_trace<W>(X);
   const Lanes<W> zero{};
@@ -45,7 +48,8 @@ update_lanes(const MooneyRivlinLaw& law, const LaneMat3<W>& F, Lanes<W> J_vol, r
   const Lanes<W> GJ =
       2 * s * (lanes_abs<W>(W1) + s * lanes_abs<W>(W2)) +
       3 * (2 * std::abs(c.C20) * a2 + std::abs(c.C11) * (a2 + b2) + 2 * std::abs(c.C02) * b2);
-  const Lanes<W> c2 = (K * J_vol * J + 4.0 / 3.0 * GJ) * inv_density;
+  const Lanes<W> c2 =
+      (lanes_wave_modulus_times_J<W>(volumetric, J_vol, J) + 4.0 / 3.0 * GJ) * inv_density;
   out.wave_speed = lanes_sqrt<W>(lanes_max<W>(c2, broadcast<W>(c_ref * c_ref)));
   out.dissipation = Lanes<W>{};
 }
