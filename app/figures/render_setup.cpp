@@ -129,8 +129,10 @@ std::vector<PartStyle> part_styles(const std::vector<std::string>& names,
   return styles;
 }
 
-RenderSetup prepare_render(const ResultDir& result, const RenderOptions& o) {
-  RenderSetup s;
+namespace {
+
+// The image and the look: size, field, camera and transparency (options only, no frame read).
+void set_view(const ResultDir& result, const RenderOptions& o, RenderSetup& s) {
   std::tie(s.width, s.height) = parse_image_size(o.size);
   try {
     field_info(o.field);
@@ -153,23 +155,33 @@ RenderSetup prepare_render(const ResultDir& result, const RenderOptions& o) {
     throw RenderInputError("--camera along_punch: this run has no [punch] (no direction in "
                            "report.json); choose another camera");
   if (result.punch_direction) s.request.camera.punch_direction = *result.punch_direction;
+}
 
-  VtuFrame first = result.read_frame(0);
+// The parts shown, and that the run wrote the field, from its first frame.
+void set_parts(const VtuFrame& first, const RenderOptions& o, RenderSetup& s) {
   s.request.styles = part_styles(first.topology.part_names, o.parts, o.translucent);
   try {
     field_values(first.topology, first.frame, field_info(o.field));
   } catch (const std::invalid_argument& e) {
     throw RenderInputError(std::string(e.what()) + ": the run did not write it");
   }
+}
 
-  std::optional<double> threshold;
-  if (!o.threshold.empty()) {
-    threshold = plain_number(o.threshold);
-    if (!threshold) throw RenderInputError("--threshold '" + o.threshold + "': expected a number");
-  } else if (o.field == "max_principal_strain") {
-    threshold = result.strain_threshold;
-  }
+struct ScaleOptions {
+  std::optional<double> threshold; // marked on the colour bar
   std::optional<std::pair<double, double>> range;
+  ColormapKind kind = ColormapKind::viridis;
+};
+
+ScaleOptions scale_options(const ResultDir& result, const RenderOptions& o) {
+  ScaleOptions so;
+  if (!o.threshold.empty()) {
+    so.threshold = plain_number(o.threshold);
+    if (!so.threshold)
+      throw RenderInputError("--threshold '" + o.threshold + "': expected a number");
+  } else if (o.field == "max_principal_strain") {
+    so.threshold = result.strain_threshold;
+  }
   if (!o.range.empty()) {
     const std::size_t comma = o.range.find(',');
     const auto lo =
@@ -178,15 +190,20 @@ RenderSetup prepare_render(const ResultDir& result, const RenderOptions& o) {
         comma == std::string::npos ? std::nullopt : plain_number(o.range.substr(comma + 1));
     if (!lo || !hi || !(*hi > *lo))
       throw RenderInputError("--range '" + o.range + "': expected LOW,HIGH with LOW < HIGH (SI)");
-    range = std::pair(*lo, *hi);
+    so.range = std::pair(*lo, *hi);
   }
-  const ColormapKind kind =
+  so.kind =
       o.colormap == "rainbow" ? ColormapKind::rainbow
       : o.colormap == "viridis"
           ? ColormapKind::viridis
           : throw RenderInputError("--colormap '" + o.colormap + "': choose viridis or rainbow");
+  return so;
+}
 
-  // Which frames.
+// Which frames are drawn: the montage's and the single image's (the peak of the field unless
+// a time is asked), then read, with the first frame already read.
+void choose_frames(const ResultDir& result, const RenderOptions& o, VtuFrame first,
+                   RenderSetup& s) {
   if (!o.times.empty() && o.montage > 0)
     throw RenderInputError("give --montage N or --times, not both");
   if (o.animation && (!o.times.empty() || o.montage > 0 || o.section))
@@ -210,21 +227,28 @@ RenderSetup prepare_render(const ResultDir& result, const RenderOptions& o) {
     if (!s.frames.count(i)) s.frames.emplace(i, result.read_frame(i));
   if (!s.frames.count(s.main_frame))
     s.frames.emplace(s.main_frame, result.read_frame(s.main_frame));
+}
 
+// --section: the plane through the field's peak, across the punch (or the view).
+void place_section(const ResultDir& result, const RenderOptions& o, RenderSetup& s) {
+  if (!o.section) return;
   const VtuFrame& main = s.frames.at(s.main_frame);
-  if (o.section) {
-    const FieldPeak peak =
-        field_peak(main.topology, main.frame, field_info(o.field), s.request.styles);
-    if (!peak.found) throw RenderInputError("--section: no living element of the shown parts");
-    const Camera c = scene_camera(main.topology, main.frame, s.request, s.width, s.height);
-    const Vec3 normal = result.punch_direction ? *result.punch_direction : c.forward();
-    s.request.section = SectionPlane{peak.where, normal};
-  }
+  const FieldPeak peak =
+      field_peak(main.topology, main.frame, field_info(o.field), s.request.styles);
+  if (!peak.found) throw RenderInputError("--section: no living element of the shown parts");
+  const Camera c = scene_camera(main.topology, main.frame, s.request, s.width, s.height);
+  const Vec3 normal = result.punch_direction ? *result.punch_direction : c.forward();
+  s.request.section = SectionPlane{peak.where, normal};
+}
 
+// The colour scale (and, for a montage or an animation, one framing) over the frames drawn.
+void set_scale(const ResultDir& result, const RenderOptions& o, const ScaleOptions& so,
+               RenderSetup& s) {
+  const VtuFrame& main = s.frames.at(s.main_frame);
   std::vector<const Frame*> scale_frames;
   std::vector<Frame> all; // the animation's scale spans every frame
   if (o.animation) {
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < result.frames.size(); ++i)
       all.push_back(result.read_frame(i).frame);
     for (const Frame& f : all)
       scale_frames.push_back(&f);
@@ -238,8 +262,22 @@ RenderSetup prepare_render(const ResultDir& result, const RenderOptions& o) {
     std::vector<PartStyle> styles = s.request.styles;
     s.request.bounds = common_bounds(main.topology, scale_frames, styles);
   }
-  s.scale = default_scale(main.topology, scale_frames, s.request, threshold, kind);
-  if (range) s.scale.min = range->first, s.scale.max = range->second;
+  s.scale = default_scale(main.topology, scale_frames, s.request, so.threshold, so.kind);
+  if (so.range) s.scale.min = so.range->first, s.scale.max = so.range->second;
+}
+
+} // namespace
+
+// Every option is checked, in this order, before anything is drawn.
+RenderSetup prepare_render(const ResultDir& result, const RenderOptions& o) {
+  RenderSetup s;
+  set_view(result, o, s);
+  VtuFrame first = result.read_frame(0);
+  set_parts(first, o, s);
+  const ScaleOptions so = scale_options(result, o);
+  choose_frames(result, o, std::move(first), s);
+  place_section(result, o, s);
+  set_scale(result, o, so, s);
   return s;
 }
 
