@@ -59,6 +59,12 @@ add_test(NAME layers_reject_an_upward_include COMMAND ${CMAKE_COMMAND} -DROOT=${
   -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/layers_scratch
   -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/upward_include_fails.cmake)
 
+# scripts/study.sh, which reproduces the validation and calibration studies, names real sets and
+# effects.
+add_test(NAME study_script_names_real_studies
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/study_script.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(study_script_names_real_studies PROPERTIES LABELS unit)
+
 # The committed .clang-format is the style: a file that drifts from it fails this test.
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
