@@ -2,14 +2,36 @@
 
 #include "model/core/error.hpp"
 
+#include <algorithm>
+
 namespace blunt {
+
+namespace {
+
+// 1 for the nodes an element of a part not in `skip` uses.
+std::vector<unsigned char> nodes_of_other_parts(const Model& m,
+                                                const std::vector<std::string>& skip) {
+  std::vector<unsigned char> used(m.mass.size(), 0);
+  for (const TetBlock& b : m.blocks) {
+    if (std::find(skip.begin(), skip.end(), m.parts[b.part].name) != skip.end()) continue;
+    for (const auto& tet : b.nodes)
+      for (const index_t n : tet)
+        used[n] = 1;
+  }
+  return used;
+}
+
+} // namespace
 
 void add_masses(const Case& c, const NodeSelector& selector, Model& m) {
   for (const AddedMassCase& a : c.added_masses) {
+    const std::vector<unsigned char> carrier = a.skip_parts.empty()
+                                                   ? std::vector<unsigned char>(m.mass.size(), 1)
+                                                   : nodes_of_other_parts(m, a.skip_parts);
     std::vector<index_t> nodes;
     real physical = 0;
     for (const index_t n : selector.select(a.nodes)) {
-      if (m.node_rigid_body[n] >= 0 || !(m.mass[n] > 0)) continue;
+      if (m.node_rigid_body[n] >= 0 || !(m.mass[n] > 0) || !carrier[n]) continue;
       nodes.push_back(n);
       physical += m.mass[n] * m.gravity_fraction(n);
     }

@@ -29,8 +29,12 @@ Formulation formulation_of(const std::string& material) {
 }
 
 // The free torso: the rest of the body as mass on the window's cuts, shared by physical mass over
-// every deformable node within kCutBand of the top and of the bottom cut (a fixed physical band,
-// so the same share on any mesh). The window's contents keep their own mass.
+// the deformable nodes within kCutBand of the top and of the bottom cut (a fixed physical band,
+// so the same share on any mesh). The window's contents keep their own mass. The body beyond a
+// cut hangs on the trunk's wall and skeleton, not on the organs: the organ lumps and the liver
+// carry none of it (only their nodes shared with the wall do). Spread over them too, the 18.6 kg
+// above T6 multiplied the density of the 5 kPa thoracic lump at the top cut (by the added mass
+// over the band's own, well over ten), and the lump was crushed there under the blow.
 void add_rest_of_body(const TorsoCase& t, Case& c) {
   constexpr real kCutBand = 0.020; // m
   constexpr real far = 10;         // m, beyond the body in x and y
@@ -42,6 +46,7 @@ void add_rest_of_body(const TorsoCase& t, Case& c) {
     a.name = name;
     a.mass = mass;
     a.nodes = {NodeSelection::Kind::box, "", Vec3(-far, -far, z_lo), Vec3(far, far, z_hi), t.where};
+    a.skip_parts = {"liver", "thoracic_organs", "abdominal_organs"};
     c.added_masses.push_back(a);
   };
   band("body_above", t.mass_above, t.top - kCutBand, t.top + far);

@@ -206,6 +206,9 @@ struct AddedMassCase {
   NodeSelection nodes;
   real mass = 0;         // kg
   bool by_torso = false; // added by [torso] support = "free", not written in the case file
+  // Parts that carry none of it: a selected node takes a share only if an element of another
+  // part uses it (so nodes these parts share with their neighbours still do).
+  std::vector<std::string> skip_parts;
 };
 
 struct VelocityCase { // initial or prescribed (held for all time) velocity

@@ -151,7 +151,8 @@ TEST(Torso, TheSecondBuildFindsTheMeshInTheCacheAndDoesNotMeshAgain) {
 
 // support = "free": nothing holds the window, and the rest of the body's mass rides on its two
 // cuts: the model's nodal masses exceed the parts' own by exactly mass_above + mass_below, every
-// node that gained mass lies within 20 mm of a cut, and each cut's gain is its own mass.
+// node that gained mass lies within 20 mm of a cut and on the wall or skeleton (an element of a
+// part other than the organ lumps and the liver uses it), and each cut's gain is its own mass.
 TEST(Torso, AFreeTorsoHoldsNoNodeAndCarriesTheRestOfTheBodyOnItsCuts) {
   if (!have_anatomy()) GTEST_SKIP() << "no anatomy data at " << BLUNT_ANATOMY_DATA_DIR;
   const Case held = parse_case_text(torso_case_text(), "torso.toml");
@@ -163,11 +164,20 @@ TEST(Torso, AFreeTorsoHoldsNoNodeAndCarriesTheRestOfTheBodyOnItsCuts) {
   const auto a = build_model(held, nullptr), b = build_model(free, nullptr);
   ASSERT_EQ(a->mass.size(), b->mass.size());
   EXPECT_TRUE(b->constraints.empty());
+  std::vector<unsigned char> on_wall(b->mass.size(), 0);
+  for (const TetBlock& block : b->blocks) {
+    const std::string& part = b->parts[block.part].name;
+    if (part == "liver" || part == "thoracic_organs" || part == "abdominal_organs") continue;
+    for (const auto& tet : block.nodes)
+      for (const index_t n : tet)
+        on_wall[n] = 1;
+  }
   real above = 0, below = 0;
   for (size_t n = 0; n < a->mass.size(); ++n) {
     const real gain = b->mass[n] - a->mass[n];
     if (std::abs(gain) < 1e-15) continue;
     EXPECT_GT(gain, 0) << "node " << n;
+    EXPECT_TRUE(on_wall[n]) << "node " << n << " of an organ only gained " << gain << " kg";
     const real z = a->x0[n].z();
     if (z > 1.245 - 1e-9)
       above += gain;

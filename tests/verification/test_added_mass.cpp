@@ -54,6 +54,34 @@ TEST(AddedMass, TheModelGainsExactlyTheMassAddedSharedInProportionToEachNodesOwn
   EXPECT_EQ(with->summary.added_masses[0].nodes, 9);
 }
 
+// skip_parts: two columns side by side under one band; the skipped one's nodes gain nothing,
+// and the other carries the whole mass, its band's density rising uniformly.
+TEST(AddedMass, ASkippedPartCarriesNoneOfTheMassAndTheOthersCarryAllOfIt) {
+  Case c = column_with_top_mass();
+  c.parts.push_back(block_part("organ", "rubber", Vec3(2 * kSide, 0, 0),
+                               Vec3(3 * kSide, kSide, kLength), {2, 2, 10}));
+  Case bare = c;
+  bare.added_masses.clear();
+  c.added_masses[0].skip_parts = {"organ"};
+  const auto without = build_model(bare, nullptr);
+  const auto with = build_model(c, nullptr);
+  const real m0 = std::accumulate(without->mass.begin(), without->mass.end(), 0.0);
+  const real m1 = std::accumulate(with->mass.begin(), with->mass.end(), 0.0);
+  EXPECT_NEAR(m1 - m0, kAdded, 1e-12);
+  real column_top = 0;
+  for (size_t n = 0; n < with->x0.size(); ++n)
+    if (std::abs(with->x0[n].z() - kLength) < 1e-9 && with->x0[n].x() < 1.5 * kSide)
+      column_top += without->mass[n];
+  const real factor = 1 + kAdded / column_top;
+  for (size_t n = 0; n < with->x0.size(); ++n) {
+    const bool on_top = std::abs(with->x0[n].z() - kLength) < 1e-9;
+    const bool in_column = with->x0[n].x() < 1.5 * kSide;
+    EXPECT_NEAR(with->mass[n], without->mass[n] * (on_top && in_column ? factor : 1), 1e-12)
+        << "node " << n;
+  }
+  EXPECT_EQ(with->summary.added_masses[0].nodes, 9);
+}
+
 TEST(AddedMass, AColumnUnderAHeavyTopMassVibratesAtTheSpringMassFrequency) {
   Case c = column_with_top_mass();
   const real v0 = 0.01; // m/s, a small push of the top: 0.2 mm amplitude, 0.1 % strain
