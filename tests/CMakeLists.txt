@@ -23,7 +23,7 @@ message(STATUS "Torso tests: anatomy data '${BLUNT_ANATOMY_DATA_DIR}'")
 # command runs everything. (gtest_discover_tests of CMake 3.25 flattens a list-valued property,
 # so each test gets one label and the environment one variable; the tests find the anatomy and
 # the torso cache through their compile definitions.)
-set(slow_tests "CalibrateLoop.*:CalibrateCurveTargets.*:Torso.ACoarseLateralPunch*")
+set(slow_tests "CalibrateLoop.*:CalibrateCurveTargets.*:Torso.ACoarseLateralPunch*:ShippedCases.*")
 # Passive waiting: OpenMP threads sleep at barriers instead of spinning, which matters when
 # ctest runs several test processes on the same two cores.
 set(test_environment "OMP_WAIT_POLICY=PASSIVE")
