@@ -56,6 +56,7 @@ void InjuryObserver::on_start(const FrameTopology& topology,
   o.organ = spec_.organ;
   o.measure = spec_.measure;
   o.threshold = spec_.strain_threshold;
+  o.element_wise.threshold = spec_.element_strain_threshold;
   o.min_injured_volume = spec_.min_injured_volume;
   o.pressure_p50 = spec_.pressure_p50;
   o.averaging_radius = spec_.averaging_radius;
@@ -149,7 +150,7 @@ InjuryObserver::OrganFrame InjuryObserver::evaluate_organ(const Frame& frame) co
       of.element_peak_strain = strain[k];
       of.element_peak_element = organ_tets_[k];
     }
-    if (strain[k] >= spec_.strain_threshold) of.element_injured_volume += organ_volume0_[k];
+    if (strain[k] >= spec_.element_strain_threshold) of.element_injured_volume += organ_volume0_[k];
     if (pressure && ((*pressure)[t] > of.peak_pressure || of.pressure_element < 0)) {
       of.peak_pressure = (*pressure)[t];
       of.pressure_element = organ_tets_[k];
@@ -209,7 +210,7 @@ void InjuryObserver::record_crossings(const OrganFrame& now, const Frame& frame)
 // The same crossings as record_crossings on the unaveraged element strain.
 void InjuryObserver::record_element_crossings(const OrganFrame& before, const OrganFrame& now) {
   ElementStrainOutcome& e = out_.organ.element_wise;
-  const real threshold = out_.organ.threshold;
+  const real threshold = e.threshold;
   if (!e.injured && now.element_peak_strain >= threshold) {
     e.injured = true;
     e.injury_time = crossing_time(before.time, before.element_peak_strain, now.time,

@@ -21,6 +21,7 @@ struct InjurySite {
 // The criteria on each element's own strain (no averaging), reported beside the averaged ones
 // that decide: the element strain sharpens as the mesh is refined (docs/injury.md).
 struct ElementStrainOutcome {
+  real threshold = 0;   // InjuryCase::element_strain_threshold
   real peak_strain = 0; // the largest element strain over the run
   real peak_strain_time = 0;
   index_t peak_element = -1;

@@ -60,6 +60,7 @@ InjuryCase read_injury(TableReader& t, const Case& so_far) {
   InjuryCase s;
   s.organ = checked_part(t, "organ", t.required_string("organ", "\"liver\""), so_far);
   s.strain_threshold = t.number("strain_threshold");
+  s.element_strain_threshold = t.number("element_strain_threshold");
   const std::string measure = t.choice("strain_measure", "strain measure");
   s.measure = measure == "green"         ? StrainMeasure::green
               : measure == "engineering" ? StrainMeasure::engineering

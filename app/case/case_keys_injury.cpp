@@ -19,8 +19,13 @@ constexpr ParamSpec injury_specs[] = {
               "the part whose maximum principal strain and pressure are "
               "assessed (the liver in seed 001)"),
     number("strain_threshold", dim::none, open_closed(0, 1), 0.3,
-           "injury when the organ's maximum principal strain reaches this (seed 001: 0.3, "
-           "Shigeta et al. 2009 after Melvin 1973)"),
+           "injury when the organ's maximum principal strain, averaged over averaging_radius, "
+           "reaches this (seed 001: 0.3, Shigeta et al. 2009 after Melvin 1973, an element "
+           "value on the seed's fine mesh; for the 10 mm average docs/injury.md fits 0.14)"),
+    number("element_strain_threshold", dim::none, open_closed(0, 1), 0.3,
+           "the threshold of the criteria on each element's own (unaveraged) strain, reported "
+           "beside the averaged ones (report.json injury.organ.element_wise) and marked on the "
+           "strain maps, which show element strain (seed 001: 0.3)"),
     choice("strain_measure", measure_choices, "log",
            "log: ln(stretch), as the solver's erosion; green: (C - I) / 2; engineering: "
            "stretch - 1 (the threshold must be in the measure it was published in)"),

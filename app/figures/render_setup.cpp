@@ -180,7 +180,7 @@ ScaleOptions scale_options(const ResultDir& result, const RenderOptions& o) {
     if (!so.threshold)
       throw RenderInputError("--threshold '" + o.threshold + "': expected a number");
   } else if (o.field == "max_principal_strain") {
-    so.threshold = result.strain_threshold;
+    so.threshold = result.element_strain_threshold; // the maps show element strain
   }
   if (!o.range.empty()) {
     const std::size_t comma = o.range.find(',');

@@ -46,6 +46,11 @@ ResultDir open_result_dir(const fs::path& dir) {
     const auto& organ = j["injury"]["organ"];
     if (organ.contains("strain_threshold") && organ["strain_threshold"].is_number())
       r.strain_threshold = organ["strain_threshold"].get<double>();
+    r.element_strain_threshold = r.strain_threshold;
+    if (organ.contains("element_wise") && organ["element_wise"].is_object() &&
+        organ["element_wise"].contains("strain_threshold") &&
+        organ["element_wise"]["strain_threshold"].is_number())
+      r.element_strain_threshold = organ["element_wise"]["strain_threshold"].get<double>();
     r.organ = organ.value("part", "");
     const std::string measure = organ.value("strain_measure", "log");
     r.strain_measure = measure == "green"         ? StrainMeasure::green

@@ -26,8 +26,11 @@ struct ResultDir {
   std::vector<PvdEntry> frames;
   std::vector<std::string> part_names;    // from report.json's model summary; may be empty
   std::string case_name;                  // the case file's stem, else the folder's name
-  std::optional<double> strain_threshold; // [injury] organ threshold
-  std::string organ;                      // [injury] organ part, "" without
+  std::optional<double> strain_threshold; // [injury] organ threshold (of the averaged strain)
+  // The element strain's threshold (injury.organ.element_wise; older reports: strain_threshold),
+  // which the strain maps mark, since they show each element's own strain.
+  std::optional<double> element_strain_threshold;
+  std::string organ;                                 // [injury] organ part, "" without
   StrainMeasure strain_measure = StrainMeasure::log; // [injury] strain_measure
   std::optional<Vec3> punch_direction;               // [punch] unit direction
 

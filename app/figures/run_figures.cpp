@@ -39,7 +39,8 @@ RunFigures write_run_figures(const ResultDir& r, const FigureSettings& s) {
     o.parts = {organ};
     add_map(r, o, "organ_strain",
             "Maximum principal strain of the " + organ + " at its peak-strain frame, " + view +
-                "; the threshold is marked on the colour bar.",
+                "; the colour bar marks the threshold of element strain (the map shows each "
+                "element's own strain, not the average the injury criteria compare).",
             out);
     if (has_part_like(r, "rib")) {
       o.translucent = {"rib*"};

@@ -28,7 +28,8 @@ json time_or_null(bool happened, real t) {
 
 // The unaveraged element strain's criteria, beside the averaged ones that decide.
 json element_wise_json(const ElementStrainOutcome& e) {
-  return {{"peak_strain", e.peak_strain},
+  return {{"strain_threshold", e.threshold},
+          {"peak_strain", e.peak_strain},
           {"peak_strain_time_s", e.peak_strain_time},
           {"peak_strain_element", e.peak_element >= 0 ? json(e.peak_element) : json(nullptr)},
           {"injured", e.injured},

@@ -358,6 +358,7 @@ json injury_echo(const std::optional<InjuryCase>& i) {
   return SectionEcho(injury_keys())
       .set("organ", i->organ)
       .set("strain_threshold", i->strain_threshold)
+      .set("element_strain_threshold", i->element_strain_threshold)
       .set("strain_measure", measures[static_cast<int>(i->measure)])
       .set("averaging_radius", i->averaging_radius)
       .set("averaging_weight", i->averaging_weight == AveragingWeight::bell ? "bell" : "sphere")

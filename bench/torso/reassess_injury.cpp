@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
     InjuryCase c;
     c.organ = dir.organ;
     c.strain_threshold = value("strain_threshold");
+    if (in.contains("element_strain_threshold"))
+      c.element_strain_threshold = value("element_strain_threshold");
     c.measure = dir.strain_measure;
     c.min_injured_volume = value("min_injured_volume");
     const std::string spec = argv[a];

@@ -28,8 +28,13 @@ enum class StrainMeasure { log, green, engineering };
 enum class AveragingWeight { sphere, bell };
 
 struct InjuryCase {
-  std::string organ;           // part whose strain and pressure are assessed
-  real strain_threshold = 0.3; // seed 001 (Shigeta et al. 2009, after Melvin 1973)
+  std::string organ; // part whose strain and pressure are assessed
+  // Of the strain the criteria compare (averaged, below). Seed 001's 0.3 (Shigeta et al. 2009,
+  // after Melvin 1973) is an element value on its fine mesh; docs/injury.md fits one for the
+  // 10 mm average.
+  real strain_threshold = 0.3;
+  // Of the unaveraged element strain (the element_wise criteria, reported beside): seed 001's.
+  real element_strain_threshold = 0.3;
   StrainMeasure measure = StrainMeasure::log;
   // m; the strain the criteria compare is averaged over this radius around each point (0: each
   // element's own strain, which sharpens as the mesh is refined; docs/injury.md)

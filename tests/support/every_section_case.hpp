@@ -190,6 +190,7 @@ element_size = "12 mm"
 [injury]
 organ = "organ"
 strain_threshold = 0.3
+element_strain_threshold = 0.35
 strain_measure = "green"
 min_injured_volume = "10 mm^3"
 fracture_parts = ["rod", "slab"]

@@ -201,6 +201,25 @@ TEST(InjuryOutcome, NoInjuryBelowTheThresholdSaysThePeak) {
   EXPECT_EQ(o.summary, "liver not injured (peak MPS 0.78 at 4.0 ms, threshold 0.90); no fracture");
 }
 
+// The element-wise criteria have their own threshold (seed 001's element value), independent of
+// the averaged strain's: each decides by its own.
+TEST(InjuryOutcome, TheElementWiseCriteriaUseTheirOwnThreshold) {
+  InjuryCase c = liver_case();
+  c.strain_threshold = 0.9;
+  c.element_strain_threshold = 0.3;
+  const InjuryOutcome o = assess(liver_scene(), c);
+  EXPECT_FALSE(o.organ.injured);
+  EXPECT_EQ(o.organ.threshold, 0.9);
+  EXPECT_EQ(o.organ.element_wise.threshold, 0.3);
+  EXPECT_TRUE(o.organ.element_wise.injured);
+  c.strain_threshold = 0.3;
+  c.element_strain_threshold = 0.9;
+  const InjuryOutcome swapped = assess(liver_scene(), c);
+  EXPECT_TRUE(swapped.organ.injured);
+  EXPECT_FALSE(swapped.organ.element_wise.injured);
+  EXPECT_FALSE(swapped.organ.element_wise.guarded_injured);
+}
+
 // A contact that released a node makes the run no result from then on: the outcome keeps the
 // organ's peak strain over the frames before the release, and the summary says from when.
 TEST(InjuryOutcome, AReleasedNodeLimitsThePeakToTheFramesBeforeItAndTheSummarySaysSo) {
