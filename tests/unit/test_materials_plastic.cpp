@@ -66,6 +66,35 @@ PlasticKinematicLaw::Params cortical(real beta) {
   return {.density = 2000, .E = 11.5e9, .nu = 0.3, .sigma_y = 88e6, .E_t = 1.15e9, .beta = beta};
 }
 
+// Rib cortical bone (seed 001) with its Cowper-Symonds rate effect and no hardening (E_t = 0);
+// VP = 1: the viscoplastic form.
+PlasticKinematicLaw::Params rate_dependent_cortical(real VP) {
+  return {.density = 2000,
+          .E = 11.5e9,
+          .nu = 0.3,
+          .sigma_y = 88e6,
+          .E_t = 0,
+          .beta = 0.1,
+          .C = 2.5,
+          .P = 7,
+          .VP = VP};
+}
+
+// The isochoric extension F = diag(e^a, e^-a/2, e^-a/2): J = 1, R = I, effective strain a.
+Mat3 isochoric_extension(real a) {
+  return Vec3(std::exp(a), std::exp(-a / 2), std::exp(-a / 2)).asDiagonal();
+}
+
+// The isochoric extension at a constant effective strain rate, in `steps` steps of da each, from
+// rest; the output of the last step.
+LawOutput at_constant_rate(const PlasticKinematicLaw& law, real rate, real da, int steps) {
+  PlasticKinematicLaw::State s{};
+  LawOutput out;
+  for (int k = 1; k <= steps; ++k)
+    out = test::step(law, s, isochoric_extension(k * da), Mat3::Identity(), da / rate);
+  return out;
+}
+
 // Closed-form uniaxial Kirchhoff stress for monotone loading.
 real monotone_tau(const PlasticKinematicLaw::Params& p, real eps) {
   const real eps_y = p.sigma_y / p.E;
@@ -171,42 +200,28 @@ TEST(MaterialsPlastic, IsotropicReverseYieldAtMinusTauMax) {
 // in one step of length dt has effective strain rate a / dt; with E_t = 0 the stress returns to
 // sigma_11 - sigma_22 = [1 + (rate / C)^(1/P)] sigma_y.
 TEST(MaterialsPlastic, CowperSymondsFactorAtTwoRates) {
-  const PlasticKinematicLaw::Params p{.density = 2000,
-                                      .E = 11.5e9,
-                                      .nu = 0.3,
-                                      .sigma_y = 88e6,
-                                      .E_t = 0,
-                                      .beta = 0.1,
-                                      .C = 2.5,
-                                      .P = 7};
+  const PlasticKinematicLaw::Params p = rate_dependent_cortical(0);
   const PlasticKinematicLaw law(p);
   const real a = 0.05;
   for (real rate : {25.0, 2500.0}) {
     const real factor = 1 + std::pow(rate / p.C, 1 / p.P);
     PlasticKinematicLaw::State s{};
-    const Mat3 F = Vec3(std::exp(a), std::exp(-a / 2), std::exp(-a / 2)).asDiagonal();
-    const LawOutput out = test::step(law, s, F, Mat3::Identity(), a / rate);
+    const LawOutput out = test::step(law, s, isochoric_extension(a), Mat3::Identity(), a / rate);
     EXPECT_NEAR(out.cauchy(0, 0) - out.cauchy(1, 1), factor * p.sigma_y, 1e-9 * p.sigma_y)
         << "rate " << rate;
     EXPECT_NEAR(out.cauchy.trace(), 0, 1e-6 * p.sigma_y);
   }
   // the same at a constant rate over many steps: the factor follows the current rate
-  PlasticKinematicLaw::State s{};
   const real rate = 100, da = 2e-3;
   const real factor = 1 + std::pow(rate / p.C, 1 / p.P);
-  LawOutput out;
-  for (int k = 1; k <= 30; ++k) {
-    const real ak = k * da;
-    const Mat3 F = Vec3(std::exp(ak), std::exp(-ak / 2), std::exp(-ak / 2)).asDiagonal();
-    out = test::step(law, s, F, Mat3::Identity(), da / rate);
-  }
+  const LawOutput out = at_constant_rate(law, rate, da, 30);
   EXPECT_NEAR(out.cauchy(0, 0) - out.cauchy(1, 1), factor * p.sigma_y, 1e-9 * p.sigma_y);
   // without C the same path is rate-independent
   auto q = p;
   q.C = 0;
   PlasticKinematicLaw::State s0{};
-  const Mat3 F = Vec3(std::exp(a), std::exp(-a / 2), std::exp(-a / 2)).asDiagonal();
-  const LawOutput slow = test::step(PlasticKinematicLaw(q), s0, F, Mat3::Identity(), 1e-6);
+  const LawOutput slow =
+      test::step(PlasticKinematicLaw(q), s0, isochoric_extension(a), Mat3::Identity(), 1e-6);
   EXPECT_NEAR(slow.cauchy(0, 0) - slow.cauchy(1, 1), p.sigma_y, 1e-9 * p.sigma_y);
 }
 
@@ -216,34 +231,19 @@ TEST(MaterialsPlastic, CowperSymondsFactorAtTwoRates) {
 // the same [1 + (rate / C)^(1/P)] sigma_y as with VP = 0; in a single step from rest, part of the
 // step's strain is elastic, the plastic rate is lower and so is the stress.
 TEST(MaterialsPlastic, ViscoplasticFlowStressAtSteadyRateAndBelowItInOneStep) {
-  const PlasticKinematicLaw::Params p{.density = 2000,
-                                      .E = 11.5e9,
-                                      .nu = 0.3,
-                                      .sigma_y = 88e6,
-                                      .E_t = 0,
-                                      .beta = 0.1,
-                                      .C = 2.5,
-                                      .P = 7,
-                                      .VP = 1};
+  const PlasticKinematicLaw::Params p = rate_dependent_cortical(1);
   const PlasticKinematicLaw law(p);
   const real rate = 100, da = 2e-3;
   const real factor = 1 + std::pow(rate / p.C, 1 / p.P);
-  PlasticKinematicLaw::State s{};
-  LawOutput out;
-  for (int k = 1; k <= 30; ++k) {
-    const real ak = k * da;
-    const Mat3 F = Vec3(std::exp(ak), std::exp(-ak / 2), std::exp(-ak / 2)).asDiagonal();
-    out = test::step(law, s, F, Mat3::Identity(), da / rate);
-  }
+  const LawOutput out = at_constant_rate(law, rate, da, 30);
   // The start's elastic overshoot decays step by step: 3e-9 of sigma_y is left after 30 steps.
   EXPECT_NEAR(out.cauchy(0, 0) - out.cauchy(1, 1), factor * p.sigma_y, 1e-7 * p.sigma_y);
   EXPECT_NEAR(out.cauchy.trace(), 0, 1e-6 * p.sigma_y);
 
   const real a = 0.05; // one step: the plastic part a - q / E' of the strain at rate a / dt
   PlasticKinematicLaw::State s1{};
-  const Mat3 F = Vec3(std::exp(a), std::exp(-a / 2), std::exp(-a / 2)).asDiagonal();
   const real dt = a / 2500;
-  const LawOutput one = test::step(law, s1, F, Mat3::Identity(), dt);
+  const LawOutput one = test::step(law, s1, isochoric_extension(a), Mat3::Identity(), dt);
   const real q = one.cauchy(0, 0) - one.cauchy(1, 1);
   const real plastic_rate = s1.epbar / dt;
   EXPECT_NEAR(q, (1 + std::pow(plastic_rate / p.C, 1 / p.P)) * p.sigma_y, 1e-9 * p.sigma_y)
@@ -276,8 +276,7 @@ TEST(MaterialsPlastic, CowperSymondsScalesTheHardenedYieldStress) {
     const real a = 0.4, rate = 400;
     const real phi = 1 + std::pow(rate / p.C, 1 / p.P);
     PlasticKinematicLaw::State s{};
-    const Mat3 F = Vec3(std::exp(a), std::exp(-a / 2), std::exp(-a / 2)).asDiagonal();
-    const LawOutput out = test::step(law, s, F, Mat3::Identity(), a / rate);
+    const LawOutput out = test::step(law, s, isochoric_extension(a), Mat3::Identity(), a / rate);
     const real q = out.cauchy(0, 0) - out.cauchy(1, 1), e = out.plastic_strain;
     EXPECT_GT(e, 0.1);
     EXPECT_NEAR(q, 3 * G * (a - e), 1e-9 * p.sigma_y) << "beta " << beta;
