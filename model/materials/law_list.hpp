@@ -6,6 +6,7 @@
 // one with a lane-wise update its *_lanes.hpp, included by model/solver/batch_kernel.hpp.
 #pragma once
 
+#include "model/materials/blatz_ko_foam.hpp"
 #include "model/materials/damage.hpp"
 #include "model/materials/elastic.hpp"
 #include "model/materials/mooney_rivlin.hpp"
@@ -13,12 +14,14 @@
 #include "model/materials/plastic_kinematic.hpp"
 #include "model/materials/viscoelastic.hpp"
 
+#include <cstddef>
 #include <type_traits>
 #include <variant>
 
 namespace blunt {
 
 template <class... Laws> struct LawList {
+  static constexpr std::size_t size = sizeof...(Laws);
   template <class Law> static constexpr bool contains = (std::is_same_v<Law, Laws> || ...);
 };
 
@@ -45,7 +48,7 @@ template <class List> using VariantOfLaws = typename law_list_detail::VariantOf<
 // The hyperelastic laws: Prony terms (Viscoelastic<>) and damage (Damage<>) compose over each.
 using HyperelasticLaws = LawList<ElasticLaw, MooneyRivlinLaw, OgdenLaw>;
 // The laws that compose with nothing.
-using PlainLaws = LawList<PlasticKinematicLaw>;
+using PlainLaws = LawList<PlasticKinematicLaw, BlatzKoFoamLaw>;
 
 using ViscoelasticLaws = WrapEachLaw<Viscoelastic, HyperelasticLaws>;
 
@@ -61,14 +64,8 @@ using AnyLaw = VariantOfLaws<AllLaws>;
 using LaneLaws = LawList<MooneyRivlinLaw, ElasticLaw, Viscoelastic<MooneyRivlinLaw>,
                          Viscoelastic<ElasticLaw>, PlasticKinematicLaw>;
 
-static_assert(
-    std::is_same_v<
-        AnyLaw,
-        std::variant<ElasticLaw, MooneyRivlinLaw, OgdenLaw, Viscoelastic<ElasticLaw>,
-                     Viscoelastic<MooneyRivlinLaw>, Viscoelastic<OgdenLaw>, PlasticKinematicLaw,
-                     Damage<ElasticLaw>, Damage<MooneyRivlinLaw>, Damage<OgdenLaw>,
-                     Damage<Viscoelastic<ElasticLaw>>, Damage<Viscoelastic<MooneyRivlinLaw>>,
-                     Damage<Viscoelastic<OgdenLaw>>>>,
-    "the generated variant keeps the order of the thirteen laws");
+// Four alternatives per hyperelastic law (plain, with Prony terms, each under damage) and one per
+// plain law: the generation, checked without naming any law.
+static_assert(std::variant_size_v<AnyLaw> == 4 * HyperelasticLaws::size + PlainLaws::size);
 
 } // namespace blunt

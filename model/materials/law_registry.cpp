@@ -81,6 +81,10 @@ AnyLaw build_plastic_kinematic(const LawArguments& a) {
                               .VP = a["VP"]});
 }
 
+AnyLaw build_blatz_ko_foam(const LawArguments& a) {
+  return BlatzKoFoamLaw({.density = a.density, .mu = a["mu"]});
+}
+
 AnyLaw build_rigid(const LawArguments&) {
   throw std::invalid_argument("law 'rigid' has no deformable law: rigid parts are handled by "
                               "the solver as rigid bodies.");
@@ -89,6 +93,9 @@ AnyLaw build_rigid(const LawArguments&) {
 constexpr std::span<const ParamSpec> no_params{};
 
 constexpr LawDescription catalogue[] = {
+    {"blatz_ko_foam", "Blatz-Ko foam: compressible hyperelastic solid of one constant, nu = 0.25",
+     "Blatz & Ko 1962 (foam, f = 0); Ogden 1984 sec. 7.2", law_parameters::blatz_ko_foam, false,
+     build_blatz_ko_foam},
     {"elastic", "isotropic elasticity: compressible decoupled neo-Hookean solid",
      "LS-DYNA *MAT_001 ELASTIC (same at small strain); Holzapfel 2000 ch. 6",
      law_parameters::elastic, true, build_elastic},

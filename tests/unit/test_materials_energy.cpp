@@ -1,6 +1,7 @@
 // The Cauchy stress of each hyperelastic law is the derivative of its stored energy:
 // sigma = (1/J) dW/dF F^T, with dW/dF from central differences of the law's own stored_energy
 // (J_vol = det F) at a general, non-symmetric F (FEBio FETangentDiagnostic style).
+#include "model/materials/blatz_ko_foam.hpp"
 #include "model/materials/elastic.hpp"
 #include "model/materials/mooney_rivlin.hpp"
 #include "model/materials/ogden.hpp"
@@ -41,6 +42,10 @@ template <class Law> void check_energy_derivative(const Law& law, real tol) {
     EXPECT_LT(test::max_abs(sigma - fd), tol * test::max_abs(sigma)) << "F =\n" << F;
     EXPECT_LT(test::max_abs(sigma - sigma.transpose()), 1e-12 * test::max_abs(sigma));
   }
+}
+
+TEST(MaterialsEnergy, BlatzKoFoamStressIsEnergyDerivative) {
+  check_energy_derivative(BlatzKoFoamLaw({.density = 200, .mu = 2e3}), 1e-6);
 }
 
 TEST(MaterialsEnergy, ElasticStressIsEnergyDerivative) {

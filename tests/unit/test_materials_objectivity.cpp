@@ -2,6 +2,7 @@
 // F -> Q F and F_prev -> Q_prev F_prev, must give sigma -> Q sigma Q^T with unchanged invariants,
 // stored energy, plastic strain and dissipation, for every law, including a plastic state past
 // yield (with rate effects) and a viscoelastic state with history.
+#include "model/materials/blatz_ko_foam.hpp"
 #include "model/materials/elastic.hpp"
 #include "model/materials/mooney_rivlin.hpp"
 #include "model/materials/ogden.hpp"
@@ -60,6 +61,10 @@ template <class Law> void check_objective(const Law& law) {
 const MooneyRivlinLaw::Params liver{
     .density = 1040, .nu = 0.49, .C10 = 6206, .C01 = 6206, .C20 = 3492, .C02 = 3492};
 const std::array<PronyTerm, 2> prony{PronyTerm{3000, 2000}, PronyTerm{1500, 20000}};
+
+TEST(MaterialsObjectivity, BlatzKoFoam) {
+  check_objective(BlatzKoFoamLaw({.density = 200, .mu = 2e3}));
+}
 
 TEST(MaterialsObjectivity, Elastic) {
   check_objective(ElasticLaw({.density = 900, .E = 0.5e6, .nu = 0.43}));

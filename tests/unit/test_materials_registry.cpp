@@ -47,14 +47,15 @@ void expect_failure_value(std::string_view key, real value) {
 }
 
 TEST(MaterialsRegistry, EveryLawNameIsFoundUnknownIsNot) {
-  for (std::string_view n : {"elastic", "mooney_rivlin", "ogden", "plastic_kinematic", "rigid"}) {
+  for (std::string_view n :
+       {"blatz_ko_foam", "elastic", "mooney_rivlin", "ogden", "plastic_kinematic", "rigid"}) {
     const LawDescription* d = find_law(n);
     ASSERT_NE(d, nullptr) << n;
     EXPECT_EQ(d->name, n);
     EXPECT_FALSE(d->summary.empty());
     EXPECT_FALSE(d->source.empty());
   }
-  EXPECT_EQ(law_catalogue().size(), 5u);
+  EXPECT_EQ(law_catalogue().size(), 6u);
   EXPECT_EQ(find_law("no_such_law"), nullptr);
   EXPECT_EQ(find_law("Elastic"), nullptr);
   EXPECT_EQ(find_law(""), nullptr);
@@ -337,6 +338,7 @@ const std::vector<ExpectedLaw>& expected_laws() {
       {"mooney_rivlin", {{"nu", 0.49}, {"C10", 1e3}, {"C01", 1e3}}, 1, 4},
       {"ogden", {{"nu", 0.49}, {"mu1", 1e3}}, 2, 5},
       {"plastic_kinematic", {{"E", 1e9}, {"nu", 0.3}, {"sigma_y", 1e6}}, 6, std::nullopt},
+      {"blatz_ko_foam", {{"mu", 1e3}}, 7, std::nullopt},
   };
   return laws;
 }

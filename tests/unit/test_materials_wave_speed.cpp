@@ -3,6 +3,7 @@
 // current acoustic tensor, q_ik(n) = A_iJkL (F^T n)_J (F^T n)_L with A = dP/dF from central
 // differences of the first Piola stress P = J sigma F^-T, over many directions n:
 // rho0 c^2 = max_n lambda_max(q(n)), for 40 random F with |F - I|_ij <= 0.3.
+#include "model/materials/blatz_ko_foam.hpp"
 #include "model/materials/elastic.hpp"
 #include "model/materials/mooney_rivlin.hpp"
 #include "model/materials/ogden.hpp"
@@ -70,6 +71,10 @@ template <class Law> void check_wave_speed(const Law& law, real amplitude) {
   }
   EXPECT_NEAR(true_wave_speed(law, Mat3::Identity()), law.reference_wave_speed(),
               1e-5 * law.reference_wave_speed());
+}
+
+TEST(MaterialsWaveSpeed, BlatzKoFoamBoundsTheAcousticSpeed) {
+  check_wave_speed(BlatzKoFoamLaw({.density = 200, .mu = 2e3}), 0.3);
 }
 
 TEST(MaterialsWaveSpeed, ElasticBoundsTheAcousticSpeed) {
