@@ -46,10 +46,13 @@ constexpr ParamSpec part_specs[] = {
           "puts the part on top of another after meshing: { above, gap }"),
 };
 
+// The sizes a body part can have, 1 um to 100 m (README): outside them a unit slipped.
+constexpr Bounds body_size = closed(1e-6, 100);
+
 constexpr ParamSpec block_specs[] = {
     vector("origin", dim::length, any, std::array<double, 3>{0, 0, 0},
            "corner with the lowest x, y, z"),
-    vector("size", dim::length, positive, std::nullopt, "edge lengths along x, y, z"),
+    vector("size", dim::length, body_size, std::nullopt, "edge lengths along x, y, z"),
     integers3("divisions", closed(1, inf),
               "cells along x, y, z; each cell is split into 6 tetrahedra"),
 };

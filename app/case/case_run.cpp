@@ -32,6 +32,8 @@ RunCase read_run_section(TableReader& t) {
   run.subcycling_levels = static_cast<int>(t.whole("subcycling_levels"));
   run.threads = static_cast<int>(t.whole("threads"));
   run.max_elements = static_cast<long>(t.whole("max_elements"));
+  run.max_steps = static_cast<long>(t.whole("max_steps"));
+  run.max_steps_where = t.where("max_steps");
   t.check_unknown_keys();
   return run;
 }

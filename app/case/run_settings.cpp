@@ -48,6 +48,10 @@ constexpr ParamSpec run_specs[] = {
             "up to the cores"),
     // 4 million: twice the 1.7 M tetrahedra of the paper-resolution torso, about 2.5 GB, which a
     // 16 GB workstation holds; a larger model is more often a unit slip than a plan.
+    // 10 million: a 60 ms pendulum on the coarse torso takes about 65,000 steps, the paper torso's
+    // 10 ms punch 21,270; ten million steps are 10 s of simulated impact at a 1 us step.
+    integer("max_steps", closed(1, 2147483647), d::max_steps,
+            "most steps the run may take, estimated as end_time over the first step"),
     integer("max_elements", closed(1, 2147483647), d::max_elements,
             "most tetrahedra the model may have, estimated before meshing (about 0.6 kB of "
             "memory each)"),

@@ -441,6 +441,7 @@ json run_echo(const RunCase& r) {
       .set("subcycling_levels", r.subcycling_levels)
       .set("threads", r.threads)
       .set("max_elements", r.max_elements)
+      .set("max_steps", r.max_steps)
       .done();
 }
 

@@ -16,6 +16,7 @@
 #include "model/build/node_selection.hpp"
 #include "model/build/rate_order.hpp"
 #include "model/build/rigid_parts.hpp"
+#include "model/build/step_budget.hpp"
 #include "model/build/strike_placement.hpp"
 #include "model/build/surface_effects.hpp"
 #include "model/materials/law_registry.hpp"
@@ -117,6 +118,7 @@ std::shared_ptr<const Model> build_model(const Case& c, const SettledGeometry* s
 
   m.summary.nodes = static_cast<long>(m.x0.size());
   m.summary.elements = static_cast<long>(m.topology.tets.size());
+  check_step_budget(c, m.summary);
   return model;
 }
 

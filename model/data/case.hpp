@@ -33,6 +33,7 @@ inline constexpr real bulk_viscosity_linear = 0.06;   // LS-DYNA Q2
 inline constexpr real mass_scaling_dt = 0;            // s; off
 inline constexpr bool assembled_step = true;          // with mass scaling: check the step (Lanczos)
 inline constexpr int threads = 0;                     // OpenMP default
+inline constexpr long max_steps = 10000000;           // refused above this estimate, before running
 inline constexpr long max_elements = 4000000;         // refused above this estimate, before meshing
 inline constexpr real penalty_scale = 0.1;            // LS-DYNA SLSFAC
 inline constexpr real soft_scale = 0.1;               // LS-DYNA SOFSCL
@@ -266,6 +267,10 @@ struct RunCase {
   bool assembled_step = case_defaults::assembled_step;
   int threads = case_defaults::threads;            // 0: OpenMP default
   long max_elements = case_defaults::max_elements; // a larger estimated model is refused
+  // end_time over the first step: a run estimated to take more steps is refused (the part that
+  // sets the step is named), as an absurd modulus or end time would make it endless.
+  long max_steps = case_defaults::max_steps;
+  InputLocation max_steps_where;
   real mass_damping = 0; // 1/s: a force -mass_damping m v on every node (settling only)
   // The run ends early, as completed, once this rigid part moves against its initial velocity
   // (an impactor that has rebounded: its peak force is behind it). Empty: off.

@@ -150,6 +150,43 @@ TEST_F(AbsurdInputTest, MaxElementsIsTheCasesLimit) {
   EXPECT_EQ(ok.exit_code, exit_code::ok) << ok.output;
 }
 
+// Used to pass check (first step 2.4e-149 us) and then run without end and without a word.
+TEST_F(AbsurdInputTest, AnAbsurdModulusIsRefusedByTheStepBudget) {
+  std::string text = case_with(bar_block);
+  text.replace(text.find("E = \"210 GPa\""), std::string("E = \"210 GPa\"").size(),
+               "E = \"1e308 Pa\"");
+  const std::string out = expect_refused(text, "run.max_steps", "steps ([run] max_steps)");
+  EXPECT_NE(out.find("set by part 'bar'"), std::string::npos) << out;
+  EXPECT_NE(out.find("check the material of part 'bar'"), std::string::npos) << out;
+}
+
+TEST_F(AbsurdInputTest, AnAbsurdEndTimeIsRefusedByTheStepBudget) {
+  std::string text = case_with(bar_block);
+  text.replace(text.find("end_time = \"20 us\""), std::string("end_time = \"20 us\"").size(),
+               "end_time = \"2e+300 us\"");
+  expect_refused(text, "run.max_steps", "the limit is 10000000 steps ([run] max_steps)");
+}
+
+// The budget is the case's: the 20 us bar takes some tens of steps, refused under a limit of 5,
+// run under the default.
+TEST_F(AbsurdInputTest, MaxStepsIsTheCasesLimit) {
+  expect_refused(case_with(bar_block, "", "max_steps = 5\n"), "run.max_steps",
+                 "the limit is 5 steps ([run] max_steps)");
+  const testing::ExecutableResult ok =
+      testing::run_executable({BLUNT_EXECUTABLE, "check", write_case(case_with(bar_block))}, 60s);
+  EXPECT_EQ(ok.exit_code, exit_code::ok) << ok.output;
+}
+
+// The README promises 1 um to 100 m for every body dimension; a block's size was not checked.
+TEST_F(AbsurdInputTest, BlockOfAbsurdSizeIsRefused) {
+  for (const std::string size : {"1e-9 m", "80 km"}) {
+    SCOPED_TRACE(size);
+    expect_refused(case_with(R"(block = { origin = [0, 0, 0], size = [")" + size +
+                             R"(", "10 mm", "10 mm"], divisions = [8, 1, 2] })"),
+                   "part[1].block.size", "component x");
+  }
+}
+
 TEST_F(AbsurdInputTest, HistoryPointFarFromEveryPartIsRefused) {
   const std::string out =
       expect_refused(case_with(bar_block, "[[history]]\nname = \"far\"\nnode = [\"10 m\", 0, 0]\n"),
