@@ -19,8 +19,8 @@ namespace blunt {
 // Runs the command line; never calls exit(). Writes to std::cout / std::cerr.
 int run_cli(int argc, char** argv);
 
-// The same, with args[0] the program name; for tests. The progress line is shown only when
-// `err` is std::cerr and stderr is a terminal.
+// The same, with args[0] the program name; for tests. The progress line is drawn in place only
+// when `err` is std::cerr and stderr is a terminal; otherwise it is a log line every 5 %.
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 } // namespace blunt

@@ -29,7 +29,7 @@ CommandRunner declare_run(CLI::App& command, const Invocation& call) {
                      "punch.speed=\"6 m/s\" or material[liver].C10=\"7 kPa\" (repeatable)");
   const bool terminal = call.err_is_terminal;
   return [o, terminal](std::ostream& out, std::ostream& err) {
-    o->progress = terminal && !o->quiet;
+    o->progress_on_terminal = terminal;
     return run_command(*o, out, err);
   };
 }

@@ -12,7 +12,8 @@ struct RunOptions {
   std::string output_dir;             // empty: out/<case-stem>
   int threads = -1;                   // < 0: as the case file says
   bool quiet = false;                 // no progress line and no summary on stdout
-  bool progress = false;              // stderr is a terminal: show the progress line
+  bool progress_on_terminal = false;  // stderr is a terminal: one line rewritten in place;
+                                      // otherwise (unless quiet) a log line every 5 %
   std::vector<std::string> overrides; // "key=value", --set (app/case/case_overrides.hpp)
   bool figures = true;                // figures/ and report.html (app/figures/run_figures.hpp)
 };

@@ -45,7 +45,27 @@ std::string progress_text(const Progress& p) {
   return s;
 }
 
+namespace {
+constexpr double kLogPercentStep = 5;   // % of the simulated time between two log lines
+constexpr double kLogQuietSeconds = 60; // wall time after which a log line is written anyway
+
+long percent_step(const Progress& p) {
+  return p.end_time > 0 ? long(std::floor(100 * p.time / p.end_time / kLogPercentStep)) : 0;
+}
+} // namespace
+
+bool ProgressLine::due_in_log(const Progress& p) const {
+  return percent_step(p) > logged_step_ || p.wall_seconds - logged_wall_ >= kLogQuietSeconds;
+}
+
 void ProgressLine::on_progress(const Progress& p) {
+  if (style_ == ProgressStyle::log) {
+    if (!due_in_log(p)) return;
+    logged_step_ = percent_step(p);
+    logged_wall_ = p.wall_seconds;
+    out_ << "progress: " << progress_text(p) << '\n' << std::flush;
+    return;
+  }
   out_ << '\r' << progress_text(p) << "\033[K" << std::flush; // erase the rest of the old line
   shown_ = true;
 }

@@ -28,8 +28,7 @@ pid_t spawn_case(const std::string& exe, CaseRun& run) {
                                 run.output.string(),
                                 "--threads",
                                 std::to_string(run.threads),
-                                "--quiet",
-                                "--no-figures"};
+                                "--no-figures"}; // the log gets the progress and the summary
   args.insert(args.end(), run.extra_args.begin(), run.extra_args.end());
   std::vector<char*> argv;
   for (std::string& a : args)
