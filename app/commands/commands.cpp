@@ -59,14 +59,15 @@ struct RunOutcome {
 };
 
 RunOutcome run_with_writers(const Model& model, const std::optional<InjuryCase>& injury_case,
-                            const fs::path& dir, bool progress, std::ostream& err) {
+                            const fs::path& dir, const RunOptions& options, std::ostream& err) {
   HistoryWriter histories((dir / "histories.csv").string());
   FrameWriter frames((dir / "frames").string());
-  ProgressLine progress_line(err);
+  ProgressLine progress_line(err, options.progress_on_terminal ? ProgressStyle::terminal
+                                                               : ProgressStyle::log);
   CompositeObserver observers;
   observers.add(histories);
   observers.add(frames);
-  if (progress) observers.add(progress_line);
+  if (!options.quiet) observers.add(progress_line);
   std::optional<InjuryObserver> injury;
   if (injury_case) observers.add(injury.emplace(*injury_case));
 
@@ -188,7 +189,11 @@ int run_command(const RunOptions& options, std::ostream& out, std::ostream& err)
     }
     RunOutcome outcome;
     try {
-      outcome = run_with_writers(*model, c.injury, stage, options.progress, err);
+      outcome = run_with_writers(*model, c.injury, stage, options, err);
+      if (dir.took_over_stale_lock())
+        outcome.stats.warnings.push_back(
+            "took over the lock of an earlier run into " + dir.final_dir().string() +
+            " whose process is gone (killed or crashed); its partial results were replaced");
       nlohmann::ordered_json report = make_report(c, summary, outcome.stats, outcome.files);
       if (outcome.injury) report["injury"] = injury_json(*outcome.injury);
       if (settled) report["settle"] = settle_report(*settled);

@@ -75,7 +75,12 @@ OutputDirectory::OutputDirectory(fs::path final_dir)
   if (!final_.has_filename()) final_ = final_.parent_path(); // "out/bar/" -> "out/bar"
   staging_ = final_;
   staging_ += ".partial";
+  fs::path lock_file = final_;
+  lock_file += ".lock";
+  lock_ = std::make_unique<FolderLock>(lock_file, final_);
 }
+
+OutputDirectory::~OutputDirectory() = default;
 
 void OutputDirectory::check_replaceable() const {
   if (final_.empty() || final_ == "." || final_ == "..")
@@ -90,6 +95,7 @@ void OutputDirectory::check_replaceable() const {
 
 fs::path OutputDirectory::begin() {
   check_replaceable();
+  lock_->acquire();
   try {
     if (path_exists(staging_)) fs::remove_all(staging_);
     fs::create_directories(staging_);
@@ -112,6 +118,7 @@ void OutputDirectory::commit() {
     fs::remove_all(final_);
   }
   fs::rename(staging_, final_);
+  lock_->release();
 }
 
 } // namespace blunt

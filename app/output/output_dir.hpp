@@ -5,9 +5,16 @@
 // An existing <dir> is replaced only when it is empty or holds a report.json (a previous blunt
 // result), and "<dir>.partial" only when it is empty or carries blunt's marker file: blunt never
 // deletes a directory it did not write.
+//
+// One writer at a time: begin() takes the lock "<dir>.lock" (app/output/folder_lock.hpp), so a
+// second run into the same directory is refused while the first lives; it goes with the
+// OutputDirectory (commit, or its destruction on any error).
 #pragma once
 
+#include "app/output/folder_lock.hpp"
+
 #include <filesystem>
+#include <memory>
 #include <string>
 
 namespace blunt {
@@ -15,15 +22,21 @@ namespace blunt {
 class OutputDirectory {
 public:
   explicit OutputDirectory(std::filesystem::path final_dir);
+  ~OutputDirectory();
+  OutputDirectory(const OutputDirectory&) = delete;
+  OutputDirectory& operator=(const OutputDirectory&) = delete;
 
   // Throws InputError when <dir> or <dir>.partial exists and is not blunt's to replace, or
   // when <dir> cannot be created (a file or a folder without write permission above it).
   // Touches nothing on disk: call it before validation is over.
   void check_replaceable() const;
-  // Creates a fresh "<dir>.partial" (removing a stale one) and returns it.
+  // Takes the lock (throws InputError naming the live owner when another run holds it), then
+  // creates a fresh "<dir>.partial" (removing a stale one) and returns it.
   std::filesystem::path begin();
-  // Replaces <dir> by the staged directory.
+  // Replaces <dir> by the staged directory and gives the lock back.
   void commit();
+  // Whether begin() took over a lock left by a run that is gone (for the run's warnings).
+  bool took_over_stale_lock() const { return lock_->took_over_stale(); }
 
   const std::filesystem::path& final_dir() const { return final_; }
   const std::filesystem::path& staging_dir() const { return staging_; }
@@ -31,6 +44,7 @@ public:
 private:
   std::filesystem::path final_;
   std::filesystem::path staging_;
+  std::unique_ptr<FolderLock> lock_; // "<dir>.lock"
 };
 
 } // namespace blunt

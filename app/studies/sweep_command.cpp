@@ -1,6 +1,7 @@
 #include "app/studies/sweep_command.hpp"
 
 #include "app/output/exit_codes.hpp"
+#include "app/output/folder_lock.hpp"
 #include "app/studies/sweep_table.hpp"
 #include "app/studies/validation_runner.hpp"
 
@@ -66,6 +67,14 @@ int sweep_command(const SweepOptions& options, std::ostream& out, std::ostream& 
     const fs::path dir = options.output_dir.empty()
                              ? fs::path("out") / fs::path(options.sweep_path).stem()
                              : fs::path(options.output_dir);
+    // One sweep at a time in a folder: a second one would run the same cases into the same
+    // case folders (each case run also locks its own).
+    fs::path lock_file = dir.lexically_normal();
+    if (!lock_file.has_filename()) lock_file = lock_file.parent_path();
+    lock_file += ".lock";
+    if (lock_file.has_parent_path()) fs::create_directories(lock_file.parent_path());
+    FolderLock lock(lock_file, dir);
+    lock.acquire();
     prepare_folder(dir);
 
     std::vector<CaseRun> runs;

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace blunt {
 namespace {
@@ -155,7 +156,7 @@ TEST_F(BadInputTest, UnknownLaw) {
   const std::string text = replaced(good_case, "law = \"elastic\"", "law = \"hookean\"");
   const CliResult r = run_case(text);
   expect_input_error(r, line_with(text, "law = \"hookean\""), "material[1].law");
-  EXPECT_NE(r.err.find("known laws: elastic"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("known laws: blatz_ko_foam, elastic"), std::string::npos) << r.err;
 }
 
 // MSH 4.1 ASCII: one tetrahedron whose nodes 1, 3, 2, 4 are ordered clockwise (volume -1/6).
@@ -331,6 +332,27 @@ TEST_F(BadInputTest, ForeignOutputDirectoryIsNotReplaced) {
   EXPECT_EQ(r.code, exit_code::input) << r.err;
   EXPECT_TRUE(fs::exists(out_dir_ / "notes.txt"));
   EXPECT_FALSE(fs::exists(out_dir_ / "report.json"));
+}
+
+// Two runs into one folder used to mix: report.json of one, frames and a truncated
+// histories.csv of the other. A live run's lock (here this test process's) refuses the second.
+TEST_F(BadInputTest, ASecondRunIntoAFolderBeingWrittenIsRefused) {
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  const fs::path lock = out_dir_.string() + ".lock";
+  std::ofstream(lock) << "pid " << ::getpid() << "\nhost " << host << "\n";
+  const CliResult r = run_case(good_case);
+  EXPECT_EQ(r.code, exit_code::input) << r.err;
+  EXPECT_NE(r.err.find("another blunt run (process " + std::to_string(::getpid()) +
+                       ") is writing this output directory"),
+            std::string::npos)
+      << r.err;
+  expect_nothing_written();
+  EXPECT_TRUE(fs::exists(lock)); // the owner's lock stays
+  fs::remove(lock);
+  const CliResult free = run_case(good_case);
+  EXPECT_EQ(free.code, exit_code::ok) << free.err;
+  EXPECT_FALSE(fs::exists(lock)); // and a finished run leaves none
 }
 
 TEST_F(BadInputTest, GoodRunWritesACompleteResult) {

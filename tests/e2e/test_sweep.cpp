@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
 
 namespace blunt {
 namespace {
@@ -125,6 +126,31 @@ TEST(Sweep, AnAxisNamingNoCaseParameterIsRefusedBeforeAnythingIsWritten) {
     EXPECT_NE(err.find("sweep.toml"), std::string::npos) << err;
     EXPECT_FALSE(fs::exists(f.path / "out")) << axis;
   }
+}
+
+// A second sweep into a folder that a live sweep holds is refused before it runs a case (the two
+// would run the same cases into the same case folders); a stale lock is taken over.
+TEST(Sweep, ASecondSweepIntoAFolderInUseIsRefused) {
+  const testing::ScratchFolder f("sweep_locked");
+  f.write("bar.toml", bar_case);
+  f.write("sweep.toml", R"(case = "bar.toml"
+[[axis]]
+key = "prescribed_velocity[pulled].velocity"
+values = [["0.5 m/s", 0, 0]]
+)");
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  const fs::path lock = f.path / "out.lock";
+  std::ofstream(lock) << "pid " << ::getpid() << "\nhost " << host << "\n"; // alive: this test
+  std::string out, err;
+  EXPECT_EQ(sweep(f, "sweep.toml", &out, &err), exit_code::input) << out << err;
+  EXPECT_NE(err.find("another blunt run (process " + std::to_string(::getpid()) + ")"),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(f.path / "out"));
+  std::ofstream(lock) << "pid 0\nhost " << host << "\n"; // no owner: stale
+  EXPECT_EQ(sweep(f, "sweep.toml", &out, &err), exit_code::ok) << out << err;
+  EXPECT_FALSE(fs::exists(lock));
 }
 
 TEST(CaseOverride, ChangesExactlyTheNamedKeyOfTheNamedEntry) {
