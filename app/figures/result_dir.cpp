@@ -1,7 +1,9 @@
 #include "app/figures/result_dir.hpp"
 
+#include "model/core/number_text.hpp"
 #include "render/fields.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -9,9 +11,47 @@ namespace blunt {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// Whether a frame file ends as a VTK XML file does ("</VTKFile>" in its last bytes): a frame cut
+// short by a full disk or a kill does not.
+bool ends_complete(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const std::streamoff size = in.tellg();
+  const std::streamoff tail = std::min<std::streamoff>(size, 64);
+  std::string last(static_cast<std::size_t>(tail), '\0');
+  in.seekg(size - tail);
+  in.read(last.data(), tail);
+  return last.find("</VTKFile>") != std::string::npos;
+}
+
+// Every frame frames.pvd lists is there and complete, so no figure is drawn from a result with a
+// hole in it; the message names the first missing or truncated frame.
+void check_frames(const fs::path& frames_dir, const std::vector<PvdEntry>& frames) {
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const fs::path file = frames_dir / frames[i].file;
+    const std::string which = "frame " + std::to_string(i) +
+                              " (t = " + number_text("%.4g", frames[i].time * 1e3) + " ms, " +
+                              file.string() + ")";
+    if (!fs::is_regular_file(file))
+      throw RenderInputError(which + ", listed in frames.pvd, is missing: the result folder is "
+                                     "damaged; run the case again");
+    if (!ends_complete(file))
+      throw RenderInputError(which + " is truncated (it does not end with </VTKFile>): the "
+                                     "result folder is damaged; run the case again");
+  }
+}
+
+} // namespace
+
 ResultDir open_result_dir(const fs::path& dir) {
   ResultDir r;
   r.dir = dir;
+  if (fs::is_regular_file(dir))
+    throw RenderInputError("'" + dir.string() +
+                           "' is a file, not a result folder: give the folder `blunt run` wrote "
+                           "(-o DIR)");
   if (!fs::is_directory(dir))
     throw RenderInputError("result folder '" + dir.string() +
                            "' does not exist: give the folder `blunt run` wrote (-o DIR)");
@@ -26,6 +66,7 @@ ResultDir open_result_dir(const fs::path& dir) {
   }
   if (r.frames.empty())
     throw RenderInputError("'" + pvd.string() + "' lists no frames: the run wrote none");
+  check_frames(dir / "frames", r.frames);
   const fs::path report = dir / "report.json";
   if (fs::is_regular_file(report)) {
     std::ifstream in(report);

@@ -162,6 +162,29 @@ TEST_F(RenderCommand, BadInputExitsTwoNamingTheProblemAndLeavesNoImage) {
   EXPECT_EQ(files_under(dir_), before);
 }
 
+// A deleted or truncated frame used to render without a word; now the frame is named.
+TEST_F(RenderCommand, AMissingOrTruncatedFrameIsNamed) {
+  const fs::path frame = dir_ / "frames" / "frame_0001.vtu";
+  ASSERT_TRUE(fs::exists(frame));
+  const fs::path kept = scratch_.path / "frame_0001.vtu";
+  fs::copy_file(frame, kept);
+  fs::remove(frame);
+  std::string log;
+  EXPECT_EQ(render({dir_.string(), "-o", (dir_ / "a.png").string()}, log), exit_code::input);
+  EXPECT_NE(log.find("frame 1 (t = "), std::string::npos) << log;
+  EXPECT_NE(log.find("frame_0001.vtu), listed in frames.pvd, is missing"), std::string::npos)
+      << log;
+  // Cut to half its length, as a full disk or a kill leaves it.
+  fs::copy_file(kept, frame);
+  fs::resize_file(frame, fs::file_size(kept) / 2);
+  EXPECT_EQ(render({dir_.string(), "-o", (dir_ / "a.png").string()}, log), exit_code::input);
+  EXPECT_NE(log.find("frame_0001.vtu) is truncated"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(dir_ / "a.png"));
+  // Rendering a file instead of the folder says so.
+  EXPECT_EQ(render({(dir_ / "report.json").string()}, log), exit_code::input);
+  EXPECT_NE(log.find("is a file, not a result folder"), std::string::npos) << log;
+}
+
 TEST(RenderCommandInput, AFolderWithoutFramesExitsTwo) {
   const testing::ScratchFolder scratch("render_empty");
   const fs::path& empty = scratch.path;
