@@ -11,6 +11,8 @@
 #include "app/studies/validation_report.hpp"
 #include "app/studies/validation_runner.hpp"
 #include "app/studies/validation_set.hpp"
+#include "model/build/build_model.hpp"
+#include "model/solver/outputs.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -48,6 +50,41 @@ std::vector<CaseRun> expand_cases(const ValidationSet& set,
   return runs;
 }
 
+// Every histories.csv column a comparison reads is a column of the first case's model, checked
+// before anything runs or is written (an unknown channel used to show only after the whole set
+// had run, leaving out.partial/ behind). The cases of a set share their histories.
+void check_channels(const ValidationSet& set, const std::vector<CaseRun>& runs,
+                    const std::vector<std::string>& overrides) {
+  if (runs.empty()) return;
+  std::vector<CaseOverride> parsed;
+  for (const std::string& o : overrides)
+    parsed.push_back(parse_override(o));
+  const Case c = parse_case_text(expand_template(set, runs.front().row), set.template_path, parsed);
+  const std::vector<std::string> columns = history_columns(*build_model(c, nullptr));
+  const auto check = [&](const Comparison& k, const std::string& key, const std::string& column) {
+    if (column.empty() || std::find(columns.begin(), columns.end(), column) != columns.end())
+      return;
+    std::string some;
+    for (std::size_t i = 14; i < columns.size() && i < 30; ++i) // after the energy columns
+      some += (some.empty() ? "" : ", ") + columns[i];
+    throw InputError({set.file, 0, "comparison[" + k.name + "]." + key},
+                     "the cases write no histories.csv column '" + column + "'",
+                     "name a column the case writes (" + (some.empty() ? "none" : some) +
+                         (columns.size() > 30 ? ", ..." : "") +
+                         "), or add the [[history]] to the template");
+  };
+  for (const Comparison& k : set.comparisons) {
+    check(k, "value", k.value);
+    check(k, "travel", k.travel);
+    for (const std::string& f : k.curve.force)
+      check(k, "force", f);
+    for (const std::string& t : k.curve.travel)
+      check(k, "travel", t);
+    for (const std::string& t : k.curve.relative_to)
+      check(k, "relative_to", t);
+  }
+}
+
 // Writes each expanded case into stage/inputs/ and points its output and log into stage/cases/.
 void stage_inputs(const ValidationSet& set, const fs::path& stage, std::vector<CaseRun>& runs) {
   fs::create_directories(stage / "inputs");
@@ -75,6 +112,7 @@ int validate_command(const ValidateOptions& options, std::ostream& out, std::ost
                             : fs::path(options.output_dir));
     dir.check_replaceable();
     std::vector<CaseRun> runs = expand_cases(set, options.overrides);
+    check_channels(set, runs, options.overrides);
     const fs::path stage = dir.begin();
     stage_inputs(set, stage, runs);
     // /proc/self/exe names this process's own binary even if it was rebuilt meanwhile.

@@ -18,9 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(Validate, ClosedFormSetComesBackWithItsKnownErrors) {
-  const testing::ScratchFolder scratch("validate");
-  const fs::path& dir = scratch.path;
+// The free-flight set: four rigid bodies whose kinetic energy is compared with 1/2 m v^2, read
+// from the histories column `value`.
+void write_flight_set(const fs::path& dir, const std::string& value) {
   fs::create_directories(dir / "data");
   std::ofstream(dir / "data/flight.csv") << "# closed form: kinetic energy 1/2 m v^2\n"
                                             "id,mass_g,velocity_m_s,ke_J\n"
@@ -56,8 +56,13 @@ velocity = { column = "velocity_m_s", unit = "m/s" }
 [[compare]]
 name = "kinetic_energy"
 measured = "ke_J"
-value = "body.kinetic_energy"
-)";
+value = ")" + value + "\"\n";
+}
+
+TEST(Validate, ClosedFormSetComesBackWithItsKnownErrors) {
+  const testing::ScratchFolder scratch("validate");
+  const fs::path& dir = scratch.path;
+  write_flight_set(dir, "body.kinetic_energy");
   std::ostringstream out, err;
   const int code = run_cli({"blunt", "validate", (dir / "flight.toml").string(), "-o",
                             (dir / "out").string(), "--blunt", BLUNT_EXECUTABLE, "-j", "2"},
@@ -83,6 +88,26 @@ value = "body.kinetic_energy"
   EXPECT_NE(md.find("C & D, measured 1.000 / 0.510 (inputs 2.0 % apart, scatter floor 49.0 %)"),
             std::string::npos)
       << md;
+}
+
+// A misspelt channel used to be found only after every case had run, leaving out.partial/.
+TEST(Validate, AnUnknownChannelIsRefusedBeforeAnyCaseRuns) {
+  const testing::ScratchFolder scratch("validate_channel");
+  const fs::path& dir = scratch.path;
+  write_flight_set(dir, "body.kinetc_energy");
+  std::ostringstream out, err;
+  const int code = run_cli({"blunt", "validate", (dir / "flight.toml").string(), "-o",
+                            (dir / "out").string(), "--blunt", BLUNT_EXECUTABLE},
+                           out, err);
+  EXPECT_EQ(code, 2) << err.str() << out.str();
+  EXPECT_NE(err.str().find("key 'comparison[kinetic_energy].value'"), std::string::npos)
+      << err.str();
+  EXPECT_NE(err.str().find("no histories.csv column 'body.kinetc_energy'"), std::string::npos)
+      << err.str();
+  EXPECT_NE(err.str().find("body.kinetic_energy"), std::string::npos) << err.str(); // the fix
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_FALSE(fs::exists(dir / "out.partial"));
+  EXPECT_EQ(out.str().find("cases,"), std::string::npos) << out.str(); // nothing started
 }
 
 TEST(Validate, MissingPlaceholderValueNamesTheTemplate) {
