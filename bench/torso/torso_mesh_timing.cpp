@@ -1,5 +1,5 @@
 // Paints and meshes the torso at one resolution preset and prints the voxels and tetrahedra per
-// label with the wall time of each stage (docs/torso.md, "Measured").
+// label with the wall time of each stage (docs/torso.md, "Mesh presets").
 // Sample run: build/bench/torso/blunt_torso_mesh_timing ../shared/data/anatomy coarse
 #include "model/anatomy/image_mesher.hpp"
 #include "model/anatomy/torso_image.hpp"
