@@ -55,6 +55,15 @@ FolderLock::~FolderLock() {
 
 void FolderLock::acquire() {
   if (held_) return;
+  if (lock_.has_parent_path()) { // "out/default.lock" in a fresh checkout: out/ is not there yet
+    std::error_code ec;
+    fs::create_directories(lock_.parent_path(), ec);
+    if (ec)
+      throw InputError({folder_.string(), 0, ""},
+                       "cannot make the folder '" + lock_.parent_path().string() +
+                           "' for the lock file: " + ec.message(),
+                       "choose a folder you can write, with -o DIR");
+  }
   const std::string me = "pid " + std::to_string(::getpid()) + "\nhost " + host_name() + "\n";
   for (int attempt = 0; attempt < 2; ++attempt) {
     const int fd = ::open(lock_.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);

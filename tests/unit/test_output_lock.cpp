@@ -101,6 +101,17 @@ TEST_F(OutputLockTest, ALockOfAnotherHostIsRefusedWithTheWayOut) {
   EXPECT_FALSE(fs::exists(scratch_.path / "result.partial"));
 }
 
+// `blunt run case.toml` in a fresh checkout writes out/case with no out/ yet.
+TEST_F(OutputLockTest, AFolderWhoseParentIsNotThereYetIsLockedAndMade) {
+  const fs::path nested = scratch_.path / "out" / "deeper" / "case";
+  OutputDirectory run(nested);
+  ASSERT_NO_THROW(run.begin());
+  EXPECT_TRUE(fs::exists(scratch_.path / "out" / "deeper" / "case.lock"));
+  run.commit();
+  EXPECT_TRUE(fs::is_directory(nested));
+  EXPECT_FALSE(fs::exists(scratch_.path / "out" / "deeper" / "case.lock"));
+}
+
 TEST_F(OutputLockTest, TheLockGoesWithTheDirectoryOnAnError) {
   {
     OutputDirectory run(dir_);
