@@ -27,7 +27,7 @@ blunt_layer(core PUBLIC blunt_options)
 blunt_layer(materials PUBLIC blunt_core)
 blunt_layer(elements PUBLIC blunt_core)
 blunt_layer(data PUBLIC blunt_materials blunt_elements)
-blunt_layer(io PUBLIC blunt_data PRIVATE gmsh::gmsh assimp::assimp)
+blunt_layer(io PUBLIC blunt_data PRIVATE gmsh::gmsh assimp::assimp ZLIB::ZLIB)
 blunt_layer(mesh PUBLIC blunt_io PRIVATE gmsh::gmsh)
 # anatomy: the torso from BodyParts3D surfaces (label image, CGAL Mesh_3); CGAL stays private.
 blunt_layer(anatomy PUBLIC blunt_mesh PRIVATE CGAL::CGAL)

@@ -8,8 +8,8 @@ packages=(
   libeigen3-dev libassimp-dev libopencv-dev libosmesa6-dev libgmsh-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev clang-format libpng-dev
-  libcgal-dev libgmp-dev libmpfr-dev
-  gnuplot-nox fonts-dejavu-core chromium
+  libcgal-dev libgmp-dev libmpfr-dev zlib1g-dev
+  gnuplot-nox fonts-dejavu-core chromium python3-vtk9
 )
 
 missing=()

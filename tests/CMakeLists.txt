@@ -65,6 +65,13 @@ add_test(NAME study_script_names_real_studies
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/study_script.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(study_script_names_real_studies PROPERTIES LABELS unit)
 
+# VTK itself (Debian's python3-vtk9, the library ParaView reads with) reads the compressed frames
+# blunt writes, with the displacement to the bit.
+add_test(NAME vtk_reads_compressed_frames
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/vtk_reads_frames.py
+    $<TARGET_FILE:blunt> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/vtk_frames_scratch)
+set_tests_properties(vtk_reads_compressed_frames PROPERTIES LABELS e2e)
+
 # The committed .clang-format is the style: a file that drifts from it fails this test.
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)

@@ -61,12 +61,13 @@ struct RunOutcome {
 RunOutcome run_with_writers(const Model& model, const std::optional<InjuryCase>& injury_case,
                             const fs::path& dir, const RunOptions& options, std::ostream& err) {
   HistoryWriter histories((dir / "histories.csv").string());
-  FrameWriter frames((dir / "frames").string());
+  FrameWriter frames((dir / "frames").string(),
+                     VtuOptions{VtuEncoding::zlib, model.run.frame_stress});
   ProgressLine progress_line(err, options.progress_on_terminal ? ProgressStyle::terminal
                                                                : ProgressStyle::log);
   CompositeObserver observers;
   observers.add(histories);
-  observers.add(frames);
+  if (model.run.write_frames) observers.add(frames);
   if (!options.quiet) observers.add(progress_line);
   std::optional<InjuryObserver> injury;
   if (injury_case) observers.add(injury.emplace(*injury_case));
@@ -80,7 +81,8 @@ RunOutcome run_with_writers(const Model& model, const std::optional<InjuryCase>&
   }
   progress_line.finish();
   histories.finish();
-  outcome.files = {"histories.csv", "frames/frames.pvd", frames.frames(), histories.rows()};
+  outcome.files = {"histories.csv", model.run.write_frames ? "frames/frames.pvd" : "",
+                   frames.frames(), histories.rows()};
   if (injury) {
     outcome.injury = injury->outcome();
     real first_release = -1;
@@ -99,8 +101,10 @@ void print_summary(const fs::path& dir, const ModelSummary& model, const RunOutc
       << " steps to t = " << readable_time(r.stats.end_time) << " in " << r.stats.wall_seconds
       << " s (" << model.elements << " elements, " << r.stats.ns_per_element_step
       << " ns per element-step, " << r.stats.threads << " threads)\n"
-      << "results: " << dir.string() << "/ (report.json, histories.csv, " << r.files.frame_count
-      << " frames in frames/frames.pvd"
+      << "results: " << dir.string() << "/ (report.json, histories.csv, "
+      << (r.files.frames_pvd.empty()
+              ? std::string("no frames: [run] frames = \"none\"")
+              : std::to_string(r.files.frame_count) + " frames in frames/frames.pvd")
       << (fs::is_regular_file(dir / "report.html") ? ", figures/, report.html" : "") << ")\n";
   if (const SubcyclingSummary& sc = r.stats.subcycling; sc.on) {
     long long updates = 0;
@@ -194,11 +198,14 @@ int run_command(const RunOptions& options, std::ostream& out, std::ostream& err)
         outcome.stats.warnings.push_back(
             "took over the lock of an earlier run into " + dir.final_dir().string() +
             " whose process is gone (killed or crashed); its partial results were replaced");
+      if (options.figures && !model->run.write_frames)
+        outcome.stats.warnings.push_back("no figures: they are drawn from the frames, and [run] "
+                                         "frames = \"none\" wrote none");
       nlohmann::ordered_json report = make_report(c, summary, outcome.stats, outcome.files);
       if (outcome.injury) report["injury"] = injury_json(*outcome.injury);
       if (settled) report["settle"] = settle_report(*settled);
       write_json_file((stage / "report.json").string(), report);
-      if (options.figures)
+      if (options.figures && model->run.write_frames)
         for (const std::string& w : write_figures_and_report(stage, FigureSettings{}))
           outcome.stats.warnings.push_back(w);
       dir.commit();

@@ -5,7 +5,8 @@
 
 namespace blunt {
 
-FrameWriter::FrameWriter(std::string dir) : dir_(std::move(dir)), pvd_(dir_, "frames") {}
+FrameWriter::FrameWriter(std::string dir, VtuOptions options)
+    : dir_(std::move(dir)), options_(options), pvd_(dir_, "frames") {}
 
 void FrameWriter::on_start(const FrameTopology& topology, const std::vector<std::string>&) {
   std::filesystem::create_directories(dir_);
@@ -18,7 +19,7 @@ void FrameWriter::on_frame(const Frame& frame) {
   if (last_time_ && !(frame.time > *last_time_)) return;
   char name[32];
   std::snprintf(name, sizeof name, "frame_%04d.vtu", count_);
-  write_vtu((std::filesystem::path(dir_) / name).string(), topology_, frame);
+  write_vtu((std::filesystem::path(dir_) / name).string(), topology_, frame, options_);
   pvd_.add(frame.time, name);
   last_time_ = frame.time;
   ++count_;

@@ -13,7 +13,7 @@ namespace blunt {
 
 class FrameWriter : public Observer {
 public:
-  explicit FrameWriter(std::string dir);
+  explicit FrameWriter(std::string dir, VtuOptions options = {});
 
   void on_start(const FrameTopology& topology, const std::vector<std::string>&) override;
   void on_frame(const Frame& frame) override;
@@ -23,6 +23,7 @@ public:
 
 private:
   std::string dir_;
+  VtuOptions options_;
   FrameTopology topology_;
   PvdWriter pvd_;
   int count_ = 0;

@@ -442,6 +442,8 @@ json run_echo(const RunCase& r) {
       .set("threads", r.threads)
       .set("max_elements", r.max_elements)
       .set("max_steps", r.max_steps)
+      .set("frames", r.write_frames ? "all" : "none")
+      .set("frame_stress", r.frame_stress)
       .done();
 }
 

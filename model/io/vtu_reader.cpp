@@ -1,7 +1,10 @@
 // A small tag scanner over blunt's own VTU layout (model/io/vtu_writer.cpp): each <DataArray> is
 // decoded where it stands and filed under the section (FieldData, PointData, CellData, Points,
-// Cells) opened last. Binary arrays are one base64 stream of a UInt64 byte count and the raw
-// values in the byte order the file names.
+// Cells) opened last. Inline binary arrays are one base64 stream of a UInt64 byte count and the
+// raw values in the byte order the file names; appended arrays point into the raw data after the
+// XML, uncompressed (a UInt64 byte count and the values) or zlib-compressed in blocks (VTK's
+// vtkZLibDataCompressor layout). Only the XML before <AppendedData> is scanned for tags: the raw
+// data may hold any byte.
 #include "model/io/vtu_reader.hpp"
 
 #include <bit>
@@ -13,6 +16,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <zlib.h>
 
 namespace blunt {
 namespace {
@@ -136,6 +140,52 @@ std::vector<double> decode_binary(const std::string& text, const std::string& ty
   return values;
 }
 
+// The values of an appended array whose data starts at `at` in `text`.
+std::vector<double> decode_appended(const std::string& text, std::size_t at,
+                                    const std::string& type, bool swap, bool compressed,
+                                    const std::string& where) {
+  const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
+  const auto need = [&](std::size_t end) {
+    if (end > text.size()) throw VtuReadError(where + ": appended data is truncated");
+  };
+  const auto word = [&](std::size_t k) {
+    need(at + 8 * (k + 1));
+    return load<std::uint64_t>(bytes + at + 8 * k, swap);
+  };
+  const std::size_t size = type_size(type, where);
+  std::vector<unsigned char> raw;
+  if (!compressed) {
+    const std::uint64_t count = word(0);
+    need(at + 8 + count);
+    raw.assign(bytes + at + 8, bytes + at + 8 + count);
+  } else {
+    const std::uint64_t blocks = word(0), block = word(1), last = word(2);
+    if (blocks > text.size() || block == 0)
+      throw VtuReadError(where + ": appended data has a damaged compression header");
+    std::size_t data = at + 8 * (3 + blocks);
+    need(data);
+    for (std::uint64_t b = 0; b < blocks; ++b) {
+      const std::uint64_t packed = word(3 + b);
+      const std::uint64_t expected = b + 1 == blocks && last != 0 ? last : block;
+      need(data + packed);
+      const std::size_t begin = raw.size();
+      raw.resize(begin + expected);
+      uLongf unpacked = static_cast<uLongf>(expected);
+      if (uncompress(raw.data() + begin, &unpacked, bytes + data, static_cast<uLong>(packed)) !=
+              Z_OK ||
+          unpacked != expected)
+        throw VtuReadError(where + ": a compressed block does not inflate to its size");
+      data += packed;
+    }
+  }
+  if (raw.size() % size != 0)
+    throw VtuReadError(where + ": appended data is not a whole number of values");
+  std::vector<double> values(raw.size() / size);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    values[i] = element(raw.data() + i * size, type, swap);
+  return values;
+}
+
 std::vector<double> decode_ascii(const std::string& text, const std::string& where) {
   std::vector<double> values;
   std::istringstream in(text);
@@ -163,13 +213,23 @@ Sections scan(const std::string& text, const std::string& path) {
       attribute(text.substr(0, text.find('>', text.find("<VTKFile"))), "byte_order");
   const bool native_little = std::endian::native == std::endian::little;
   const bool swap = (order == "BigEndian") == native_little;
-  if (attribute(text.substr(0, text.find('>', text.find("<VTKFile"))), "compressor") != "")
-    throw VtuReadError("'" + path + "' is compressed; blunt reads its own uncompressed frames");
+  const std::string compressor =
+      attribute(text.substr(0, text.find('>', text.find("<VTKFile"))), "compressor");
+  if (!compressor.empty() && compressor != "vtkZLibDataCompressor")
+    throw VtuReadError("'" + path + "' is compressed with " + compressor +
+                       "; blunt reads zlib-compressed or uncompressed frames");
+  const std::size_t xml_end = text.find("<AppendedData");
+  std::size_t appended = std::string::npos; // just after the '_' that opens the raw data
+  if (xml_end != std::string::npos) {
+    const std::size_t underscore = text.find('_', text.find('>', xml_end));
+    if (underscore != std::string::npos) appended = underscore + 1;
+  }
   std::map<std::string, RawArray>* section = nullptr;
   std::size_t pos = 0;
-  while ((pos = text.find('<', pos)) != std::string::npos) {
+  while ((pos = text.find('<', pos)) != std::string::npos && pos < xml_end) {
     const std::size_t close = text.find('>', pos);
-    if (close == std::string::npos) throw VtuReadError("'" + path + "' is truncated");
+    if (close == std::string::npos || close > xml_end)
+      throw VtuReadError("'" + path + "' is truncated");
     const std::string tag = text.substr(pos, close - pos + 1);
     pos = close + 1;
     for (const char* name : {"FieldData", "PointData", "CellData", "Points", "Cells"}) {
@@ -185,8 +245,10 @@ Sections scan(const std::string& text, const std::string& path) {
       }
     }
     if (tag.compare(0, 10, "<DataArray") != 0) continue;
-    const std::size_t end = text.find("</DataArray>", pos);
-    if (end == std::string::npos) throw VtuReadError("'" + path + "' is truncated");
+    const bool appended_array = attribute(tag, "format") == "appended";
+    const std::size_t end = appended_array ? pos : text.find("</DataArray>", pos);
+    if (end == std::string::npos || end > xml_end)
+      throw VtuReadError("'" + path + "' is truncated");
     RawArray a;
     a.type = attribute(tag, "type");
     const std::string name = xml_unescape(attribute(tag, "Name"));
@@ -195,7 +257,15 @@ Sections scan(const std::string& text, const std::string& path) {
     const std::string where = "'" + path + "', array '" + name + "'";
     const std::string body = text.substr(pos, end - pos);
     const std::string format = attribute(tag, "format");
-    if (format == "binary")
+    if (appended_array) {
+      const std::string offset = attribute(tag, "offset");
+      std::size_t at = 0;
+      const auto [last, ec] = std::from_chars(offset.data(), offset.data() + offset.size(), at);
+      if (appended == std::string::npos || ec != std::errc() ||
+          last != offset.data() + offset.size())
+        throw VtuReadError(where + ": an appended array without its data or offset");
+      a.values = decode_appended(text, appended + at, a.type, swap, !compressor.empty(), where);
+    } else if (format == "binary")
       a.values = decode_binary(body, a.type, swap, where);
     else if (format == "ascii")
       a.values = decode_ascii(body, where);
@@ -206,7 +276,7 @@ Sections scan(const std::string& text, const std::string& path) {
     if (!section) throw VtuReadError(where + " stands outside any data section");
     if (section == &s.cell) s.cell_order.push_back(name);
     (*section)[name] = std::move(a);
-    pos = end + 12;
+    pos = appended_array ? pos : end + 12;
   }
   return s;
 }

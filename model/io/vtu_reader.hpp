@@ -1,7 +1,7 @@
 // Reads back what model/io/vtu_writer writes: blunt's own VTK XML UnstructuredGrid frames
-// (base64 inline binary or ASCII, tetrahedra only) and the .pvd collection that lists them. It
-// is not a general VTK reader: it knows the arrays blunt writes and refuses anything else with
-// a message that names the file and what it found.
+// (zlib-compressed appended data, base64 inline binary or ASCII; tetrahedra only) and the .pvd
+// collection that lists them. It is not a general VTK reader: it knows the arrays blunt writes and
+// refuses anything else with a message that names the file and what it found.
 #pragma once
 
 #include "model/data/frame.hpp"

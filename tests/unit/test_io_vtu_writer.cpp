@@ -136,7 +136,7 @@ TEST(VtuWriter, Base64ArraysDecodeToTheFrameValues) {
   const Sample s;
   const ScratchDir dir("base64");
   const fs::path path = dir.path() / "frame.vtu";
-  write_vtu(path.string(), s.topo, s.frame);
+  write_vtu(path.string(), s.topo, s.frame, VtuEncoding::base64);
   const std::string xml = slurp(path);
   EXPECT_NE(xml.find("header_type=\"UInt64\""), std::string::npos);
   EXPECT_NE(xml.find("format=\"binary\""), std::string::npos);
