@@ -58,7 +58,15 @@ bool fails_by_plastic_strain(const Case& c, const PartCase& p) {
 InjuryCase read_injury(TableReader& t, const Case& so_far) {
   t.bind(injury_keys());
   InjuryCase s;
-  s.organ = checked_part(t, "organ", t.required_string("organ", "\"liver\""), so_far);
+  s.organ = checked_part(t, "organ", t.required_string("organ", "liver"), so_far);
+  for (const PartCase& p : so_far.parts)
+    if (p.name == s.organ)
+      for (const MaterialCase& m : so_far.materials)
+        if (m.name == p.material && m.law == "rigid")
+          t.fail("organ",
+                 "the organ '" + s.organ + "' is rigid (material '" + m.name +
+                     "'): a rigid part has no strain or pressure to judge",
+                 "name the deformable part whose injury is asked");
   s.strain_threshold = t.number("strain_threshold");
   s.element_strain_threshold = t.number("element_strain_threshold");
   const std::string measure = t.choice("strain_measure", "strain measure");
@@ -70,6 +78,7 @@ InjuryCase read_injury(TableReader& t, const Case& so_far) {
                            ? AveragingWeight::bell
                            : AveragingWeight::sphere;
   s.min_injured_volume = t.number("min_injured_volume");
+  s.min_injured_volume_where = t.where("min_injured_volume");
   if (const auto listed = t.string_list("fracture_parts"))
     s.fracture_parts = selected_parts(t, "fracture_parts", *listed, so_far, s.organ);
   else

@@ -32,7 +32,7 @@ Vec3 read_direction(TableReader& t, PunchCase& p) {
     p.direction_name = "vector";
     return v->normalized();
   }
-  const std::string name = t.required_string("direction", "\"frontal\"");
+  const std::string name = t.required_string("direction", "frontal");
   p.direction_name = name;
   if (name == "frontal") return punch_direction_frontal();
   if (name == "lateral") return punch_direction_lateral();

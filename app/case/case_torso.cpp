@@ -4,7 +4,7 @@
 //
 //   [torso]
 //   resolution = "coarse"                      # or "default", "paper"
-//   data = "../../../shared/data/anatomy"      # default: $BLUNT_ANATOMY_DATA
+//   data = "../data/anatomy"                   # default: $BLUNT_ANATOMY_DATA
 //   cache = "cache"                            # default: $BLUNT_CACHE, ~/.cache/blunt
 #include "app/case/case_sections.hpp"
 #include "model/build/torso_case.hpp"
@@ -61,7 +61,7 @@ void read_torso(TableReader& t, Case& c, const std::filesystem::path& case_dir) 
   std::error_code ec;
   if (!std::filesystem::is_directory(std::filesystem::path(torso.data) / "bp3d4", ec))
     t.fail(data ? "data" : "", "anatomy folder '" + torso.data + "' has no bp3d4/ folder",
-           "point data (or BLUNT_ANATOMY_DATA) at shared/data/anatomy");
+           "point data (or BLUNT_ANATOMY_DATA) at the repository's cases/data/anatomy");
   add_torso(torso, c);
   c.torso = torso;
 }

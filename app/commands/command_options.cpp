@@ -14,12 +14,18 @@
 
 namespace blunt {
 
+namespace {
+// Threads and parallel jobs: 0 (the default for the machine) to 4096, as [run] threads; CLI11's
+// NonNegativeNumber printed its upper bound, the largest double, in 300 digits.
+const CLI::Range kCountRange(0, 4096);
+} // namespace
+
 CommandRunner declare_run(CLI::App& command, const Invocation& call) {
   auto o = std::make_shared<RunOptions>();
   command.add_option("case", o->case_path, "case file (TOML)")->required();
   command.add_option("-o,--output", o->output_dir, "output directory (default: out/<case name>)");
   command.add_option("--threads", o->threads, "OpenMP threads (0: all; default: the case's)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kCountRange);
   command.add_flag("-q,--quiet", o->quiet, "no progress line, no summary");
   command.add_flag(
       "!--no-figures", o->figures,
@@ -61,7 +67,7 @@ CommandRunner declare_validate(CLI::App& command, const Invocation&) {
   command
       .add_option("-j,--jobs", o->jobs,
                   "cases run at once, one process each (default: one per core)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kCountRange);
   command.add_option("--blunt", o->executable,
                      "blunt binary that runs the cases (default: this one)");
   command.add_option("--set", o->overrides,
@@ -78,7 +84,7 @@ CommandRunner declare_sweep(CLI::App& command, const Invocation&) {
   command
       .add_option("-j,--jobs", o->jobs,
                   "cases run at once, one process each (default: the sweep file's)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kCountRange);
   command.add_option("--blunt", o->executable,
                      "blunt binary that runs the cases (default: this one)");
   return [o](std::ostream& out, std::ostream& err) { return sweep_command(*o, out, err); };
@@ -105,7 +111,7 @@ CommandRunner declare_calibrate(CLI::App& command, const Invocation& call) {
   command
       .add_option("-j,--jobs", o->jobs,
                   "solver runs at once, one process each (default: one per core)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kCountRange);
   command.add_option("--blunt", o->executable,
                      "blunt binary that runs the cases (default: this one)");
   command

@@ -162,6 +162,8 @@ void print_help_index(std::ostream& out) {
          "\nsubcommands:\n  blunt run CASE.toml [-o DIR] [--threads N] [--quiet] [--no-figures]\n"
          "  blunt check CASE.toml\n"
          "  blunt validate SET.toml [-o DIR] [-j JOBS]\n"
+         "  blunt sweep SWEEP.toml [-o DIR] [-j JOBS] (docs/injury.md)\n"
+         "  blunt verify (each verification case against its closed form)\n"
          "  blunt render RESULT_DIR [--time T] [--field F] [--parts P] [--camera C] [--section]\n"
          "               [--montage N] [--animation] [--figures] (see blunt render --help)\n"
          "  blunt calibrate SET.toml [--data FILE] [--effects a,b] [--set KEY=VALUE] "

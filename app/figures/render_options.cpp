@@ -33,7 +33,7 @@ void add_render_options(CLI::App& c, RenderOptions& o) {
   c.add_flag("--section", o.section,
              "cut through the peak element, normal to the impact direction");
   c.add_option("--montage", o.montage, "N evenly spaced frames on one colour scale")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000));
   c.add_option("--times", o.times, "montage of these times (\"1 ms,2 ms\")")->delimiter(',');
   c.add_flag("--animation", o.animation, "MP4 of every frame (OpenCV mp4v)");
   c.add_option("--fps", o.fps, "animation frames per second (default 10)");

@@ -341,10 +341,13 @@ CalibrationSet read_calibration_set(const std::string& path, const std::string& 
     root.fail("compare", "unknown choice '" + compare + "'",
               "use \"all\" (every case) or \"consistent\" (only the cases that pass the work "
               "bound check against the set-up as modelled)");
-  set.levels = static_cast<int>(root.integer("levels").value_or(0));
-  if (set.levels == 1 || set.levels < 0 || set.levels > 9)
-    root.fail("levels", "levels must be 2 to 9 design points per parameter",
-              "write levels = 5, or leave it out");
+  // 0 means "not given" (the loop's default); a given 0 used to pass as that and run 5 levels.
+  if (const std::optional<long long> levels = root.integer("levels")) {
+    if (*levels < 2 || *levels > 9)
+      root.fail("levels", "levels must be 2 to 9 design points per parameter",
+                "write levels = 5, or leave it out");
+    set.levels = static_cast<int>(*levels);
+  }
   if (const std::optional<std::string> s = root.string("surrogate")) {
     if (const std::optional<calibrate::SurrogateKind> kind = surrogate_kind(*s))
       set.surrogate = *kind;

@@ -6,6 +6,7 @@
 #include "model/core/param_builders.hpp"
 #include "model/core/sha256.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -87,7 +88,7 @@ SweepAxis read_axis(TableReader& t, const toml::table& base) {
   t.bind(axis_specs);
   SweepAxis a;
   a.where = t.where("key");
-  a.key = t.required_string("key", "\"punch.speed\"");
+  a.key = t.required_string("key", "punch.speed");
   if (!declaration_of(a.key, base))
     t.fail("key", "'" + a.key + "' names no case parameter",
            "use a key the case file takes (`blunt help <section>` lists them), e.g. punch.speed "
@@ -96,7 +97,12 @@ SweepAxis read_axis(TableReader& t, const toml::table& base) {
   if (!values || values->empty())
     t.fail_missing("values", "the axis has no values", "add values = [\"4 m/s\", \"8 m/s\"]");
   for (const toml::node& v : *values) {
-    a.values.push_back(toml_value_text(v));
+    const std::string text = toml_value_text(v);
+    if (std::find(a.values.begin(), a.values.end(), text) != a.values.end())
+      t.fail("values",
+             "the value " + text + " is given twice: the sweep would run the same case twice",
+             "give each value of the axis once");
+    a.values.push_back(text);
     a.labels.push_back(label_of(v));
   }
   t.check_unknown_keys();
@@ -159,7 +165,7 @@ Sweep read_sweep_file(const std::string& path) {
   TableReader root(doc, path, "");
   root.bind(sweep_specs);
   s.title = root.string("title").value_or(fs::path(path).stem().string());
-  const std::string base = root.required_string("case", "\"../punch/punch_coarse.toml\"");
+  const std::string base = root.required_string("case", "../torso/punch_lateral_8ms.toml");
   s.base_case = (fs::path(path).parent_path() / base).lexically_normal().string();
   if (!fs::is_regular_file(s.base_case))
     root.fail("case", "the base case '" + s.base_case + "' does not exist",

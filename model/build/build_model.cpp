@@ -11,6 +11,7 @@
 #include "model/build/element_blocks.hpp"
 #include "model/build/element_budget.hpp"
 #include "model/build/history_channels.hpp"
+#include "model/build/injury_volume_check.hpp"
 #include "model/build/locality_order.hpp"
 #include "model/build/node_loads.hpp"
 #include "model/build/node_selection.hpp"
@@ -119,6 +120,7 @@ std::shared_ptr<const Model> build_model(const Case& c, const SettledGeometry* s
   m.summary.nodes = static_cast<long>(m.x0.size());
   m.summary.elements = static_cast<long>(m.topology.tets.size());
   check_step_budget(c, m.summary);
+  check_injured_volume_fits_the_organ(c, m.summary);
   return model;
 }
 

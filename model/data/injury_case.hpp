@@ -4,6 +4,7 @@
 // injury/injury_observer.
 #pragma once
 
+#include "model/core/error.hpp"
 #include "model/core/types.hpp"
 
 #include <optional>
@@ -41,6 +42,7 @@ struct InjuryCase {
   real averaging_radius = 0.010;
   AveragingWeight averaging_weight = AveragingWeight::sphere;
   real min_injured_volume = 0; // m^3; the guarded criterion needs this much over threshold
+  InputLocation min_injured_volume_where;  // for the check against the organ's volume, once meshed
   std::vector<std::string> fracture_parts; // parts whose eroded elements are fractures
   std::vector<std::string> nearest_parts;  // parts named as nearest to the injury site
   real contact_filter_cfc = 600;           // SAE J211 class of the contact-force filter; 0: none

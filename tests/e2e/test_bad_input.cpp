@@ -152,6 +152,27 @@ TEST_F(BadInputTest, NonPositiveDensity) {
   }
 }
 
+// A rigid organ used to be accepted (and judged by a strain it cannot have).
+TEST_F(BadInputTest, ARigidOrganIsRefused) {
+  const std::string text =
+      good_case + "\n[[material]]\nname = \"knuckle\"\nlaw = \"rigid\"\ndensity = 7800\n"
+                  "[[part]]\nname = \"fist\"\nmaterial = \"knuckle\"\n"
+                  "block = { origin = [0.2, 0, 0], size = [\"10 mm\", \"10 mm\", \"10 mm\"], "
+                  "divisions = [1, 1, 1] }\n[injury]\norgan = \"fist\"\n";
+  const CliResult r = run_case(text);
+  expect_input_error(r, line_with(text, "organ = \"fist\""), "injury.organ");
+  EXPECT_NE(r.err.find("the organ 'fist' is rigid"), std::string::npos) << r.err;
+}
+
+// A guard volume larger than the organ made the guarded criterion impossible, silently.
+TEST_F(BadInputTest, AGuardVolumeLargerThanTheOrganIsRefused) {
+  const std::string text =
+      good_case + "\n[injury]\norgan = \"bar\"\nmin_injured_volume = \"20000 mm^3\"\n";
+  const CliResult r = run_case(text);
+  expect_input_error(r, line_with(text, "min_injured_volume"), "injury.min_injured_volume");
+  EXPECT_NE(r.err.find("more than the whole organ 'bar' (1e+04 mm^3)"), std::string::npos) << r.err;
+}
+
 TEST_F(BadInputTest, UnknownLaw) {
   const std::string text = replaced(good_case, "law = \"elastic\"", "law = \"hookean\"");
   const CliResult r = run_case(text);

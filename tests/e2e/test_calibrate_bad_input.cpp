@@ -143,6 +143,11 @@ INSTANTIATE_TEST_SUITE_P(
                       "validation = \"block.toml\"\nreplicate_tolerance = 0.8\n"),
                  {},
                  {"set.toml", "replicate_tolerance", "[0, 0.5]"}},
+        BadInput{"levels_zero", // used to pass as "not given" and run 5 levels
+                 good_table,
+                 with("validation = \"block.toml\"\n", "validation = \"block.toml\"\nlevels = 0\n"),
+                 {},
+                 {"set.toml", "levels", "2 to 9 design points"}},
         BadInput{"unknown_surrogate",
                  good_table,
                  with("validation = \"block.toml\"\n",
