@@ -10,6 +10,7 @@
 #include "app/output/frame_writer.hpp"
 #include "app/output/history_writer.hpp"
 #include "app/output/injury_report.hpp"
+#include "app/output/output_checksums.hpp"
 #include "app/output/output_dir.hpp"
 #include "app/output/progress.hpp"
 #include "app/output/report.hpp"
@@ -194,6 +195,7 @@ int run_command(const RunOptions& options, std::ostream& out, std::ostream& err)
     RunOutcome outcome;
     try {
       outcome = run_with_writers(*model, c.injury, stage, options, err);
+      outcome.files.sha256 = output_checksums(stage);
       if (dir.took_over_stale_lock())
         outcome.stats.warnings.push_back(
             "took over the lock of an earlier run into " + dir.final_dir().string() +

@@ -219,7 +219,8 @@ json make_report(const Case& c, const ModelSummary& model, const RunStatistics& 
            {{"histories", files.histories},
             {"history_rows", files.history_rows},
             {"frames", files.frames_pvd},
-            {"frame_count", files.frame_count}}}};
+            {"frame_count", files.frame_count},
+            {"sha256", files.sha256}}}};
 }
 
 void write_json_file(const std::string& path, const json& report) {

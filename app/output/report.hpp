@@ -16,6 +16,7 @@ struct OutputFiles {
   std::string frames_pvd;
   int frame_count = 0;
   long history_rows = 0;
+  nlohmann::ordered_json sha256 = nlohmann::ordered_json::object(); // table -> checksum
 };
 
 nlohmann::ordered_json model_summary_json(const ModelSummary& s);

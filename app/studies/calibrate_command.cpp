@@ -412,7 +412,11 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
         << "), " << job.jobs << " at a time\n";
     const RunTally& first = run_pending(job, runs, out);
     out << "runs: " << first.cached << " from the cache, " << first.ran << " run, " << first.failed
-        << " failed\n";
+        << " failed";
+    if (first.damaged > 0)
+      out << " (" << first.damaged
+          << " cached runs were damaged, their tables changed since they ran: run again)";
+    out << '\n';
 
     CalibrationOutcome& o = job.o;
     read_cases(job, runs);

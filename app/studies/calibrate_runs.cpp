@@ -1,6 +1,7 @@
 #include "app/studies/calibrate_runs.hpp"
 
 #include "app/case/case_file.hpp"
+#include "app/output/output_checksums.hpp"
 #include "app/studies/validation_runner.hpp"
 #include "model/core/sha256.hpp"
 
@@ -54,6 +55,11 @@ void CalibrationRuns::read_result(CalibrationRun& r) const {
       report["provenance"].value("case_sha256", std::string()) != r.sha256) {
     r.note = "report.json of another case";
     return;
+  }
+  if (const std::optional<std::string> damage = damaged_output(dir, report)) {
+    r.damaged = true;
+    r.note = "damaged cached run: " + *damage;
+    return; // not finished: it runs again
   }
   r.finished = true;
   r.height = part_height(report, set_.covariates.height_part);
@@ -125,6 +131,7 @@ RunTally CalibrationRuns::run(const std::string& executable, int jobs, std::ostr
   for (size_t k = read_up_to_; k < runs_.size(); ++k) {
     ++tally.total;
     tally.cached += runs_[k].cached;
+    tally.damaged += runs_[k].damaged;
     tally.failed += !runs_[k].ok;
   }
   tally.ran = pending.size();

@@ -26,6 +26,7 @@ struct CalibrationRun {
   bool finished = false;                      // report.json read
   bool ok = false;                            // completed and every target evaluated
   bool cached = false;                        // found in the cache, not run now
+  bool damaged = false;                       // its cached tables failed their checksums: run again
   std::vector<std::optional<double>> targets; // per set.targets
   std::optional<double> height;               // of covariates.height_part, m
   std::vector<RunCurve> curves;               // every curve comparison of the set, rated
@@ -35,6 +36,7 @@ struct CalibrationRun {
 
 struct RunTally {
   size_t total = 0, cached = 0, ran = 0, failed = 0;
+  size_t damaged = 0; // cached runs whose tables failed their checksums, run again
   double wall_seconds = 0;
 };
 

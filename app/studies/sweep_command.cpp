@@ -2,6 +2,7 @@
 
 #include "app/output/exit_codes.hpp"
 #include "app/output/folder_lock.hpp"
+#include "app/output/output_checksums.hpp"
 #include "app/studies/sweep_table.hpp"
 #include "app/studies/validation_runner.hpp"
 
@@ -40,10 +41,18 @@ std::optional<nlohmann::json> read_report(const fs::path& case_dir) {
   }
 }
 
-bool finished_before(const fs::path& case_dir, const SweepCase& c) {
+// Finished in an earlier run of the sweep, and its tables unchanged since (a damaged case runs
+// again, `damaged` saying why).
+bool finished_before(const fs::path& case_dir, const SweepCase& c, std::string& damaged) {
   const auto report = read_report(case_dir);
-  return report && report->contains("provenance") &&
-         (*report)["provenance"].value("case_sha256", std::string()) == c.case_sha256;
+  if (!report || !report->contains("provenance") ||
+      (*report)["provenance"].value("case_sha256", std::string()) != c.case_sha256)
+    return false;
+  if (const std::optional<std::string> damage = damaged_output(case_dir, *report)) {
+    damaged = *damage;
+    return false;
+  }
+  return true;
 }
 
 std::string status_of(const CaseRun& run, const std::optional<nlohmann::json>& report) {
@@ -81,7 +90,11 @@ int sweep_command(const SweepOptions& options, std::ostream& out, std::ostream& 
     std::vector<std::size_t> run_of(sweep.cases.size(), sweep.cases.size());
     for (std::size_t k = 0; k < sweep.cases.size(); ++k) {
       const SweepCase& c = sweep.cases[k];
-      if (finished_before(dir / "cases" / c.id, c)) continue;
+      std::string damaged;
+      if (finished_before(dir / "cases" / c.id, c, damaged)) continue;
+      if (!damaged.empty())
+        err << "note: case " << c.id << " of an earlier run is damaged (" << damaged
+            << "); it runs again\n";
       CaseRun r;
       r.id = c.id;
       r.input = sweep.base_case;

@@ -90,6 +90,16 @@ TEST(Sweep, RunsEveryCombinationRecordsTheBrokenOnesAndResumes) {
   EXPECT_EQ(fs::last_write_time(f.path / "out" / "cases" / s["cases"][2]["id"].get<std::string>() /
                                 "report.json"),
             stamp);
+
+  // A finished case whose histories.csv was cut short since (a full disk, a hand edit) fails its
+  // checksum in report.json and runs again; the others stay finished.
+  const fs::path damaged =
+      f.path / "out" / "cases" / s["cases"][0]["id"].get<std::string>() / "histories.csv";
+  fs::resize_file(damaged, fs::file_size(damaged) / 2);
+  EXPECT_EQ(sweep(f, "sweep.toml", &out, &err), exit_code::unstable);
+  EXPECT_NE(out.find("3 finished before, 1 to run"), std::string::npos) << out;
+  EXPECT_NE(err.find("histories.csv does not match its checksum in report.json"), std::string::npos)
+      << err;
 }
 
 TEST(Sweep, EachCaseRunsWithItsOwnValue) {
@@ -118,7 +128,8 @@ TEST(Sweep, AnAxisNamingNoCaseParameterIsRefusedBeforeAnythingIsWritten) {
            {"key = \"run.end_tme\"\nvalues = [\"1 ms\"]", "names no case parameter"},
            {"key = \"material[rubber].Ee\"\nvalues = [1]", "names no case parameter"},
            {"key = \"run.end_time\"\nvalues = [\"-1 ms\"]", "end_time"},
-           {"key = \"run.end_time\"\nvalues = []", "no values"}}) {
+           {"key = \"run.end_time\"\nvalues = []", "no values"},
+           {"key = \"run.end_time\"\nvalues = [\"1 ms\", \"2 ms\", \"1 ms\"]", "given twice"}}) {
     f.write("sweep.toml", "case = \"bar.toml\"\n[[axis]]\n" + axis + "\n");
     std::string out, err;
     EXPECT_EQ(sweep(f, "sweep.toml", &out, &err), exit_code::input) << axis;
