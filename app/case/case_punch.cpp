@@ -156,11 +156,17 @@ PunchCase read_punch(TableReader& t, const Case& so_far) {
   p.friction = t.number("friction");
   p.element_size = t.optional_number("element_size")
                        .value_or(p.impactor == Impactor::bar ? p.geometry.diameter / 4 : 0.010);
+  // The clash is the part's, not any [punch] key's: the message points at the part.
   for (const PartCase& part : so_far.parts)
-    if (part.name == p.fist_part)
-      t.fail("speed", "the case already has a part named '" + p.fist_part + "'",
-             "[punch] adds the " + std::string(impactor_name(p.impactor)) +
-                 " itself: remove or rename that part");
+    if (part.name == p.fist_part) {
+      InputLocation where = part.where;
+      where.key = (where.key.empty() ? std::string("part") : where.key) + ".name";
+      throw InputError(where,
+                       "a part is named '" + p.fist_part + "', the name of the " +
+                           std::string(impactor_name(p.impactor)) + " that [punch] adds",
+                       "rename this part, or remove it: [punch] adds the " +
+                           std::string(impactor_name(p.impactor)) + " itself");
+    }
   t.check_unknown_keys();
   return p;
 }

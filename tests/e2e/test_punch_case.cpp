@@ -132,6 +132,20 @@ TEST(PunchCase, BadPunchInputIsRefusedWithTheKey) {
       EXPECT_NE(std::string(e.what()).find("punch.toml"), std::string::npos) << e.what();
     }
   }
+  // A part named as the striker [punch] adds is refused at that part, not at a [punch] key.
+  std::string clash = slab_punch(good_punch);
+  clash.insert(clash.find("[[fix]]"), "[[part]]\nname = \"fist\"\nmaterial = \"soft_tissue\"\n"
+                                      "block = { origin = [1, 1, 1], size = [0.01, 0.01, 0.01], "
+                                      "divisions = [1, 1, 1] }\n\n");
+  try {
+    parse_case_text(clash, "punch.toml");
+    ADD_FAILURE() << "a part named fist beside [punch] was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().key, "part[2].name") << e.what();
+    EXPECT_NE(e.problem().find("a part is named 'fist', the name of the fist that [punch] adds"),
+              std::string::npos)
+        << e.what();
+  }
   // An aim point above the slab is outside the body: refused when the model is built.
   const Case outside = parse_case_text(
       slab_punch("[punch]\ndirection = [0, 0, -1]\nspeed = \"6 m/s\"\naim = [0, 0, \"90 mm\"]\n"
