@@ -106,8 +106,19 @@ Case parse_case_text(std::string text, const std::string& path,
   NameRegistry part_names("part");
   for (const PartCase& p : c.parts) // the torso's
     part_names.add(p.name, p.where);
+  // A part may name one defined further down the file (place.above, rigid.stop.of): its
+  // references are checked against every [[part]] name of the file, not only those read so far.
+  Case every_part_name = c;
+  if (const toml::array* parts = doc["part"].as_array())
+    for (const toml::node& n : *parts)
+      if (const toml::table* table = n.as_table())
+        if (const std::optional<std::string> name = (*table)["name"].value<std::string>()) {
+          PartCase named;
+          named.name = *name;
+          every_part_name.parts.push_back(named);
+        }
   for (TableReader& t : root.tables("part")) {
-    c.parts.push_back(read_part(t, c, case_dir));
+    c.parts.push_back(read_part(t, every_part_name, case_dir));
     part_names.add(c.parts.back().name, name_location(t));
   }
   if (c.parts.empty())

@@ -159,37 +159,67 @@ void apply_settled_positions(const Case& c, const SettledGeometry& settled, Asse
   }
 }
 
-void place_parts(const Case& c, const PartIndex& part_index, Assembly& a) {
-  for (size_t p = 0; p < c.parts.size(); ++p) {
-    if (!c.parts[p].place) continue;
-    const PlacementCase& pl = *c.parts[p].place;
-    const int below = part_index.at(pl.above);
-    if (below == static_cast<int>(p))
-      throw InputError(pl.where, "part '" + c.parts[p].name + "' cannot be placed above itself",
-                       "name another part");
-    real top = -std::numeric_limits<real>::infinity();
-    for (const index_t n : nodes_of(a.part_tets[below]))
-      top = std::max(top, a.nodes[n].z());
-    const std::vector<index_t> nodes = nodes_of(a.part_tets[p]);
-    for (size_t q = 0; q < c.parts.size(); ++q) {
-      if (q == p) continue;
-      const std::vector<index_t> other = nodes_of(a.part_tets[q]);
-      std::vector<index_t> shared;
-      std::set_intersection(nodes.begin(), nodes.end(), other.begin(), other.end(),
-                            std::back_inserter(shared));
-      if (!shared.empty())
-        throw InputError(pl.where,
-                         "part '" + c.parts[p].name + "' shares nodes with part '" +
-                             c.parts[q].name + "' and cannot be moved on its own",
-                         "place only parts meshed on their own (block, surface or shape)");
-    }
-    real bottom = std::numeric_limits<real>::infinity();
-    for (const index_t n : nodes)
-      bottom = std::min(bottom, a.nodes[n].z());
-    const real dz = top + pl.gap - bottom;
-    for (const index_t n : nodes)
-      a.nodes[n].z() += dz;
+namespace {
+
+// Moves part p onto part `below` (already where it will stay).
+void place_part(const Case& c, size_t p, int below, Assembly& a) {
+  const PlacementCase& pl = *c.parts[p].place;
+  real top = -std::numeric_limits<real>::infinity();
+  for (const index_t n : nodes_of(a.part_tets[below]))
+    top = std::max(top, a.nodes[n].z());
+  const std::vector<index_t> nodes = nodes_of(a.part_tets[p]);
+  for (size_t q = 0; q < c.parts.size(); ++q) {
+    if (q == p) continue;
+    const std::vector<index_t> other = nodes_of(a.part_tets[q]);
+    std::vector<index_t> shared;
+    std::set_intersection(nodes.begin(), nodes.end(), other.begin(), other.end(),
+                          std::back_inserter(shared));
+    if (!shared.empty())
+      throw InputError(pl.where,
+                       "part '" + c.parts[p].name + "' shares nodes with part '" + c.parts[q].name +
+                           "' and cannot be moved on its own",
+                       "place only parts meshed on their own (block, surface or shape)");
   }
+  real bottom = std::numeric_limits<real>::infinity();
+  for (const index_t n : nodes)
+    bottom = std::min(bottom, a.nodes[n].z());
+  const real dz = top + pl.gap - bottom;
+  for (const index_t n : nodes)
+    a.nodes[n].z() += dz;
+}
+
+} // namespace
+
+// In the order the placements depend on each other: a part goes on top of another only once
+// that one is where it stays, whichever comes first in the file; in file order otherwise.
+void place_parts(const Case& c, const PartIndex& part_index, Assembly& a) {
+  std::vector<char> settled(c.parts.size());
+  for (size_t p = 0; p < c.parts.size(); ++p) {
+    settled[p] = !c.parts[p].place;
+    if (c.parts[p].place && part_index.at(c.parts[p].place->above) == static_cast<int>(p))
+      throw InputError(c.parts[p].place->where,
+                       "part '" + c.parts[p].name + "' cannot be placed above itself",
+                       "name another part");
+  }
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (size_t p = 0; p < c.parts.size(); ++p) {
+      if (settled[p]) continue;
+      const int below = part_index.at(c.parts[p].place->above);
+      if (!settled[static_cast<size_t>(below)]) continue;
+      place_part(c, p, below, a);
+      settled[p] = 1;
+      moved = true;
+    }
+  }
+  for (size_t p = 0; p < c.parts.size(); ++p)
+    if (!settled[p])
+      throw InputError(c.parts[p].place->where,
+                       "part '" + c.parts[p].name + "' is placed above '" +
+                           c.parts[p].place->above +
+                           "', and the placements under it come back to it: a ring of parts "
+                           "each above the next",
+                       "end the chain of placements on a part that is not placed");
 }
 
 } // namespace blunt
