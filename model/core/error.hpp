@@ -9,6 +9,30 @@
 
 namespace blunt {
 
+// The message with every run of non-blank characters longer than 200 cut to its first 60 and
+// last 20 characters and its length: a 200 kB value pasted into a case file is named, not
+// echoed whole into the terminal (a path or a key is far shorter).
+inline std::string elide_long_words(const std::string& text) {
+  constexpr std::size_t kLongest = 200, kHead = 60, kTail = 20;
+  const auto blank = [](char c) { return c == ' ' || c == '\n' || c == '\t'; };
+  std::string out;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = pos;
+    while (end < text.size() && !blank(text[end]))
+      ++end;
+    if (end - pos > kLongest)
+      out += text.substr(pos, kHead) + " ... (" + std::to_string(end - pos) + " characters) ... " +
+             text.substr(end - kTail, kTail);
+    else
+      out.append(text, pos, end - pos);
+    while (end < text.size() && blank(text[end]))
+      out += text[end++];
+    pos = end;
+  }
+  return out;
+}
+
 struct InputLocation {
   std::string file; // path of the case or mesh file, as given by the user
   int line = 0;     // 1-based; 0 when unknown
@@ -34,7 +58,7 @@ private:
     if (!w.key.empty()) s << ": key '" << w.key << '\'';
     s << ": " << what;
     if (!fix.empty()) s << "\n  fix: " << fix;
-    return s.str();
+    return elide_long_words(s.str());
   }
   InputLocation where_;
   std::string problem_, fix_;
