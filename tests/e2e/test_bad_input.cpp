@@ -5,6 +5,7 @@
 #include "model/core/sha256.hpp"
 #include "model/materials/law_registry.hpp"
 #include "tests/support/case_texts.hpp"
+#include "tests/support/lock_file.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 #include <algorithm>
@@ -358,10 +359,8 @@ TEST_F(BadInputTest, ForeignOutputDirectoryIsNotReplaced) {
 // Two runs into one folder used to mix: report.json of one, frames and a truncated
 // histories.csv of the other. A live run's lock (here this test process's) refuses the second.
 TEST_F(BadInputTest, ASecondRunIntoAFolderBeingWrittenIsRefused) {
-  char host[256] = {};
-  ::gethostname(host, sizeof host - 1);
   const fs::path lock = out_dir_.string() + ".lock";
-  std::ofstream(lock) << "pid " << ::getpid() << "\nhost " << host << "\n";
+  testing::write_lock_file(lock, ::getpid());
   const CliResult r = run_case(good_case);
   EXPECT_EQ(r.code, exit_code::input) << r.err;
   EXPECT_NE(r.err.find("another blunt run (process " + std::to_string(::getpid()) +

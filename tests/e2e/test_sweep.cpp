@@ -6,6 +6,7 @@
 #include "app/case/case_file.hpp"
 #include "app/commands/cli.hpp"
 #include "model/core/error.hpp"
+#include "tests/support/lock_file.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -149,17 +150,15 @@ TEST(Sweep, ASecondSweepIntoAFolderInUseIsRefused) {
 key = "prescribed_velocity[pulled].velocity"
 values = [["0.5 m/s", 0, 0]]
 )");
-  char host[256] = {};
-  ::gethostname(host, sizeof host - 1);
   const fs::path lock = f.path / "out.lock";
-  std::ofstream(lock) << "pid " << ::getpid() << "\nhost " << host << "\n"; // alive: this test
+  testing::write_lock_file(lock, ::getpid()); // alive: this test
   std::string out, err;
   EXPECT_EQ(sweep(f, "sweep.toml", &out, &err), exit_code::input) << out << err;
   EXPECT_NE(err.find("another blunt run (process " + std::to_string(::getpid()) + ")"),
             std::string::npos)
       << err;
   EXPECT_FALSE(fs::exists(f.path / "out"));
-  std::ofstream(lock) << "pid 0\nhost " << host << "\n"; // no owner: stale
+  testing::write_lock_file(lock, 0); // no owner: stale
   EXPECT_EQ(sweep(f, "sweep.toml", &out, &err), exit_code::ok) << out << err;
   EXPECT_FALSE(fs::exists(lock));
 }

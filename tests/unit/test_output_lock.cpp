@@ -3,6 +3,7 @@
 // with the way out, and the lock goes with the OutputDirectory (commit or destruction).
 #include "app/output/output_dir.hpp"
 #include "model/core/error.hpp"
+#include "tests/support/lock_file.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 #include <filesystem>
@@ -67,9 +68,7 @@ TEST_F(OutputLockTest, ASecondWriterIsRefusedWhileTheFirstHoldsTheFolder) {
 }
 
 TEST_F(OutputLockTest, ALockWhoseOwnerIsGoneIsTakenOver) {
-  char host[256] = {};
-  ::gethostname(host, sizeof host - 1);
-  std::ofstream(lock_) << "pid " << dead_pid() << "\nhost " << host << "\n";
+  testing::write_lock_file(lock_, dead_pid());
   OutputDirectory run(dir_);
   EXPECT_NO_THROW(run.begin());
   EXPECT_TRUE(run.took_over_stale_lock());
