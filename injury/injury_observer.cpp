@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace blunt {
@@ -236,23 +237,35 @@ void InjuryObserver::record_element_crossings(const OrganFrame& before, const Or
 void InjuryObserver::record_fractures(const Frame& frame) {
   const std::vector<real>* alive = field(frame, "alive");
   const std::vector<real>* plastic = field(frame, "plastic_strain");
+  const std::vector<real>* erosion_time = field(frame, "erosion_time");
   if (!alive) return;
+  // Per part, the element that eroded first since the last frame: several may go between two
+  // frames, and the fracture is where the part broke first.
+  std::vector<std::optional<FractureEvent>> first(topology_.part_names.size());
   for (std::size_t k = 0; k < fracture_tets_.size(); ++k) {
     const auto t = static_cast<std::size_t>(fracture_tets_[k]);
     const bool now_alive = (*alive)[t] != 0;
     if (fracture_alive_[k] && !now_alive) {
       ++out_.eroded_fracture_elements;
       const auto part = static_cast<std::size_t>(topology_.tet_part[t]);
-      if (!part_fractured_[part]) {
-        part_fractured_[part] = 1;
-        out_.fractures.push_back({topology_.part_names[part], fracture_tets_[k], frame.time,
-                                  centroid(frame.positions, topology_.tets[t]),
-                                  fracture_plastic_[k]});
-      }
+      const real time = erosion_time && (*erosion_time)[t] >= 0 ? (*erosion_time)[t] : frame.time;
+      if (!part_fractured_[part] && (!first[part] || time < first[part]->time))
+        first[part] =
+            FractureEvent{topology_.part_names[part], fracture_tets_[k], time,
+                          centroid(frame.positions, topology_.tets[t]), fracture_plastic_[k]};
     }
     fracture_alive_[k] = now_alive;
     if (now_alive && plastic) fracture_plastic_[k] = (*plastic)[t];
   }
+  const auto frame_start = static_cast<std::ptrdiff_t>(out_.fractures.size());
+  for (std::size_t part = 0; part < first.size(); ++part)
+    if (first[part]) {
+      part_fractured_[part] = 1;
+      out_.fractures.push_back(*first[part]);
+    }
+  // In the order the parts broke (ties: by part, as listed).
+  std::stable_sort(out_.fractures.begin() + frame_start, out_.fractures.end(),
+                   [](const FractureEvent& a, const FractureEvent& b) { return a.time < b.time; });
 }
 
 void InjuryObserver::on_frame(const Frame& frame) {

@@ -70,8 +70,10 @@ struct OrganOutcome {
 struct FractureEvent {
   std::string part;
   index_t element = -1;
-  real time = 0;                // the first frame where the element is eroded
-  Vec3 position = Vec3::Zero(); // its centroid then
+  // The solver's erosion time (the frame field "erosion_time"); the first frame where the
+  // element is eroded for results written without it.
+  real time = 0;
+  Vec3 position = Vec3::Zero(); // its centroid in that first frame
   real plastic_strain = 0;      // its plastic strain in the frame before
 };
 

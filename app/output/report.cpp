@@ -82,7 +82,12 @@ nlohmann::ordered_json settle_report(const SettledGeometry& g) {
 
 json contacts_json(const RunStatistics& s) {
   json pairs = json::array();
-  for (const ContactPairSummary& c : s.contacts)
+  for (const ContactPairSummary& c : s.contacts) {
+    json first_release = nullptr; // where the parts first went through
+    if (c.released_nodes > 0)
+      first_release = {{"node", c.first_release_node},
+                       {"part", c.first_release_part},
+                       {"position_m", vec(c.first_release_position)}};
     pairs.push_back({{"name", c.name},
                      {"method", c.method},
                      {"peak_force", value_with_unit(c.peak_force, dim::force)},
@@ -92,8 +97,10 @@ json contacts_json(const RunStatistics& s) {
                      {"first_release_time", c.first_release_time < 0
                                                 ? json(nullptr)
                                                 : value_with_unit(c.first_release_time, dim::time)},
+                     {"first_release", first_release},
                      {"description", "released_nodes: distinct nodes that went deeper than a "
                                      "face's depth limit and passed through (0 for a result)"}});
+  }
   return pairs;
 }
 

@@ -126,7 +126,7 @@ void apply_pair(const Model& m, SolverState& s, size_t p, real dt_before, real d
   for (index_t i = 0; i < na; ++i) {
     const index_t k = slots[i];
     const ContactHit& hit = cside.hits[k];
-    if (hit.released) count_release(ps, slave.nodes[k], s.time);
+    if (hit.released) count_release(ps, slave.nodes[k], s.time, s.x[slave.nodes[k]]);
     if (hit.face < 0 || !s.subcycle.at_fine_rate(slave.nodes[k])) continue;
     const auto& face = master.faces[hit.face];
     Vec3 foot = Vec3::Zero();

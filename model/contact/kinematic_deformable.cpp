@@ -117,7 +117,7 @@ void apply_deformable_kinematic_pairs(const Model& m, SolverState& s, real dt_be
     for (index_t i = 0; i < na; ++i) {
       const index_t k = slots[i];
       const ContactHit& hit = side.hits[k];
-      if (hit.released) count_release(ps, slave.nodes[k], s.time);
+      if (hit.released) count_release(ps, slave.nodes[k], s.time, s.x[slave.nodes[k]]);
       if (hit.face < 0 || !at_fine_rate(s.subcycle, slave.nodes[k], master.faces[hit.face]))
         continue;
       Constraint c;

@@ -296,7 +296,7 @@ void apply_contact_forces(const Model& m, SolverState& s, real dt) {
       const ContactSide& cside = ps.sides[side];
       for (const index_t k : cside.active) {
         const ContactHit& hit = cside.hits[k];
-        if (hit.released) count_release(ps, slave.nodes[k], s.time);
+        if (hit.released) count_release(ps, slave.nodes[k], s.time, s.x[slave.nodes[k]]);
         if (hit.face < 0) continue;
         const auto& face = master.faces[hit.face];
         const SubcycleState& sub = s.subcycle; // multi-rate: contact acts at the fine rate only

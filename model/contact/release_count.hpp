@@ -45,9 +45,14 @@ inline bool is_released(index_t held, const Vec3& p, index_t nearest, real neare
   return over_face(t) && -t.signed_distance > master.face_depth_limit[held];
 }
 
-inline void count_release(ContactPairState& ps, index_t node, real time) {
+// `position`: the node's, so that a report can say where the parts went through.
+inline void count_release(ContactPairState& ps, index_t node, real time, const Vec3& position) {
   ++ps.released_nodes;
-  if (ps.first_release_time < 0) ps.first_release_time = time;
+  if (ps.first_release_time < 0) {
+    ps.first_release_time = time;
+    ps.first_release_node = node;
+    ps.first_release_position = position;
+  }
   const auto it = std::lower_bound(ps.released.begin(), ps.released.end(), node);
   if (it == ps.released.end() || *it != node) ps.released.insert(it, node);
 }

@@ -53,13 +53,15 @@ struct ContactPairState {
   std::array<ContactSide, 2> sides;             // [0]: nodes of a on faces of b; [1]: b on a
   std::array<std::vector<Vec3>, 2> x_at_search; // node positions of surfaces a, b at the search
   bool search_due = true;
-  Vec3 force_on_a = Vec3::Zero(); // resultant contact force on part a, N
-  real max_penetration = 0;       // this step, m
-  index_t active_nodes = 0;       // slave nodes in contact this step
-  index_t released_nodes = 0;     // slave nodes past the depth limit this step (passed through)
-  std::vector<index_t> released;  // distinct nodes released at least once in the run, ascending
-  index_t released_peak = 0;      // the most released in one step
-  real first_release_time = -1;   // s; -1: none
+  Vec3 force_on_a = Vec3::Zero();  // resultant contact force on part a, N
+  real max_penetration = 0;        // this step, m
+  index_t active_nodes = 0;        // slave nodes in contact this step
+  index_t released_nodes = 0;      // slave nodes past the depth limit this step (passed through)
+  std::vector<index_t> released;   // distinct nodes released at least once in the run, ascending
+  index_t released_peak = 0;       // the most released in one step
+  real first_release_time = -1;    // s; -1: none
+  index_t first_release_node = -1; // the first node released (the lowest that step)
+  Vec3 first_release_position = Vec3::Zero(); // where it was then, m
 };
 
 // The penalty stiffness of a surface at the current positions (LS-DYNA computes M A^2 / V on

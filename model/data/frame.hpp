@@ -23,7 +23,8 @@ struct Frame {
   std::vector<Vec3> positions;  // current node positions, m
   std::vector<Vec3> velocities; // m/s
   // Per-tet fields, all the size of FrameTopology::tets, e.g. "von_mises" (Pa), "pressure" (Pa),
-  // "max_principal_strain" (log strain), "plastic_strain", "alive" (1 or 0).
+  // "max_principal_strain" (log strain), "plastic_strain", "alive" (1 or 0), "erosion_time" (s,
+  // -1 while alive; written where an element can erode).
   std::map<std::string, std::vector<real>> element_fields;
   // Deformation gradient of each tet (identity for eroded ones): derived strain measures are
   // computed from it downstream (injury/principal_strain), not inside the solver.

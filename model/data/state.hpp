@@ -29,6 +29,7 @@ struct BlockState {
   std::vector<real> bulk_viscous_work;   // cumulative bulk-viscosity work, J
   std::vector<real> bulk_q;              // bulk-viscosity pressure of the last pass, Pa
   std::vector<real> eroded_energy;       // stored energy at the moment of erosion, J
+  std::vector<real> erosion_time;        // s, the time of the pass that eroded it; -1 while alive
   std::vector<unsigned char> failed_now; // set by the kernel in the step an element fails
   // Element outputs, written only on steps that produce a frame.
   std::vector<std::array<real, 6>> cauchy;

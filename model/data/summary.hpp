@@ -71,12 +71,15 @@ struct PhaseSeconds {
 // released past a face's depth limit (they went through; a result with any is not a result).
 struct ContactPairSummary {
   std::string name;
-  std::string method;           // "penalty" or "kinematic"
-  real peak_force = 0;          // N, largest resultant at a step
-  real max_penetration = 0;     // m
-  long released_nodes = 0;      // distinct nodes released at least once
-  long released_peak = 0;       // the most released at one step
-  real first_release_time = -1; // s; -1: none
+  std::string method;                         // "penalty" or "kinematic"
+  real peak_force = 0;                        // N, largest resultant at a step
+  real max_penetration = 0;                   // m
+  long released_nodes = 0;                    // distinct nodes released at least once
+  long released_peak = 0;                     // the most released at one step
+  real first_release_time = -1;               // s; -1: none
+  long first_release_node = -1;               // the first node released, and where it was
+  Vec3 first_release_position = Vec3::Zero(); // m
+  std::string first_release_part;             // the part that node belongs to
 };
 
 // The critical step of the assembled model at t = 0 and where its fastest mode lives

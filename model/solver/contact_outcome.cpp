@@ -1,6 +1,7 @@
 #include "model/solver/contact_outcome.hpp"
 
 #include <algorithm>
+#include <iomanip>
 #include <sstream>
 
 namespace blunt {
@@ -21,6 +22,17 @@ const char* method_name(ContactMethod method) {
 
 constexpr const char* remedy = "use method = \"kinematic\" for a rigid part, raise penalty_scale, "
                                "or refine the mesh";
+
+// The part of the pair whose surface (as erosion left it) holds `node`.
+std::string part_of_node(const Model& m, const SolverState& s, const ContactPair& pair,
+                         index_t node) {
+  for (const int surface : {pair.surface_a, pair.surface_b}) {
+    const ContactSurface& cs = s.contact.surfaces[static_cast<size_t>(surface)];
+    if (std::binary_search(cs.nodes.begin(), cs.nodes.end(), node))
+      return m.parts[static_cast<size_t>(cs.part)].name;
+  }
+  return "?";
+}
 
 } // namespace
 
@@ -53,11 +65,18 @@ void ContactOutcome::summarize(const Model& m, const SolverState& s, RunStatisti
     c.released_nodes = static_cast<long>(ps.released.size());
     c.released_peak = ps.released_peak;
     c.first_release_time = ps.first_release_time;
+    c.first_release_node = ps.first_release_node;
+    c.first_release_position = ps.first_release_position;
     if (c.released_nodes > 0) {
+      c.first_release_part = part_of_node(m, s, m.contacts[p], ps.first_release_node);
+      const Vec3 mm = 1e3 * c.first_release_position;
       std::ostringstream o;
       o << "contact '" << c.name << "': " << c.released_nodes
         << " nodes went deeper than the depth limit of the faces they were behind (first at t = "
-        << c.first_release_time << " s, at most " << c.released_peak
+        << c.first_release_time << " s, node " << c.first_release_node << " of '"
+        << c.first_release_part << "' at (" << std::fixed << std::setprecision(1) << mm.x() << ", "
+        << mm.y() << ", " << mm.z() << ") mm" << std::defaultfloat << std::setprecision(6)
+        << "; at most " << c.released_peak
         << " in one step) and were released: parts passed through each other, so forces and "
            "injuries after that time are not a result; "
         << remedy;

@@ -157,6 +157,15 @@ std::vector<real> history_row(const Model& model, const SolverState& s, real dt,
   return row;
 }
 
+// Whether any element of the model can erode: a material with a failure criterion, or crushed
+// elements eroded by [run] step_collapse.
+static bool can_erode(const Model& model) {
+  if (model.run.step_collapse == RunCase::StepCollapse::erode) return true;
+  for (const TetBlock& block : model.blocks)
+    if (model.materials[block.material].failure.active()) return true;
+  return false;
+}
+
 Frame capture_frame(const Model& model, const SolverState& s) {
   Frame fr;
   fr.time = s.time;
@@ -176,6 +185,13 @@ Frame capture_frame(const Model& model, const SolverState& s) {
   plastic.assign(tets, 0);
   alive.assign(tets, 1);
   stress.assign(tets, {0, 0, 0, 0, 0, 0});
+  // The exact time each element eroded (frames may be far apart; a fracture's time must not
+  // be the next frame's), written by every run in which an element can erode.
+  std::vector<real>* erosion_time = nullptr;
+  if (can_erode(model)) {
+    erosion_time = &fr.element_fields["erosion_time"];
+    erosion_time->assign(tets, -1);
+  }
   for (size_t b = 0; b < model.blocks.size(); ++b) {
     const BlockState& bs = s.blocks[b];
     const index_t offset = model.block_tet_offset[b];
@@ -183,6 +199,7 @@ Frame capture_frame(const Model& model, const SolverState& s) {
       const size_t t = static_cast<size_t>(offset + e);
       if (!bs.alive[e]) {
         alive[t] = 0;
+        if (erosion_time) (*erosion_time)[t] = bs.erosion_time[e];
         continue;
       }
       const TetBlock& block = model.blocks[b];

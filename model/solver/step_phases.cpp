@@ -37,6 +37,7 @@ SolverState initial_state(const Model& m) {
     bs.bulk_viscous_work.assign(ne, 0);
     bs.bulk_q.assign(ne, 0);
     bs.eroded_energy.assign(ne, 0);
+    bs.erosion_time.assign(ne, -1);
     bs.failed_now.assign(ne, 0);
     bs.cauchy.assign(ne, {0, 0, 0, 0, 0, 0});
     bs.plastic_strain.assign(ne, 0);
@@ -138,6 +139,7 @@ void erode_failed_elements(const Model& m, SolverState& s) {
       if (!bs.failed_now[e]) continue;
       any = true;
       bs.failed_now[e] = 0;
+      bs.erosion_time[e] = s.time; // the pass at t_n found it failed
       const real dm = 0.25 * density * block.density_scale_of(e) * block.volume0[e];
       for (const index_t n : block.nodes[e]) {
         const real removed = std::min(dm, s.mass[n]);

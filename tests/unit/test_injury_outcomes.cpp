@@ -171,6 +171,42 @@ TEST(InjuryOutcome, AnErodedRibElementIsAFractureWithPartTimeAndStrain) {
   EXPECT_EQ(o.summary, "liver injured at 1.5 ms, MPS 0.78; fracture of rib_R at 3.0 ms");
 }
 
+// Frames 10 ms apart, as a pendulum set writes them: the solver's erosion time, not the next
+// frame's, is the fracture time; within a part the element that went first is the site, and
+// the parts are listed in the order they broke.
+TEST(InjuryOutcome, AFractureTakesTheSolversErosionTimeBetweenSparseFrames) {
+  const Scene s = liver_scene();
+  InjuryObserver obs(liver_case());
+  obs.on_start(s.topology, columns);
+  const std::size_t rib_r = static_cast<std::size_t>(s.cubes[3].first_tet);
+  const std::size_t rib_l = static_cast<std::size_t>(s.cubes[4].first_tet);
+  for (const real time : {0.0, 10e-3, 20e-3}) {
+    Frame f = s.frame(0);
+    f.time = time;
+    auto& alive = f.element_fields["alive"];
+    auto& eroded_at = f.element_fields["erosion_time"];
+    eroded_at.assign(alive.size(), -1);
+    if (time >= 10e-3) { // rib_L's element 1 went at 4.2 ms, its element 0 at 6.1 ms
+      alive[rib_l] = alive[rib_l + 1] = 0;
+      eroded_at[rib_l] = 6.1e-3;
+      eroded_at[rib_l + 1] = 4.2e-3;
+    }
+    if (time >= 20e-3) { // rib_R's at 13.7 ms
+      alive[rib_r] = 0;
+      eroded_at[rib_r] = 13.7e-3;
+    }
+    obs.on_frame(f);
+  }
+  const InjuryOutcome o = obs.outcome();
+  ASSERT_EQ(o.fractures.size(), 2u);
+  EXPECT_EQ(o.fractures[0].part, "rib_L");
+  EXPECT_EQ(o.fractures[0].element, static_cast<index_t>(rib_l + 1));
+  EXPECT_DOUBLE_EQ(o.fractures[0].time, 4.2e-3);
+  EXPECT_EQ(o.fractures[1].part, "rib_R");
+  EXPECT_DOUBLE_EQ(o.fractures[1].time, 13.7e-3);
+  EXPECT_EQ(o.eroded_fracture_elements, 3);
+}
+
 TEST(InjuryOutcome, ContactPeakIsTheLargestResultantAndItsTime) {
   const InjuryOutcome o = assess(liver_scene(), liver_case());
   ASSERT_EQ(o.contacts.size(), 1u);

@@ -63,6 +63,18 @@ TEST(Erosion, ElementsErodeWhenPlasticStrainReachesFailureStrain) {
   EXPECT_LE(t_erode, t_star + 2 * st.max_dt);
   for (const real e : err)
     EXPECT_LT(std::abs(e), 0.01);
+  // The last frame holds each element's own erosion time: the pass that found it failed.
+  ASSERT_FALSE(rec.frames.empty());
+  const Frame& last = rec.frames.back();
+  ASSERT_TRUE(last.element_fields.contains("erosion_time"));
+  for (const real when : last.element_fields.at("erosion_time")) {
+    EXPECT_GE(when, t_star * (1 - 1e-3));
+    EXPECT_LE(when, t_erode);
+    EXPECT_GE(when, t_erode - 2 * st.max_dt);
+  }
+  // While alive, -1.
+  for (const real when : rec.frames.front().element_fields.at("erosion_time"))
+    EXPECT_EQ(when, -1);
 }
 
 } // namespace

@@ -165,10 +165,18 @@ TEST(ContactRelease, NodesThroughAThinPlateAreCountedWarnedAndStopTheRunOnReques
     EXPECT_GE(pair.released_nodes, 9);       // the block's bottom layer, at least
     EXPECT_LE(pair.released_nodes, 27 + 18); // every node of the block and the plate
     EXPECT_GT(pair.first_release_time, 0);
+    // Where it went through: the plate's centre node, the one plate node under the block, is
+    // the first past the depth limit of the block's faces as the block sinks onto it.
+    EXPECT_EQ(pair.first_release_part, "plate");
+    EXPECT_EQ(pair.first_release_position, Vec3::Zero());
     EXPECT_GT(max_abs(rec.series("plate_block.released")), 0);
     ASSERT_EQ(stats.warnings.size(), 1u);
     EXPECT_NE(stats.warnings[0].find("plate_block"), std::string::npos) << stats.warnings[0];
     EXPECT_NE(stats.warnings[0].find("released"), std::string::npos) << stats.warnings[0];
+    EXPECT_NE(stats.warnings[0].find("node " + std::to_string(pair.first_release_node) +
+                                     " of 'plate' at (0.0, 0.0, 0.0) mm"),
+              std::string::npos)
+        << stats.warnings[0];
   }
   {
     RecordingObserver rec;
