@@ -1,5 +1,6 @@
 #include "app/output/report.hpp"
 
+#include "app/case/case_content_key.hpp"
 #include "app/output/input_echo.hpp"
 #include "blunt_version.hpp"
 #include "model/core/sha256.hpp"
@@ -188,8 +189,14 @@ json run_statistics_json(const RunStatistics& s) {
 }
 
 json provenance_json(const Case& c) {
-  return {{"program", "blunt"},  {"version", version_string},         {"git_hash", git_hash},
-          {"case_file", c.file}, {"case_sha256", sha256_hex(c.text)}, {"overrides", c.overrides}};
+  FileHashes files;
+  return {{"program", "blunt"},
+          {"version", version_string},
+          {"git_hash", git_hash},
+          {"case_file", c.file},
+          {"case_sha256", sha256_hex(c.text)},
+          {"overrides", c.overrides},
+          {"content_sha256", case_content_key(c, files)}};
 }
 
 // The blow as struck: the impactor's momentum and where it met the skin.

@@ -3,7 +3,6 @@
 #include "app/case/case_file.hpp"
 #include "app/output/output_checksums.hpp"
 #include "app/studies/validation_runner.hpp"
-#include "model/core/sha256.hpp"
 
 #include <chrono>
 #include <fstream>
@@ -21,15 +20,16 @@ size_t CalibrationRuns::add(size_t row, const std::vector<CaseOverride>& overrid
   r.row = row;
   r.overrides = overrides;
   r.text = expand_template(set_.validation, row);
-  r.sha256 = sha256_hex(parse_case_text(r.text, set_.validation.template_path, overrides).text);
+  r.key = case_content_key(parse_case_text(r.text, set_.validation.template_path, overrides),
+                           file_hashes_);
   for (size_t k = 0; k < runs_.size(); ++k)
-    if (runs_[k].sha256 == r.sha256) return k;
+    if (runs_[k].key == r.key) return k;
   runs_.push_back(std::move(r));
   return runs_.size() - 1;
 }
 
 fs::path CalibrationRuns::folder(const CalibrationRun& r) const {
-  return cache_ / r.sha256.substr(0, 16);
+  return cache_ / r.key.substr(0, 16);
 }
 
 void CalibrationRuns::read_result(CalibrationRun& r) const {
@@ -52,7 +52,7 @@ void CalibrationRuns::read_result(CalibrationRun& r) const {
     return;
   }
   if (!report.is_object() || !report.contains("provenance") || !report.contains("run") ||
-      report["provenance"].value("case_sha256", std::string()) != r.sha256) {
+      report["provenance"].value("content_sha256", std::string()) != r.key) {
     r.note = "report.json of another case";
     return;
   }
@@ -96,7 +96,7 @@ RunTally CalibrationRuns::run(const std::string& executable, int jobs, std::ostr
     fs::create_directories(dir);
     CaseRun c;
     const int id = set_.validation.data.column(set_.validation.id_column);
-    c.id = set_.validation.data.rows[r.row][id] + " " + r.sha256.substr(0, 8);
+    c.id = set_.validation.data.rows[r.row][id] + " " + r.key.substr(0, 8);
     c.row = r.row;
     c.input = dir / "input.toml";
     c.output = dir / "out";

@@ -1,13 +1,17 @@
 // The solver runs of a calibration: each one a case of the validation set (its row's template
 // expansion, as `blunt validate` makes it) with case-key overrides, run as a separate `blunt run`
-// process and cached by the SHA-256 of its expanded case (the case_sha256 of its report.json).
-// A second calibration with the same inputs finds every run in the cache and starts none.
+// process and cached by the content key of its case (app/case/case_content_key.hpp, the
+// content_sha256 of its report.json): the program, the case's keys and the bytes of the files it
+// reads, not where they lie. A second calibration with the same inputs, from this checkout or
+// another of the same commit, finds every run in the cache and starts none; a new blunt runs
+// them again.
 //
 // Cache layout: <cache>/<first 16 hex digits of the hash>/{input.toml, run.log, out/}; out/ is
 // written by `blunt run` through its staged output directory, so a killed run leaves no result
 // that could be taken for a finished one.
 #pragma once
 
+#include "app/case/case_content_key.hpp"
 #include "app/studies/calibration_set.hpp"
 
 #include <filesystem>
@@ -21,7 +25,8 @@ namespace blunt {
 struct CalibrationRun {
   size_t row = 0; // in the data table
   std::vector<CaseOverride> overrides;
-  std::string text, sha256; // expanded case (before overrides) and the hash of case + overrides
+  std::string text; // expanded case (before overrides)
+  std::string key;  // content key of the case with its overrides (case_content_key)
   // After the run:
   bool finished = false;                      // report.json read
   bool ok = false;                            // completed and every target evaluated
@@ -64,7 +69,8 @@ private:
   const CalibrationSet& set_;
   std::filesystem::path cache_;
   std::vector<CalibrationRun> runs_;
-  size_t read_up_to_ = 0; // runs before this index have their results read
+  FileHashes file_hashes_; // the meshes every run reads, hashed once
+  size_t read_up_to_ = 0;  // runs before this index have their results read
 };
 
 } // namespace blunt

@@ -41,12 +41,12 @@ std::optional<nlohmann::json> read_report(const fs::path& case_dir) {
   }
 }
 
-// Finished in an earlier run of the sweep, and its tables unchanged since (a damaged case runs
-// again, `damaged` saying why).
+// Finished in an earlier run of the sweep by this blunt on the same inputs (the content key), and
+// its tables unchanged since (a damaged case runs again, `damaged` saying why).
 bool finished_before(const fs::path& case_dir, const SweepCase& c, std::string& damaged) {
   const auto report = read_report(case_dir);
   if (!report || !report->contains("provenance") ||
-      (*report)["provenance"].value("case_sha256", std::string()) != c.case_sha256)
+      (*report)["provenance"].value("content_sha256", std::string()) != c.content_key)
     return false;
   if (const std::optional<std::string> damage = damaged_output(case_dir, *report)) {
     damaged = *damage;

@@ -1,5 +1,6 @@
 #include "app/studies/sweep_file.hpp"
 
+#include "app/case/case_content_key.hpp"
 #include "app/case/case_file.hpp"
 #include "app/case/case_keys.hpp"
 #include "app/case/toml_reader.hpp"
@@ -114,6 +115,7 @@ void expand(Sweep& s) {
   std::size_t count = 1;
   for (const SweepAxis& a : s.axes)
     count *= a.values.size();
+  FileHashes files; // the base case's meshes, hashed once for every case
   for (std::size_t k = 0; k < count; ++k) {
     SweepCase c;
     std::size_t rest = k;
@@ -132,7 +134,9 @@ void expand(Sweep& s) {
       c.id += "_" + slug(axis.labels[pick[a]]);
     }
     try {
-      c.case_sha256 = sha256_hex(read_case_file(s.base_case, c.overrides).text);
+      const Case read = read_case_file(s.base_case, c.overrides);
+      c.case_sha256 = sha256_hex(read.text);
+      c.content_key = case_content_key(read, files);
     } catch (const InputError& e) {
       const SweepAxis& first = s.axes.front();
       throw InputError(first.where, "case " + c.id + " of the sweep is refused: " + e.what(),

@@ -35,6 +35,7 @@ struct SweepCase {
   std::vector<CaseOverride> overrides;
   std::vector<std::string> labels; // one per axis
   std::string case_sha256;         // of the expanded case, as the run's report.json will say
+  std::string content_key;         // the case's content key (app/case/case_content_key.hpp)
 };
 
 struct Sweep {

@@ -201,6 +201,7 @@ void write_sweep_results(const fs::path& dir, const Sweep& sweep,
          {"overrides", overrides},
          {"status", r.status},
          {"case_sha256", r.sweep_case->case_sha256},
+         {"content_sha256", r.sweep_case->content_key},
          {"injury_summary",
           at(r.report, {"injury", "summary"}) ? r.report["injury"]["summary"] : json(nullptr)}});
   }

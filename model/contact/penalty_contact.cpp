@@ -328,6 +328,26 @@ void compute_contact_forces(const Model& m, SolverState& s, real dt) {
   apply_contact_forces(m, s, dt);
 }
 
+// For each face of `before`, its number in `after` (the same three nodes), or -1 where it is
+// gone. `after` comes from extract_boundary: in the order of the faces' sorted node triples.
+static std::vector<index_t> renumbered_faces(const std::vector<std::array<index_t, 3>>& before,
+                                             const std::vector<std::array<index_t, 3>>& after) {
+  const auto sorted = [](std::array<index_t, 3> f) {
+    std::sort(f.begin(), f.end());
+    return f;
+  };
+  std::vector<std::array<index_t, 3>> keys(after.size());
+  for (size_t f = 0; f < after.size(); ++f)
+    keys[f] = sorted(after[f]);
+  std::vector<index_t> now(before.size(), -1);
+  for (size_t f = 0; f < before.size(); ++f) {
+    const std::array<index_t, 3> key = sorted(before[f]);
+    const auto it = std::lower_bound(keys.begin(), keys.end(), key);
+    if (it != keys.end() && *it == key) now[f] = static_cast<index_t>(it - keys.begin());
+  }
+  return now;
+}
+
 void refresh_contact_surfaces(const Model& m, SolverState& s) {
   if (m.contacts.empty()) return;
   ContactState& cs = s.contact;
@@ -340,22 +360,42 @@ void refresh_contact_surfaces(const Model& m, SolverState& s) {
       const std::vector<unsigned char>& alive = s.blocks[b].alive;
       if (std::count(alive.begin(), alive.end(), 0) == 0) continue;
       const std::vector<index_t> old_nodes = surface.nodes;
+      const std::vector<std::array<index_t, 3>> old_faces = surface.faces;
       extract_boundary(surface, alive);
       compute_penalty_data(surface, m.x0, alive);
+      const std::vector<index_t> face_now = renumbered_faces(old_faces, surface.faces);
       // Carry the friction force of nodes that stay on the surface.
       for (size_t p = 0; p < m.contacts.size(); ++p) {
         const ContactPair& pair = m.contacts[p];
         for (int side = 0; side < 2; ++side) {
           if ((side == 0 ? pair.surface_a : pair.surface_b) != static_cast<int>(i)) continue;
           ContactSide& cside = cs.pairs[p].sides[side];
+          // Carry each staying node's friction force, hit and bond to its new slot.
           std::vector<Vec3> carried(surface.nodes.size(), Vec3::Zero());
-          for (size_t k = 0; k < old_nodes.size() && k < cside.tangential_force.size(); ++k) {
+          std::vector<ContactHit> hits(cside.hits.empty() ? 0 : surface.nodes.size());
+          std::vector<unsigned char> bonded(cside.bonded.empty() ? 0 : surface.nodes.size(), 0);
+          for (size_t k = 0; k < old_nodes.size(); ++k) {
             const auto it =
                 std::lower_bound(surface.nodes.begin(), surface.nodes.end(), old_nodes[k]);
-            if (it != surface.nodes.end() && *it == old_nodes[k])
-              carried[it - surface.nodes.begin()] = cside.tangential_force[k];
+            if (it == surface.nodes.end() || *it != old_nodes[k]) continue;
+            const auto slot = static_cast<size_t>(it - surface.nodes.begin());
+            if (k < cside.tangential_force.size()) carried[slot] = cside.tangential_force[k];
+            if (k < cside.hits.size()) hits[slot] = cside.hits[k];
+            if (k < cside.bonded.size()) bonded[slot] = cside.bonded[k];
           }
           cside.tangential_force = std::move(carried);
+          cside.hits = std::move(hits);
+          cside.bonded = std::move(bonded);
+        }
+        // The other side's nodes lie on this surface's faces: the faces that held them and their
+        // nearest faces are renumbered (-1 where erosion took the face), so that the release
+        // check and the kinematic predictor never read another face under a stale number.
+        for (int side = 0; side < 2; ++side) {
+          if ((side == 0 ? pair.surface_b : pair.surface_a) != static_cast<int>(i)) continue;
+          for (ContactHit& hit : cs.pairs[p].sides[side].hits) {
+            if (hit.face >= 0) hit.face = face_now[hit.face];
+            if (hit.nearest >= 0) hit.nearest = face_now[hit.nearest];
+          }
         }
         if (pair.surface_a == static_cast<int>(i) || pair.surface_b == static_cast<int>(i)) {
           cs.pairs[p].search_due = true;

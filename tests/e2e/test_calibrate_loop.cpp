@@ -136,6 +136,25 @@ set = { "material[tissue].viscoelastic.G2" = "40 kPa", "material[tissue].viscoel
     EXPECT_EQ(phase["ran"], 0) << phase;
   EXPECT_LT(seconds, 60);
   EXPECT_EQ(again["adopted"], j["adopted"]);
+
+  // The same set from another folder (a second checkout): the runs are keyed by what they
+  // read, not where it lies, so the cache still serves every one.
+  const fs::path copy = f.path / "checkout2";
+  fs::create_directories(copy);
+  for (const fs::directory_entry& e : fs::directory_iterator(f.path))
+    if (e.is_regular_file()) fs::copy_file(e.path(), copy / e.path().filename());
+  std::ostringstream out, err;
+  ASSERT_EQ(
+      run_cli({"blunt", "calibrate", (copy / "set.toml").string(), "-o", (copy / "out").string(),
+               "--cache", (f.path / "cache").string(), "-j", "2", "--blunt", BLUNT_EXECUTABLE},
+              out, err),
+      0)
+      << err.str() << out.str();
+  nlohmann::json moved;
+  std::ifstream(copy / "out" / "calibration.json") >> moved;
+  for (const auto& phase : moved["run_phases"])
+    EXPECT_EQ(phase["ran"], 0) << phase;
+  EXPECT_EQ(moved["adopted"], j["adopted"]);
 }
 
 TEST(CalibrateLoop, AddsNothingWithoutAHiddenEffectAndReportsAResidualOutsideTheLibrary) {

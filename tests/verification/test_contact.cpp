@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <map>
+#include <optional>
 
 namespace blunt {
 namespace {
@@ -231,6 +233,93 @@ TEST(Contact, FacesExposedByErosionJoinTheSurface) {
   EXPECT_GT(s.contact.pairs[0].active_nodes, 0);
   EXPECT_GT(s.contact.pairs[0].force_on_a.z(), 0);
   EXPECT_NEAR(s.contact.pairs[0].max_penetration, 1e-4, 1e-9);
+}
+
+// Erosion renumbers a surface's faces: a node held by a face that erosion left in place must
+// still be held by that face (its triple of nodes), not by whichever face took its number, or the
+// release check reads a face elsewhere on the part and lets the node through (seen on the torso:
+// soft tissue released in the step a rib element eroded, 10 mm from it).
+TEST(Contact, ErosionKeepsEachHeldNodeOnTheFaceThatHeldIt) {
+  Case c;
+  c.run.end_time = 1e-3;
+  c.materials.push_back(material("gel", "elastic", 1000, {{"E", 1e6}, {"nu", 0.3}}));
+  c.materials.push_back(material("steel", "rigid", 7800, {}));
+  c.parts.push_back(block_part("block", "gel", Vec3::Zero(), Vec3(0.04, 0.04, 0.02), {4, 4, 2}));
+  c.parts.push_back(
+      block_part("plate", "steel", Vec3(-0.01, -0.01, 0.0201), Vec3(0.06, 0.06, 0.005), {3, 3, 1}));
+  c.contacts.push_back(contact("plate", "block"));
+  const auto model = build_model(c);
+  SolverState s = initial_state(*model);
+  for (const index_t n : model->part_nodes[1]) // the plate 0.1 mm into the block's top
+    s.x[n].z() -= 2e-4;
+  compute_contact_forces(*model, s, 1e-6);
+  const ContactSide& side = s.contact.pairs[0].sides[0]; // the plate's nodes on the block's faces
+  const auto sorted = [](std::array<index_t, 3> f) {
+    std::sort(f.begin(), f.end());
+    return f;
+  };
+  std::vector<std::optional<std::array<index_t, 3>>> held(side.hits.size());
+  int holding = 0;
+  for (size_t k = 0; k < side.hits.size(); ++k)
+    if (side.hits[k].face >= 0) {
+      held[k] = sorted(s.contact.surfaces[1].faces[side.hits[k].face]);
+      ++holding;
+    }
+  ASSERT_GT(holding, 0);
+  // And the block's nodes on the plate's faces, by node: the block's surface gains nodes below.
+  const ContactSide& block_side = s.contact.pairs[0].sides[1];
+  std::map<index_t, index_t> plate_face_of; // block node -> the plate face holding it
+  for (size_t k = 0; k < block_side.hits.size(); ++k)
+    if (block_side.hits[k].face >= 0)
+      plate_face_of[s.contact.surfaces[1].nodes[k]] = block_side.hits[k].face;
+  ASSERT_FALSE(plate_face_of.empty());
+
+  // Erode a bottom-layer element with no face on the block's surface: far below the plate, it
+  // exposes its four faces, which come before the top's in the surface's order.
+  const TetBlock& tets = model->blocks[0];
+  index_t inner = -1;
+  for (index_t e = 0; e < tets.size() && inner < 0; ++e) {
+    int on_bottom = 0;
+    Vec3 centroid = Vec3::Zero();
+    for (const index_t n : tets.nodes[e]) {
+      on_bottom += model->x0[n].z() == 0;
+      centroid += 0.25 * model->x0[n];
+    }
+    const bool interior_column =
+        centroid.x() > 0.01 && centroid.x() < 0.03 && centroid.y() > 0.01 && centroid.y() < 0.03;
+    if (interior_column && centroid.z() < 0.01 && on_bottom < 3) inner = e;
+  }
+  ASSERT_GE(inner, 0);
+  const size_t faces_before = s.contact.surfaces[1].faces.size();
+  const size_t nodes_before = s.contact.surfaces[1].nodes.size();
+  std::vector<index_t> index_before;
+  for (const ContactHit& h : side.hits)
+    index_before.push_back(h.face);
+  s.blocks[0].alive[inner] = 0;
+  refresh_contact_surfaces(*model, s);
+  const ContactSurface& block = s.contact.surfaces[1];
+  for (size_t k = 0; k < side.hits.size(); ++k) {
+    if (!held[k]) continue;
+    ASSERT_GE(side.hits[k].face, 0) << "slot " << k; // its face is still on the surface
+    EXPECT_EQ(sorted(block.faces[side.hits[k].face]), *held[k]) << "slot " << k;
+  }
+  ASSERT_EQ(block.faces.size(), faces_before + 4);
+  ASSERT_GT(block.nodes.size(), nodes_before); // the slots moved
+  ASSERT_EQ(block_side.hits.size(), block.nodes.size());
+  size_t still_held = 0;
+  for (size_t k = 0; k < block.nodes.size(); ++k)
+    if (const auto it = plate_face_of.find(block.nodes[k]); it != plate_face_of.end()) {
+      EXPECT_EQ(block_side.hits[k].face, it->second) << "node " << block.nodes[k];
+      ++still_held;
+    }
+  EXPECT_EQ(still_held, plate_face_of.size());
+  bool renumbered = false; // else the test would not tell
+  for (size_t k = 0; k < side.hits.size(); ++k)
+    renumbered = renumbered || (held[k] && side.hits[k].face != index_before[k]);
+  EXPECT_TRUE(renumbered);
+  compute_contact_forces(*model, s, 1e-6);
+  EXPECT_EQ(s.contact.pairs[0].released_nodes, 0);
+  EXPECT_GT(s.contact.pairs[0].force_on_a.z(), 0);
 }
 
 // A 489 g rigid fist (seed 001) punches soft tissue (E = 0.5 MPa, nu = 0.43, c ~ 40 m/s) at

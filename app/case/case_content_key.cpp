@@ -1,0 +1,57 @@
+#include "app/case/case_content_key.hpp"
+
+#include "app/case/case_overrides.hpp"
+#include "blunt_version.hpp"
+#include "model/core/sha256.hpp"
+
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
+
+namespace blunt {
+
+const std::string& FileHashes::of(const std::string& path) {
+  if (const auto it = by_path_.find(path); it != by_path_.end()) return it->second;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read '" + path + "' to key the case by its content");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return by_path_.emplace(path, sha256_hex(bytes)).first->second;
+}
+
+namespace {
+
+// The case's keys with the paths taken out: a part's mesh or surface file is keyed by its bytes
+// below, the torso's folders by the mesh generated from them.
+toml::table keys_without_paths(const Case& c) {
+  toml::table doc = toml::parse(c.text, c.file);
+  std::vector<CaseOverride> overrides;
+  for (const std::string& o : c.overrides)
+    overrides.push_back(parse_override(o));
+  apply_overrides(doc, overrides, c.file);
+  if (toml::table* torso = doc["torso"].as_table()) {
+    torso->erase("data");
+    torso->erase("cache");
+  }
+  if (toml::array* parts = doc["part"].as_array())
+    for (toml::node& part : *parts)
+      if (toml::table* p = part.as_table())
+        for (const char* source : {"mesh", "surface"})
+          if (toml::table* s = (*p)[source].as_table()) s->erase("file");
+  return doc;
+}
+
+} // namespace
+
+std::string case_content_key(const Case& c, FileHashes& files) {
+  std::ostringstream key;
+  key << "blunt " << version_string << ' ' << git_hash << '\n' << keys_without_paths(c) << '\n';
+  // Every part read from a file, the torso's among them, in the case's order.
+  for (const PartCase& p : c.parts) {
+    if (p.mesh) key << "part " << p.name << " mesh " << files.of(p.mesh->file) << '\n';
+    if (p.surface) key << "part " << p.name << " surface " << files.of(p.surface->file) << '\n';
+  }
+  return sha256_hex(key.str());
+}
+
+} // namespace blunt

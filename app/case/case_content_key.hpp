@@ -1,0 +1,34 @@
+// The identity of what a run reads, wherever it lies: the program that runs it (version and
+// commit), the case as read (its keys after the overrides, comments and layout left out) and the
+// bytes of every file it reads (part meshes and surfaces, the torso's generated mesh) in place
+// of their paths. Two checkouts of one commit running one case get one key; a changed mesh file,
+// another blunt or another key value gets another. report.json gives it as
+// provenance.content_sha256, and sweeps and calibrations find their finished runs by it.
+//
+// What it leaves out: where the files lie, the torso's `data` and `cache` folders (the torso's
+// generated mesh, whose bytes are in, is what the run reads of them), and changes to the sources
+// of a build that are not committed (a build from a modified tree says the commit it started from).
+#pragma once
+
+#include "model/data/case.hpp"
+
+#include <map>
+#include <string>
+
+namespace blunt {
+
+// SHA-256 of files, each read once: a sweep or calibration keys hundreds of runs on the same
+// meshes.
+class FileHashes {
+public:
+  // Throws std::runtime_error when the file cannot be read.
+  const std::string& of(const std::string& path);
+
+private:
+  std::map<std::string, std::string> by_path_;
+};
+
+// Lower-case hexadecimal SHA-256, 64 characters.
+std::string case_content_key(const Case& c, FileHashes& files);
+
+} // namespace blunt
