@@ -1,6 +1,8 @@
 // End-to-end: `blunt run` on bad input fails before writing anything, with a message that names
 // the file, the line, the key and a fix; on good input it writes a complete result; on an
 // unstable run it keeps the frames, says why in report.json and exits 3.
+#include "app/case/case_content_key.hpp"
+#include "app/case/case_file.hpp"
 #include "app/commands/cli.hpp"
 #include "model/core/sha256.hpp"
 #include "model/materials/law_registry.hpp"
@@ -396,6 +398,9 @@ TEST_F(BadInputTest, GoodRunWritesACompleteResult) {
   EXPECT_EQ(report["run"]["completed"], true);
   EXPECT_EQ(report["outputs"]["history_rows"], rows);
   EXPECT_EQ(report["provenance"]["case_sha256"], sha256_hex(good_case));
+  FileHashes files; // the key sweeps and calibrations find this run by
+  EXPECT_EQ(report["provenance"]["content_sha256"],
+            case_content_key(read_case_file(case_path_), files));
   const nlohmann::json& E = report["input"]["material"][0]["E"];
   EXPECT_DOUBLE_EQ(E["value"].get<double>(), 210e9);
   EXPECT_EQ(E["unit"], "Pa");
