@@ -43,15 +43,27 @@ toml::table keys_without_paths(const Case& c) {
 
 } // namespace
 
-std::string case_content_key(const Case& c, FileHashes& files) {
+std::string program_identity() {
+  return std::string(version_string) + " (" + git_hash + ")";
+}
+
+std::string case_content_digest(const Case& c, FileHashes& files) {
   std::ostringstream key;
-  key << "blunt " << version_string << ' ' << git_hash << '\n' << keys_without_paths(c) << '\n';
+  key << keys_without_paths(c) << '\n';
   // Every part read from a file, the torso's among them, in the case's order.
   for (const PartCase& p : c.parts) {
     if (p.mesh) key << "part " << p.name << " mesh " << files.of(p.mesh->file) << '\n';
     if (p.surface) key << "part " << p.name << " surface " << files.of(p.surface->file) << '\n';
   }
   return sha256_hex(key.str());
+}
+
+std::string content_key(const std::string& program, const std::string& digest) {
+  return sha256_hex("blunt " + program + "\n" + digest + "\n");
+}
+
+std::string case_content_key(const Case& c, FileHashes& files) {
+  return content_key(program_identity(), case_content_digest(c, files));
 }
 
 } // namespace blunt

@@ -28,7 +28,18 @@ private:
   std::map<std::string, std::string> by_path_;
 };
 
-// Lower-case hexadecimal SHA-256, 64 characters.
+// "0.1.0 (1d810b808455)": this blunt's version and commit, as `blunt --version` prints them.
+std::string program_identity();
+
+// What the case reads, without the program: the case's keys and the bytes of its files
+// (lower-case hexadecimal SHA-256, 64 characters).
+std::string case_content_digest(const Case& c, FileHashes& files);
+
+// The key of that content run by `program` (a program_identity()): a sweep or calibration that
+// runs its cases with another blunt (--blunt) keys them by that one's identity.
+std::string content_key(const std::string& program, const std::string& digest);
+
+// content_key(program_identity(), case_content_digest(c, files)): report.json's content_sha256.
 std::string case_content_key(const Case& c, FileHashes& files);
 
 } // namespace blunt

@@ -1,5 +1,6 @@
 #include "app/commands/cli.hpp"
 
+#include "app/case/case_content_key.hpp"
 #include "app/commands/command_options.hpp"
 #include "blunt_version.hpp"
 
@@ -37,7 +38,7 @@ constexpr CommandEntry kCommands[] = {
 
 int run_parsed(const Invocation& call, std::ostream& out, std::ostream& err) {
   CLI::App app{"blunt: explicit finite elements for forensic blunt-impact biomechanics", "blunt"};
-  app.set_version_flag("--version", std::string(version_string) + " (" + git_hash + ")");
+  app.set_version_flag("--version", program_identity());
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, CommandRunner>> commands;
   for (const CommandEntry& c : kCommands) {

@@ -19,6 +19,7 @@
 #include "app/studies/calibrate_residuals.hpp"
 #include "app/studies/calibrate_verdict.hpp"
 #include "app/studies/calibration_set.hpp"
+#include "app/studies/validation_runner.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -401,7 +402,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
     CalibrationJob job = read_options(options);
     OutputDirectory dir(job.out_dir);
     dir.check_replaceable();
-    CalibrationRuns runs(job.set, job.cache);
+    CalibrationRuns runs(job.set, job.cache, program_identity_of(job.executable));
     register_baseline(job, runs);
     register_candidates(job, runs);
 

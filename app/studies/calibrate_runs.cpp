@@ -12,16 +12,18 @@ namespace blunt {
 
 namespace fs = std::filesystem;
 
-CalibrationRuns::CalibrationRuns(const CalibrationSet& set, fs::path cache_dir)
-    : set_(set), cache_(std::move(cache_dir)) {}
+CalibrationRuns::CalibrationRuns(const CalibrationSet& set, fs::path cache_dir, std::string program)
+    : set_(set), cache_(std::move(cache_dir)), program_(std::move(program)) {}
 
 size_t CalibrationRuns::add(size_t row, const std::vector<CaseOverride>& overrides) {
   CalibrationRun r;
   r.row = row;
   r.overrides = overrides;
   r.text = expand_template(set_.validation, row);
-  r.key = case_content_key(parse_case_text(r.text, set_.validation.template_path, overrides),
-                           file_hashes_);
+  r.key = content_key(
+      program_,
+      case_content_digest(parse_case_text(r.text, set_.validation.template_path, overrides),
+                          file_hashes_));
   for (size_t k = 0; k < runs_.size(); ++k)
     if (runs_[k].key == r.key) return k;
   runs_.push_back(std::move(r));

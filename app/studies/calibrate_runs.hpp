@@ -26,7 +26,7 @@ struct CalibrationRun {
   size_t row = 0; // in the data table
   std::vector<CaseOverride> overrides;
   std::string text; // expanded case (before overrides)
-  std::string key;  // content key of the case with its overrides (case_content_key)
+  std::string key;  // content key of the case with its overrides, run by the set's blunt
   // After the run:
   bool finished = false;                      // report.json read
   bool ok = false;                            // completed and every target evaluated
@@ -47,7 +47,8 @@ struct RunTally {
 
 class CalibrationRuns {
 public:
-  CalibrationRuns(const CalibrationSet& set, std::filesystem::path cache_dir);
+  // `program`: the program_identity() of the blunt that runs the cases (program_identity_of).
+  CalibrationRuns(const CalibrationSet& set, std::filesystem::path cache_dir, std::string program);
 
   // Registers the run of `row` with `overrides` (or finds the same case registered before) and
   // returns its index. Parses the case: a bad override or value is an InputError here, before
@@ -69,6 +70,7 @@ private:
   const CalibrationSet& set_;
   std::filesystem::path cache_;
   std::vector<CalibrationRun> runs_;
+  std::string program_;
   FileHashes file_hashes_; // the meshes every run reads, hashed once
   size_t read_up_to_ = 0;  // runs before this index have their results read
 };

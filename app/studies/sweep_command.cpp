@@ -1,5 +1,6 @@
 #include "app/studies/sweep_command.hpp"
 
+#include "app/case/case_content_key.hpp"
 #include "app/output/exit_codes.hpp"
 #include "app/output/folder_lock.hpp"
 #include "app/output/output_checksums.hpp"
@@ -72,7 +73,7 @@ int job_count(const SweepOptions& o, const Sweep& s) {
 
 int sweep_command(const SweepOptions& options, std::ostream& out, std::ostream& err) {
   return with_exit_codes(err, [&]() -> int {
-    const Sweep sweep = read_sweep_file(options.sweep_path);
+    Sweep sweep = read_sweep_file(options.sweep_path);
     const fs::path dir = options.output_dir.empty()
                              ? fs::path("out") / fs::path(options.sweep_path).stem()
                              : fs::path(options.output_dir);
@@ -86,6 +87,11 @@ int sweep_command(const SweepOptions& options, std::ostream& out, std::ostream& 
     lock.acquire();
     prepare_folder(dir);
 
+    // Finished cases are found by what they read, run by the blunt that runs them now.
+    const std::string exe = options.executable.empty() ? "/proc/self/exe" : options.executable;
+    const std::string program = program_identity_of(exe);
+    for (SweepCase& c : sweep.cases)
+      c.content_key = content_key(program, c.content_digest);
     std::vector<CaseRun> runs;
     std::vector<std::size_t> run_of(sweep.cases.size(), sweep.cases.size());
     for (std::size_t k = 0; k < sweep.cases.size(); ++k) {
@@ -112,7 +118,6 @@ int sweep_command(const SweepOptions& options, std::ostream& out, std::ostream& 
     out << sweep.title << ": " << sweep.cases.size() << " cases, "
         << sweep.cases.size() - runs.size() << " finished before, " << runs.size() << " to run, "
         << jobs << " at a time\n";
-    const std::string exe = options.executable.empty() ? "/proc/self/exe" : options.executable;
     run_all(exe, runs, jobs, out);
 
     std::vector<SweepRow> rows;

@@ -136,7 +136,7 @@ void expand(Sweep& s) {
     try {
       const Case read = read_case_file(s.base_case, c.overrides);
       c.case_sha256 = sha256_hex(read.text);
-      c.content_key = case_content_key(read, files);
+      c.content_digest = case_content_digest(read, files);
     } catch (const InputError& e) {
       const SweepAxis& first = s.axes.front();
       throw InputError(first.where, "case " + c.id + " of the sweep is refused: " + e.what(),

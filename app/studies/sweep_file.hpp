@@ -35,7 +35,8 @@ struct SweepCase {
   std::vector<CaseOverride> overrides;
   std::vector<std::string> labels; // one per axis
   std::string case_sha256;         // of the expanded case, as the run's report.json will say
-  std::string content_key;         // the case's content key (app/case/case_content_key.hpp)
+  std::string content_digest;      // what it reads (case_content_digest)
+  std::string content_key;         // that run by the sweep's blunt (set by `blunt sweep`)
 };
 
 struct Sweep {

@@ -1,12 +1,15 @@
 #include "app/studies/validation_runner.hpp"
 
+#include "app/case/case_content_key.hpp"
 #include "app/output/exit_codes.hpp"
 
+#include <cstdio>
 #include <fcntl.h>
 #include <fstream>
 #include <iomanip>
 #include <map>
 #include <spawn.h>
+#include <stdexcept>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -81,6 +84,26 @@ void run_all(const std::string& exe, std::vector<CaseRun>& runs, int jobs, std::
     ++done;
     report_finished(r, out);
   }
+}
+
+std::string program_identity_of(const std::string& exe) {
+  if (exe == "/proc/self/exe") return program_identity();
+  std::string quoted = "'";
+  for (const char ch : exe)
+    quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  quoted += "'";
+  FILE* pipe = ::popen((quoted + " --version 2>/dev/null").c_str(), "r");
+  if (!pipe) throw std::runtime_error("cannot run '" + exe + " --version'");
+  std::string line;
+  char buffer[256];
+  while (std::fgets(buffer, sizeof buffer, pipe))
+    line += buffer;
+  const int status = ::pclose(pipe);
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r'))
+    line.pop_back();
+  if (status != 0 || line.empty())
+    throw std::runtime_error("'" + exe + " --version' printed no version: is it a blunt binary?");
+  return line;
 }
 
 } // namespace blunt

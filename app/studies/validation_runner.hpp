@@ -28,4 +28,8 @@ struct CaseRun {
 // line per finished case to `out`.
 void run_all(const std::string& exe, std::vector<CaseRun>& runs, int jobs, std::ostream& out);
 
+// The program_identity() of the blunt at `exe` (its `--version` line); this one's for
+// "/proc/self/exe". Throws std::runtime_error when it cannot be run or prints nothing.
+std::string program_identity_of(const std::string& exe);
+
 } // namespace blunt

@@ -4,9 +4,11 @@
 #include "../support/scratch_folder.hpp"
 #include "app/case/case_content_key.hpp"
 #include "app/case/case_file.hpp"
+#include "app/commands/cli.hpp"
 
 #include <filesystem>
 #include <gtest/gtest.h>
+#include <sstream>
 
 namespace blunt {
 namespace {
@@ -77,6 +79,21 @@ TEST(CaseContentKey, AnotherValueMeshOrOverrideGivesAnotherKey) {
   const std::string moved = place(scratch.path / "c", case_text());
   std::ofstream(scratch.path / "c" / "cube.msh", std::ios::app) << "\n";
   EXPECT_NE(key_of(moved), key);
+}
+
+// A sweep or calibration keys its runs by the identity of the blunt that runs them, which it
+// reads from that binary's --version: the two must be the same string, and another program
+// gives another key for the same content.
+TEST(CaseContentKey, TheProgramIsPartOfTheKeyAsVersionPrintsIt) {
+  std::ostringstream out, err;
+  EXPECT_EQ(run_cli({"blunt", "--version"}, out, err), 0);
+  EXPECT_EQ(out.str(), program_identity() + "\n");
+  const testing::ScratchFolder scratch("content_key_program");
+  FileHashes files;
+  const Case c = read_case_file(place(scratch.path, case_text()));
+  const std::string digest = case_content_digest(c, files);
+  EXPECT_EQ(case_content_key(c, files), content_key(program_identity(), digest));
+  EXPECT_NE(content_key("0.1.0 (000000000000)", digest), content_key(program_identity(), digest));
 }
 
 } // namespace
