@@ -54,6 +54,7 @@ viano_pendulum_sliding_lump|torso: sliding, abdominal lump at the seed liver's m
 viano_pendulum_ribs_fitted|torso: sliding, the seed liver's lump, the rib cortex fitted on the Kindig ribs|validate cases/validation/viano1989_pendulum.toml -j 2 SLIDING SEED_LIVER_LUMP KINDIG_RIB
 kindig_ribs|ribs: the Kindig 2009 whole-rib bending set|validate cases/validation/kindig2009_ribs.toml -j 2
 kindig_ribs_calibration|ribs: the loop on the rib cortex, each rib held out|calibrate cases/validation/kindig2009_ribs_calibration.toml -j 2
+viano_runs_torso_variant_calibration|torso: the loop on the 15 Viano runs from the sliding, fitted-rib variant: the soft tissue's modulus|calibrate cases/validation/viano1989_runs_torso_variant_calibration.toml -j 2
 EOF
 }
 
