@@ -42,6 +42,14 @@ void put_text(cv::Mat& image, const std::string& text, cv::Point origin, double 
   cv::putText(image, text, origin, kFont, scale, colour, thickness, cv::LINE_AA);
 }
 
+cv::Size text_size(const std::string& text, double height, int* baseline) {
+  int below = 0;
+  const cv::Size unit = cv::getTextSize(text, kFont, 1.0, 1, &below);
+  const double scale = height / std::max(1, unit.height);
+  if (baseline) *baseline = int(std::ceil(below * scale));
+  return {int(std::ceil(unit.width * scale)), int(std::ceil(unit.height * scale))};
+}
+
 std::string format_value(double si_value, const FieldInfo& field, bool with_unit) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.3g", si_value * field.factor);

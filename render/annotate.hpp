@@ -32,6 +32,9 @@ void draw_colorbar(cv::Mat& image, const FigureLayout& layout, const ColorScale&
 void put_text(cv::Mat& image, const std::string& text, cv::Point origin, double height,
               int max_width = 0, cv::Scalar colour = cv::Scalar(0, 0, 0));
 
+// The size put_text gives `text` at capitals `height` (no width limit); `baseline` below it.
+cv::Size text_size(const std::string& text, double height, int* baseline = nullptr);
+
 // A value in the field's display unit, 3 significant digits ("0.412", "48.2 kPa").
 std::string format_value(double si_value, const FieldInfo& field, bool with_unit);
 

@@ -21,6 +21,15 @@ struct SectionPlane {
   Vec3 point, normal;
 };
 
+// A mark drawn over the view at a world point: a ring with its text beside it (an eroded
+// element, a fracture), or the text alone (a part's name). Texts that would overlap one drawn
+// before are left out; rings are always drawn.
+struct SceneMarker {
+  Vec3 where = Vec3::Zero(); // m
+  std::string text;
+  bool ring = true;
+};
+
 struct SceneRequest {
   std::string field = "max_principal_strain";
   std::vector<PartStyle> styles; // per part index; empty: every part opaque
@@ -30,6 +39,7 @@ struct SceneRequest {
   // Framing: the sphere the camera fits; empty: that of the shown parts in this frame. Fixed
   // by montages and animations so that the view does not move from frame to frame.
   std::optional<std::pair<Vec3, double>> bounds;
+  std::vector<SceneMarker> markers; // drawn by strain_map_figure, in this order
 };
 
 // The largest value of a field over the living elements (nodes) of the shown parts.

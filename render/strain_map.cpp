@@ -1,5 +1,6 @@
 #include "render/strain_map.hpp"
 
+#include "render/markers.hpp"
 #include "render/section.hpp"
 #include "render/surface.hpp"
 
@@ -199,6 +200,12 @@ cv::Mat strain_map_figure(const FrameTopology& topology, const Frame& frame,
   OffscreenRenderer renderer(layout.view.width, layout.view.height);
   cv::Mat image(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
   draw_scene(renderer, topology, frame, request, scale).copyTo(image(layout.view));
+  if (!request.markers.empty()) {
+    cv::Mat view = image(layout.view);
+    draw_markers(view,
+                 scene_camera(topology, frame, request, layout.view.width, layout.view.height),
+                 request.markers);
+  }
   const FieldInfo& field = field_info(request.field);
   draw_colorbar(image, layout, scale, field);
   const std::string text = title.empty()

@@ -1,6 +1,7 @@
 #include "app/figures/render_setup.hpp"
 
 #include "model/core/units.hpp"
+#include "render/markers.hpp"
 #include "render/montage.hpp"
 #include "render/strain_map.hpp"
 
@@ -266,6 +267,27 @@ void set_scale(const ResultDir& result, const RenderOptions& o, const ScaleOptio
   if (so.range) s.scale.min = so.range->first, s.scale.max = so.range->second;
 }
 
+// Rings where the shown parts first eroded and the labels asked for, on a single image.
+void place_markers(const RenderOptions& o, RenderSetup& s) {
+  if (s.montage_frames.size() > 1 || o.animation) return;
+  const VtuFrame& main = s.frames.at(s.main_frame);
+  const std::vector<std::string>& names = main.topology.part_names;
+  std::vector<std::string> short_names(names.size());
+  for (std::size_t p = 0; p < names.size(); ++p)
+    for (const std::string& pattern : o.labels)
+      if (short_names[p].empty() && short_part_name(names[p], pattern) != names[p])
+        short_names[p] = short_part_name(names[p], pattern);
+  if (o.marks)
+    s.request.markers = erosion_markers(main.topology, main.frame, s.request.styles, short_names);
+  const Camera camera = scene_camera(main.topology, main.frame, s.request, s.width, s.height);
+  for (const std::string& pattern : o.labels) {
+    const std::vector<SceneMarker> named =
+        part_name_markers(main.topology, main.frame, s.request.styles, pattern, camera);
+    if (named.empty()) throw RenderInputError("--label " + pattern + ": no shown part matches");
+    s.request.markers.insert(s.request.markers.end(), named.begin(), named.end());
+  }
+}
+
 } // namespace
 
 // Every option is checked, in this order, before anything is drawn.
@@ -278,6 +300,7 @@ RenderSetup prepare_render(const ResultDir& result, const RenderOptions& o) {
   choose_frames(result, o, std::move(first), s);
   place_section(result, o, s);
   set_scale(result, o, so, s);
+  place_markers(o, s);
   return s;
 }
 

@@ -81,6 +81,11 @@ RunFigures write_run_figures(const ResultDir& r, const FigureSettings& s) {
     ribs.field = "plastic_strain";
     ribs.parts = {"rib_*"};
     ribs.range = "0,0.02"; // up to the failure strain
+    // Which rib is which, and a ring where one broke (first eroded), with its time.
+    if (std::any_of(r.part_names.begin(), r.part_names.end(), [](const std::string& n) {
+          return n.starts_with("rib_") && n.ends_with("_cortical");
+        }))
+      ribs.labels = {"rib_*_cortical"};
     // At the organ's peak-strain frame (the organ figures' moment), else the ribs' own peak.
     const auto& injury = r.report.contains("injury") ? r.report["injury"] : nullptr;
     const bool at_organ_peak = injury.is_object() && injury.contains("organ") &&
@@ -96,7 +101,9 @@ RunFigures write_run_figures(const ResultDir& r, const FigureSettings& s) {
                 std::string(ribs.parts.size() > 1 ? " with the striker" : "") +
                 (at_organ_peak ? " at the " + organ + "'s peak-strain frame, "
                                : std::string(" at their peak frame, ")) +
-                view + "; the scale ends at 0.02, where seed 001's cortex fails.",
+                view +
+                "; the scale ends at 0.02, where seed 001's cortex fails; the ribs are "
+                "named and a ring marks where one broke.",
             out);
   }
   RenderOptions whole = base;

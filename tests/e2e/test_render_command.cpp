@@ -151,7 +151,8 @@ TEST_F(RenderCommand, BadInputExitsTwoNamingTheProblemAndLeavesNoImage) {
                               {{"--size", "big"}, "WIDTHxHEIGHT"},
                               {{"--colormap", "jet"}, "viridis or rainbow"},
                               {{"--range", "1,0"}, "LOW < HIGH"},
-                              {{"--montage", "3", "--times", "2 ms"}, "not both"}}) {
+                              {{"--montage", "3", "--times", "2 ms"}, "not both"},
+                              {{"--label", "rib_*"}, "--label rib_*: no shown part matches"}}) {
     std::string log;
     std::vector<std::string> args{dir_.string()};
     args.insert(args.end(), bad.args.begin(), bad.args.end());
