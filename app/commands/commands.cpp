@@ -211,8 +211,11 @@ int run_command(const RunOptions& options, std::ostream& out, std::ostream& err)
         for (const std::string& w : write_figures_and_report(stage, FigureSettings{}))
           outcome.stats.warnings.push_back(w);
       dir.commit();
-    } catch (const std::exception& e) { // e.g. the disk filled up: say where the rest is
-      err << "error: " << e.what() << "\n  what was written is in " << stage.string() << "/\n";
+    } catch (const std::exception& e) { // e.g. the disk filled up: nothing half-written stays
+      const bool removed = dir.abandon();
+      err << "error: " << e.what() << "\n  the results could not be written completely; "
+          << (removed ? "nothing of them was kept" : "what was written is in " + stage.string())
+          << ", and " << dir.final_dir().string() << " is as it was\n";
       return exit_code::failure;
     }
 

@@ -1,5 +1,6 @@
 #include "app/figures/run_figures.hpp"
 
+#include "app/figures/figure_files.hpp"
 #include "app/figures/render_command.hpp"
 #include "app/figures/report_html.hpp"
 #include "app/output/report.hpp"
@@ -135,18 +136,21 @@ std::vector<std::string> write_figures_and_report(const std::filesystem::path& d
     const RunFigures figures = write_run_figures(result, settings);
     for (const std::string& n : figures.notes)
       if (n.find("left out") != std::string::npos) warnings.push_back("figures: " + n);
-    add_run_warnings(dir, warnings);
+    for (const std::string& w : remove_incomplete_figures(dir))
+      warnings.push_back(w);
     if (result.report.contains("run"))
       for (const std::string& w : warnings)
         result.report["run"]["warnings"].push_back(w);
     write_report_html(result, figures);
   } catch (const std::exception& e) {
     warnings.push_back(std::string("figures and report.html not written: ") + e.what());
-    try {
-      add_run_warnings(dir, {warnings.back()});
-    } catch (const std::exception&) { // report.json itself is unreadable: the caller says so
-    }
   }
+  // Whatever failed above, nothing truncated stays (a failed page write is caught here), and
+  // every warning is in report.json. That last write must succeed: it throws, and the run says
+  // its results could not be written.
+  for (const std::string& w : remove_incomplete_figures(dir))
+    if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(w);
+  add_run_warnings(dir, warnings);
   return warnings;
 }
 

@@ -108,6 +108,14 @@ fs::path OutputDirectory::begin() {
   return staging_;
 }
 
+bool OutputDirectory::abandon() noexcept {
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+  const bool gone = !ec && !fs::exists(staging_, ec);
+  lock_->release();
+  return gone;
+}
+
 void OutputDirectory::commit() {
   fs::remove(staging_ / marker_name);
   if (path_exists(final_)) {

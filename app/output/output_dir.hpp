@@ -35,6 +35,10 @@ public:
   std::filesystem::path begin();
   // Replaces <dir> by the staged directory and gives the lock back.
   void commit();
+  // After a failure to write the results (a full disk): removes the staged directory, so that
+  // nothing half-written holds the disk, and gives the lock back; <dir> is left as it was.
+  // Never throws; returns whether the staged directory is gone.
+  bool abandon() noexcept;
   // Whether begin() took over a lock left by a run that is gone (for the run's warnings).
   bool took_over_stale_lock() const { return lock_->took_over_stale(); }
 

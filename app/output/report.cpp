@@ -246,7 +246,12 @@ void write_json_file(const std::string& path, const json& report) {
     // Replace, not throw on, invalid UTF-8 (a title typed in Latin-1): the report must be written.
     out << report.dump(2, ' ', false, json::error_handler_t::replace) << '\n';
     out.flush();
-    if (!out) throw std::runtime_error("error while writing '" + tmp + "' (disk full?)");
+    if (!out) {
+      out.close();
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored); // a failed write leaves nothing behind
+      throw std::runtime_error("error while writing '" + tmp + "' (disk full?)");
+    }
   }
   std::filesystem::rename(tmp, path);
 }
