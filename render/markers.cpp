@@ -78,14 +78,16 @@ std::vector<SceneMarker> part_name_markers(const FrameTopology& topology, const 
                                            const std::string& pattern, const Camera& camera) {
   const std::size_t parts = topology.part_names.size();
   std::vector<index_t> nearest(parts, -1);
-  std::vector<double> distance(parts, std::numeric_limits<double>::infinity());
+  std::vector<double> distance(parts, -1);
+  const Vec3 axis = camera.forward();
   for (std::size_t t = 0; t < topology.tets.size(); ++t) {
     const int part = topology.tet_part[t];
     const auto p = static_cast<std::size_t>(part);
     if (!shown(styles, part) || !matches(topology.part_names[p], pattern)) continue;
     for (const index_t n : topology.tets[t]) {
-      const double d = (frame.positions[static_cast<std::size_t>(n)] - camera.eye).norm();
-      if (d < distance[p]) distance[p] = d, nearest[p] = n;
+      const Vec3 from_target = frame.positions[static_cast<std::size_t>(n)] - camera.target;
+      const double d = (from_target - from_target.dot(axis) * axis).norm(); // off the axis
+      if (d > distance[p]) distance[p] = d, nearest[p] = n;
     }
   }
   std::vector<SceneMarker> out;

@@ -26,8 +26,9 @@ std::vector<SceneMarker> erosion_markers(const FrameTopology& topology, const Fr
 // has no '*' or does not match.
 std::string short_part_name(const std::string& name, const std::string& pattern);
 
-// A text mark (no ring) per shown part whose name matches `pattern`, at its node nearest to
-// the camera's eye: the side of the part the view shows.
+// A text mark (no ring) per shown part whose name matches `pattern`, at its node farthest from
+// the line of sight through the view's centre: a rib's outer end, clear of a striker in the
+// middle of the view.
 std::vector<SceneMarker> part_name_markers(const FrameTopology& topology, const Frame& frame,
                                            const std::vector<PartStyle>& styles,
                                            const std::string& pattern, const Camera& camera);

@@ -85,6 +85,48 @@ FieldPeak field_peak(const FrameTopology& topology, const Frame& frame, const Fi
   return peak;
 }
 
+// Frames what is shown rather than its bounding sphere, whose disc leaves two thirds of the
+// view empty for a torso: the same direction and up, the target moved to the middle of the
+// shown nodes' projected extent, and the eye as close as lets that extent fill 90 % of the
+// view's width or height (every node projected through the perspective, not a sphere).
+static Camera fit_to_shown(Camera c, const FrameTopology& topology, const Frame& frame,
+                           const std::vector<PartStyle>& styles, double aspect) {
+  const Vec3 f = c.forward();
+  const Vec3 s = f.cross(c.up).normalized();
+  const Vec3 u = s.cross(f);
+  std::vector<char> seen(frame.positions.size(), 0);
+  std::vector<Vec3> points;
+  for (std::size_t e = 0; e < topology.tets.size(); ++e) {
+    if (!shown(styles, topology.tet_part[e])) continue;
+    for (const index_t n : topology.tets[e])
+      if (!seen[static_cast<std::size_t>(n)]) {
+        seen[static_cast<std::size_t>(n)] = 1;
+        points.push_back(frame.positions[static_cast<std::size_t>(n)]);
+      }
+  }
+  if (points.empty()) return c;
+  double lo_s = std::numeric_limits<double>::infinity(), hi_s = -lo_s, lo_u = lo_s, hi_u = -lo_s;
+  for (const Vec3& p : points) {
+    const Vec3 d = p - c.target;
+    lo_s = std::min(lo_s, d.dot(s)), hi_s = std::max(hi_s, d.dot(s));
+    lo_u = std::min(lo_u, d.dot(u)), hi_u = std::max(hi_u, d.dot(u));
+  }
+  c.target += 0.5 * (lo_s + hi_s) * s + 0.5 * (lo_u + hi_u) * u;
+  const double t = std::tan(c.fovy / 2), fill = 0.9;
+  double distance = 0, nearest = -std::numeric_limits<double>::infinity();
+  for (const Vec3& p : points) {
+    const Vec3 d = p - c.target;
+    const double along = d.dot(f); // depth beyond the target
+    distance = std::max(distance, std::abs(d.dot(s)) / (fill * t * aspect) - along);
+    distance = std::max(distance, std::abs(d.dot(u)) / (fill * t) - along);
+    nearest = std::max(nearest, -along);
+  }
+  const double extent = std::max(hi_s - lo_s, hi_u - lo_u);
+  distance = std::max(distance, nearest + 0.05 * extent); // the eye stays outside what it sees
+  c.eye = c.target - distance * f;
+  return c;
+}
+
 Camera scene_camera(const FrameTopology& topology, const Frame& frame, const SceneRequest& request,
                     int width, int height) {
   const auto [centre, radius] =
@@ -98,7 +140,10 @@ Camera scene_camera(const FrameTopology& topology, const Frame& frame, const Sce
     const double reach = radius + (request.section->point - centre).norm();
     return place_camera(along, request.section->point, reach, aspect);
   }
-  return place_camera(request.camera, centre, radius, aspect);
+  const Camera sphere_fit = place_camera(request.camera, centre, radius, aspect);
+  // A distance asked for, or one framing for many frames (a montage, an animation), stays.
+  if (request.camera.distance > 0 || request.bounds) return sphere_fit;
+  return fit_to_shown(sphere_fit, topology, frame, request.styles, aspect);
 }
 
 cv::Mat draw_scene(OffscreenRenderer& renderer, const FrameTopology& topology, const Frame& frame,

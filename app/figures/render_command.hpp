@@ -38,7 +38,8 @@ struct RenderOptions {
   bool animation = false;
   double fps = 10;
   std::string output; // file; "" : RESULT_DIR/figures/<name>.png or .mp4
-  // Labels: the shown parts matching each pattern named at their side nearest the eye, by the
+  // Labels: the shown parts matching each pattern named at their point farthest from the view's
+  // centre, by the
   // text the pattern's '*' stands for ("rib_*_cortical": R6). Single images only.
   std::vector<std::string> labels;
   bool marks = true; // a ring where each shown part first eroded (a fracture), single images

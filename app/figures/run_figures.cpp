@@ -4,9 +4,12 @@
 #include "app/figures/render_command.hpp"
 #include "app/figures/report_html.hpp"
 #include "app/output/report.hpp"
+#include "model/core/number_text.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <optional>
 
 namespace blunt {
 namespace {
@@ -14,6 +17,19 @@ namespace {
 bool has_part_like(const ResultDir& r, const std::string& prefix) {
   return std::any_of(r.part_names.begin(), r.part_names.end(),
                      [&](const std::string& n) { return n.rfind(prefix, 0) == 0; });
+}
+
+// The top of the organ figures' colour scale: the organ's element peak strain, or 1.25 times
+// its threshold when that is higher (render/strain_map.cpp, default_scale).
+std::optional<double> organ_scale_top(const ResultDir& r) {
+  if (!r.report.contains("injury")) return std::nullopt;
+  const auto& organ = r.report["injury"].value("organ", nlohmann::ordered_json());
+  if (!organ.is_object() || !organ.contains("element_wise")) return std::nullopt;
+  const auto& e = organ["element_wise"];
+  const double threshold = e.value("strain_threshold", 0.0), peak = e.value("peak_strain", 0.0);
+  const double top = std::max(peak, 1.25 * threshold);
+  if (!(top > 0) || !std::isfinite(top)) return std::nullopt;
+  return top;
 }
 
 void add_map(const ResultDir& r, RenderOptions o, const std::string& stem,
@@ -108,10 +124,19 @@ RunFigures write_run_figures(const ResultDir& r, const FigureSettings& s) {
             out);
   }
   RenderOptions whole = base;
+  // On the organ's scale, where there is one: with its own, the most strained part (a crushed
+  // lump at 1.9) leaves skin and organ one dark colour. Parts strained beyond it saturate.
+  std::string scale_note;
+  if (const std::optional<double> top = organ_scale_top(r)) {
+    whole.range = "0," + std::to_string(*top);
+    scale_note = "; on the " + organ + "'s scale (0 to " + number_text("%.2g", *top) +
+                 "), parts strained beyond it at the top colour";
+  }
   add_map(r, whole, "model_strain",
           "The whole model" + std::string(r.punch_direction ? " with the fist" : "") +
-              " at the frame of the largest strain, " + view + ".",
+              " at the frame of the largest strain, " + view + scale_note + ".",
           out);
+  whole.range.clear();
   if (organ.empty()) {
     whole.section = true;
     add_map(r, whole, "model_section",

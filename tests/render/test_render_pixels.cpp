@@ -93,6 +93,28 @@ TEST_F(RenderWithoutDisplay, ACubeSeenFaceOnCoversItsProjectedArea) {
   EXPECT_NEAR(double(drawn_pixels(image)), side * side, 0.1 * side * side);
 }
 
+// Framing: what is shown fills the view, not its bounding sphere. A bar four times as long as
+// it is thick, seen side-on in a 3:2 view, spans 90 % of the width (the sphere's disc gave 60 %),
+// centred.
+TEST_F(RenderWithoutDisplay, TheShownPartsFillTheViewNotTheirBoundingSphere) {
+  BoxScene s;
+  add_box(s, Vec3(0.1, -0.05, -0.05), Vec3(0.5, 0.05, 0.05), 4, 0, 0.5);
+  const int width = 600, height = 400;
+  OffscreenRenderer renderer(width, height);
+  const ColorScale scale{0.0, 1.0, std::nullopt, ColormapKind::viridis};
+  const cv::Mat image = draw_scene(renderer, s.topology, s.frame, SceneRequest{}, scale);
+  int left = width, right = -1;
+  for (int r = 0; r < height; ++r)
+    for (int c = 0; c < width; ++c)
+      if (image.at<cv::Vec3b>(r, c) != cv::Vec3b(255, 255, 255)) {
+        left = std::min(left, c);
+        right = std::max(right, c);
+      }
+  EXPECT_GT(right - left + 1, 0.85 * width);
+  EXPECT_LT(right - left + 1, 0.95 * width);
+  EXPECT_NEAR(0.5 * (left + right), 0.5 * width, 0.02 * width);
+}
+
 TEST_F(RenderWithoutDisplay, ATranslucentPartOverAnOpaqueOneBlendsByItsOpacity) {
   BoxScene s;
   add_box(s, Vec3(-0.03, -0.08, -0.03), Vec3(0.03, -0.06, 0.03), 4, 0, 0.0); // in front
