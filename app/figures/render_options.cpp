@@ -37,9 +37,10 @@ void add_render_options(CLI::App& c, RenderOptions& o) {
   c.add_option("--times", o.times, "montage of these times (\"1 ms,2 ms\")")->delimiter(',');
   c.add_flag("--animation", o.animation, "MP4 of every frame (OpenCV mp4v)");
   c.add_option("--fps", o.fps, "animation frames per second (default 10)");
-  c.add_option("--label", o.labels,
-               "name the shown parts matching this pattern by what its '*' stands for "
-               "(\"rib_*_cortical\": R6), at their point farthest from the view's centre; repeatable")
+  c.add_option(
+       "--label", o.labels,
+       "name the shown parts matching this pattern by what its '*' stands for "
+       "(\"rib_*_cortical\": R6), at their point farthest from the view's centre; repeatable")
       ->delimiter(',');
   c.add_flag("!--no-marks", o.marks,
              "no ring where a shown part first eroded (default: marked, with its time)");
