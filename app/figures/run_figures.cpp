@@ -19,6 +19,28 @@ bool has_part_like(const ResultDir& r, const std::string& prefix) {
                      [&](const std::string& n) { return n.rfind(prefix, 0) == 0; });
 }
 
+// The striker's peak contact force (filtered as the injury outcome filters it) and its time:
+// the contact pair named after the punch's part, from report.json.
+struct StrikerPeak {
+  double force = 0, time = 0;
+  std::string filter;
+};
+std::optional<StrikerPeak> striker_peak(const ResultDir& r) {
+  if (!r.report.contains("punch") || !r.report.contains("injury")) return std::nullopt;
+  const auto& punch = r.report["punch"];
+  const auto& peaks = r.report["injury"].value("contact_peaks", nlohmann::ordered_json());
+  if (!punch.is_object() || !punch.contains("part") || !punch["part"].is_string() ||
+      !peaks.is_object())
+    return std::nullopt;
+  const std::string prefix = punch["part"].get<std::string>() + "_";
+  for (const auto& [pair, peak] : peaks.items())
+    if (pair.rfind(prefix, 0) == 0 && peak.is_object() && peak.contains("time_s") &&
+        peak["time_s"].is_number() && peak.contains("peak_force_n"))
+      return StrikerPeak{peak["peak_force_n"].get<double>(), peak["time_s"].get<double>(),
+                         peak.value("filter", std::string("unfiltered"))};
+  return std::nullopt;
+}
+
 // The top of the organ figures' colour scale: the organ's element peak strain, or 1.25 times
 // its threshold when that is higher (render/strain_map.cpp, default_scale).
 std::optional<double> organ_scale_top(const ResultDir& r) {
@@ -75,6 +97,23 @@ RunFigures write_run_figures(const ResultDir& r, const FigureSettings& s) {
                 "; the colour bar marks the threshold of element strain (the map shows each "
                 "element's own strain, not the average the injury criteria compare).",
             out);
+    // The organ at the striker's peak force too: in a pendulum blow its own peak strain can come
+    // while the load falls.
+    if (const std::optional<StrikerPeak> load = striker_peak(r)) {
+      RenderOptions at_load = o;
+      at_load.time = std::to_string(load->time);
+      const std::optional<double> top = organ_scale_top(r);
+      if (top) at_load.range = "0," + std::to_string(*top); // the run's peak stays on the bar
+      add_map(r, at_load, "organ_at_peak_force",
+              "The " + organ + " at the striker's peak force (" +
+                  number_text("%.2f", load->force * 1e-3) + " kN, " + load->filter + ", at " +
+                  number_text("%.1f", load->time * 1e3) + " ms), " + view +
+                  (top ? ", on a scale up to the run's element peak strain (" +
+                             number_text("%.2g", *top) + ")"
+                       : std::string()) +
+                  ".",
+              out);
+    }
     if (has_part_like(r, "rib")) {
       o.translucent = {"rib*"};
       add_map(r, o, "organ_in_ribs",
