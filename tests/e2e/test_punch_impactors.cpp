@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 
@@ -189,6 +190,39 @@ TEST(PunchImpactors, AHubOnAFreeSlabWithAnAddedMassKeepsTheMomentumOfTheBlow) {
   EXPECT_GT(rows, 100);
   // By 20 ms the hub has given a good part of its momentum away.
   EXPECT_LT(-last_hub, 4.3 * 0.7);
+}
+
+} // namespace
+} // namespace blunt
+
+namespace blunt {
+namespace {
+
+// With [punch] and [injury], the organ is also drawn at the striker's peak force: the figure is
+// there, and the page's caption gives the force and time report.json's contact peak gives.
+TEST(PunchImpactors, TheOrganIsDrawnAtTheStrikersPeakForce) {
+  namespace fs = std::filesystem;
+  const testing::ScratchFolder scratch("hub_figures");
+  const fs::path out = scratch.path / "out";
+  std::ostringstream o, e;
+  ASSERT_EQ(run_cli({"blunt", "run",
+                     std::string(BLUNT_SOURCE_DIR) + "/cases/examples/hub_on_free_slab.toml", "-o",
+                     out.string(), "-q", "--set", "injury.organ=\"slab\""},
+                    o, e),
+            exit_code::ok)
+      << e.str();
+  EXPECT_TRUE(fs::is_regular_file(out / "figures" / "organ_at_peak_force.png"));
+  const nlohmann::json report = nlohmann::json::parse(std::ifstream(out / "report.json"));
+  const nlohmann::json& peak = report["injury"]["contact_peaks"]["impactor_slab"];
+  char expected[96];
+  std::snprintf(expected, sizeof expected, "at the striker&apos;s peak force (%.2f kN",
+                peak["peak_force_n"].get<double>() * 1e-3);
+  char when[32];
+  std::snprintf(when, sizeof when, "at %.1f ms)", peak["time_s"].get<double>() * 1e3);
+  std::ifstream page(out / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(page)), {});
+  EXPECT_NE(html.find(expected), std::string::npos) << expected;
+  EXPECT_NE(html.find(when), std::string::npos) << when;
 }
 
 } // namespace
