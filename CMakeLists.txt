@@ -33,15 +33,18 @@ add_library(gmsh::gmsh UNKNOWN IMPORTED)
 set_target_properties(gmsh::gmsh PROPERTIES IMPORTED_LOCATION "${GMSH_LIBRARY}"
   INTERFACE_INCLUDE_DIRECTORIES "${GMSH_INCLUDE_DIR}")
 
-# Version and git hash for the provenance block of report.json.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  OUTPUT_VARIABLE BLUNT_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT BLUNT_GIT_HASH)
-  set(BLUNT_GIT_HASH "unknown")
-endif()
-configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/blunt_version.hpp @ONLY)
+# Version and git hash for the provenance block of report.json and the content keys: written at
+# configure time and again at every build (a build after a commit must not name the commit it
+# was configured at).
+set(BLUNT_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/blunt_version.hpp)
+set(write_version ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${BLUNT_VERSION_HEADER}
+  -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake)
+execute_process(COMMAND ${write_version})
+add_custom_target(blunt_version ALL COMMAND ${write_version} BYPRODUCTS ${BLUNT_VERSION_HEADER}
+  COMMENT "Writing the commit into blunt_version.hpp")
 
 add_library(blunt_options INTERFACE)
+add_dependencies(blunt_options blunt_version) # every target that compiles against it waits
 target_include_directories(blunt_options INTERFACE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(blunt_options INTERFACE -Wall -Wextra $<$<BOOL:${BLUNT_WERROR}>:-Werror>)
 # sqrt and friends need not set errno (nothing reads it): lets the compiler use the sqrt
