@@ -5,9 +5,10 @@
 // another blunt or another key value gets another. report.json gives it as
 // provenance.content_sha256, and sweeps and calibrations find their finished runs by it.
 //
-// What it leaves out: where the files lie, the torso's `data` and `cache` folders (the torso's
-// generated mesh, whose bytes are in, is what the run reads of them), and changes to the sources
-// of a build that are not committed (a build from a modified tree says the commit it started from).
+// What it leaves out: where the files lie, and the torso's `data` and `cache` folders (the
+// torso's generated mesh, whose bytes are in, is what the run reads of them). A build from a
+// tree with uncommitted changes names its commit with "-dirty" (cmake/write_version.cmake): two
+// such builds of different edits share an identity, so a cache is not to be trusted across them.
 #pragma once
 
 #include "model/data/case.hpp"
