@@ -65,6 +65,12 @@ add_test(NAME study_script_names_real_studies
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/study_script.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(study_script_names_real_studies PROPERTIES LABELS unit)
 
+# The commit a build names (cmake/write_version.cmake): clean, -dirty, and outside a repository.
+add_test(NAME write_version_names_the_commit
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/write_version.sh ${CMAKE_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/write_version_scratch)
+set_tests_properties(write_version_names_the_commit PROPERTIES LABELS unit)
+
 # VTK itself (Debian's python3-vtk9, the library ParaView reads with) reads the compressed frames
 # blunt writes, with the displacement to the bit.
 add_test(NAME vtk_reads_compressed_frames
