@@ -165,6 +165,14 @@ CalibrationJob read_options(const CalibrateOptions& options) {
   if (options.levels > 0) set.levels = options.levels;
   if (options.max_effects > 0) set.max_effects = options.max_effects;
   if (!options.surrogate.empty()) set.surrogate = *surrogate_kind(options.surrogate);
+  // A quadratic through two design points per parameter is undetermined: refused here, not after
+  // every designed run has been made (a torso calibration ran 80 minutes to learn it).
+  if (set.levels == 2 && set.surrogate == calibrate::SurrogateKind::quadratic)
+    throw InputError({options.set_path, 0, options.levels == 2 ? "--levels" : "levels"},
+                     "two levels per parameter leave the quadratic surrogate undetermined (it "
+                     "needs three design points)",
+                     "use levels = 3 or more, or surrogate = \"piecewise_linear\" (--surrogate "
+                     "piecewise_linear), which interpolates between two");
   // --set: on every run, as fixed keys of the baseline ahead of its own.
   std::vector<CaseOverride> fixed;
   for (const std::string& o : options.overrides)

@@ -148,6 +148,11 @@ INSTANTIATE_TEST_SUITE_P(
                  with("validation = \"block.toml\"\n", "validation = \"block.toml\"\nlevels = 0\n"),
                  {},
                  {"set.toml", "levels", "2 to 9 design points"}},
+        BadInput{"two_levels_quadratic", // found only after every designed run, before
+                 good_table,
+                 with("validation = \"block.toml\"\n", "validation = \"block.toml\"\nlevels = 2\n"),
+                 {},
+                 {"set.toml", "levels", "quadratic surrogate undetermined", "piecewise_linear"}},
         BadInput{"unknown_surrogate",
                  good_table,
                  with("validation = \"block.toml\"\n",
