@@ -246,7 +246,7 @@ void read_cases(CalibrationJob& job, const CalibrationRuns& runs) {
     const CalibrationRun& r = runs[job.before[k.slot]];
     const CalibrationRun& coarse = runs[job.design_before[k.slot]];
     fill_covariates(set, k, r.height);
-    k.before_curves = r.curves;
+    k.before_curves = runs.curves_for(r, k.row);
     for (size_t t = 0; t < o.targets.size(); ++t) {
       const double sim = r.targets[t].value_or(NAN);
       k.before_simulated.push_back(sim);
@@ -378,12 +378,12 @@ void verify(CalibrationJob& job, CalibrationRuns& runs, std::ostream& out) {
     CalibrationModel& m = o.models[k];
     for (size_t i = 0; i < o.used.size(); ++i) {
       m.verified_errors.push_back(solver_errors(runs[m.verify_runs[i]], o.cases[o.used[i]]));
-      m.verified_curves.push_back(runs[m.verify_runs[i]].curves);
+      m.verified_curves.push_back(runs.curves_for(runs[m.verify_runs[i]], o.cases[o.used[i]].row));
     }
     for (size_t i = 0; i < m.held_out_runs.size(); ++i) {
       const CalibrationRun& r = runs[m.held_out_runs[i]];
       m.held_out_solver_errors.push_back(solver_errors(r, o.cases[o.used[i]]));
-      m.held_out_curves.push_back(r.curves);
+      m.held_out_curves.push_back(runs.curves_for(r, o.cases[o.used[i]].row));
     }
   }
 }

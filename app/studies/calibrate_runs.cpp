@@ -83,6 +83,13 @@ void CalibrationRuns::read_result(CalibrationRun& r) const {
   r.curves = rate_run_curves(v, r.row, histories);
 }
 
+std::vector<RunCurve> CalibrationRuns::curves_for(const CalibrationRun& r, size_t row) const {
+  if (row == r.row || !r.finished) return r.curves;
+  const fs::path histories = folder(r) / "out" / "histories.csv";
+  if (!fs::exists(histories)) return {};
+  return rate_run_curves(set_.validation, row, read_csv(histories.string()));
+}
+
 RunTally CalibrationRuns::run(const std::string& executable, int jobs, std::ostream& out) {
   RunTally tally;
   std::vector<CaseRun> pending;

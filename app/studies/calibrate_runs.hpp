@@ -63,6 +63,10 @@ public:
   size_t size() const { return runs_.size(); }
   const std::filesystem::path& cache_dir() const { return cache_; }
 
+  // The run's curves rated against `row`'s measured curves: rows whose cases are the same case
+  // (the runs of one test group) share one run, and each has its own curve to be rated against.
+  std::vector<RunCurve> curves_for(const CalibrationRun& r, size_t row) const;
+
 private:
   std::filesystem::path folder(const CalibrationRun& r) const;
   void read_result(CalibrationRun& r) const;
