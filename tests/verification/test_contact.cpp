@@ -193,16 +193,22 @@ TEST(Contact, OverlapAtTheStartIsRefusedWithPartsAndDepth) {
 
 // Faces exposed by erosion join the contact surface: erode the upper half of a block and a rigid
 // plate lowered onto the middle plane is held by the faces that were inside.
-TEST(Contact, FacesExposedByErosionJoinTheSurface) {
+// A 40 x 40 x 20 mm gel block of 4 x 4 x 2 cells under a rigid 60 x 60 x 5 mm plate whose
+// bottom lies at `plate_bottom` (m), the two in contact.
+Case gel_block_under_plate(real plate_bottom, std::array<int, 3> plate_cells) {
   Case c;
   c.run.end_time = 1e-3;
   c.materials.push_back(material("gel", "elastic", 1000, {{"E", 1e6}, {"nu", 0.3}}));
   c.materials.push_back(material("steel", "rigid", 7800, {}));
   c.parts.push_back(block_part("block", "gel", Vec3::Zero(), Vec3(0.04, 0.04, 0.02), {4, 4, 2}));
-  c.parts.push_back(
-      block_part("plate", "steel", Vec3(-0.01, -0.01, 0.021), Vec3(0.06, 0.06, 0.005), {2, 2, 1}));
+  c.parts.push_back(block_part("plate", "steel", Vec3(-0.01, -0.01, plate_bottom),
+                               Vec3(0.06, 0.06, 0.005), plate_cells));
   c.contacts.push_back(contact("plate", "block"));
-  const auto model = build_model(c);
+  return c;
+}
+
+TEST(Contact, FacesExposedByErosionJoinTheSurface) {
+  const auto model = build_model(gel_block_under_plate(0.021, {2, 2, 1}));
   SolverState s = initial_state(*model);
   const size_t faces_before = s.contact.surfaces[1].faces.size();
 
@@ -240,15 +246,7 @@ TEST(Contact, FacesExposedByErosionJoinTheSurface) {
 // release check reads a face elsewhere on the part and lets the node through (seen on the torso:
 // soft tissue released in the step a rib element eroded, 10 mm from it).
 TEST(Contact, ErosionKeepsEachHeldNodeOnTheFaceThatHeldIt) {
-  Case c;
-  c.run.end_time = 1e-3;
-  c.materials.push_back(material("gel", "elastic", 1000, {{"E", 1e6}, {"nu", 0.3}}));
-  c.materials.push_back(material("steel", "rigid", 7800, {}));
-  c.parts.push_back(block_part("block", "gel", Vec3::Zero(), Vec3(0.04, 0.04, 0.02), {4, 4, 2}));
-  c.parts.push_back(
-      block_part("plate", "steel", Vec3(-0.01, -0.01, 0.0201), Vec3(0.06, 0.06, 0.005), {3, 3, 1}));
-  c.contacts.push_back(contact("plate", "block"));
-  const auto model = build_model(c);
+  const auto model = build_model(gel_block_under_plate(0.0201, {3, 3, 1}));
   SolverState s = initial_state(*model);
   for (const index_t n : model->part_nodes[1]) // the plate 0.1 mm into the block's top
     s.x[n].z() -= 2e-4;
