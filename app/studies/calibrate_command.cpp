@@ -246,7 +246,7 @@ void read_cases(CalibrationJob& job, const CalibrationRuns& runs) {
     const CalibrationRun& r = runs[job.before[k.slot]];
     const CalibrationRun& coarse = runs[job.design_before[k.slot]];
     fill_covariates(set, k, r.height);
-    k.before_curves = runs.curves_for(r, k.row);
+    k.before_curves = r.curves;
     for (size_t t = 0; t < o.targets.size(); ++t) {
       const double sim = r.targets[t].value_or(NAN);
       k.before_simulated.push_back(sim);
@@ -378,12 +378,12 @@ void verify(CalibrationJob& job, CalibrationRuns& runs, std::ostream& out) {
     CalibrationModel& m = o.models[k];
     for (size_t i = 0; i < o.used.size(); ++i) {
       m.verified_errors.push_back(solver_errors(runs[m.verify_runs[i]], o.cases[o.used[i]]));
-      m.verified_curves.push_back(runs.curves_for(runs[m.verify_runs[i]], o.cases[o.used[i]].row));
+      m.verified_curves.push_back(runs[m.verify_runs[i]].curves);
     }
     for (size_t i = 0; i < m.held_out_runs.size(); ++i) {
       const CalibrationRun& r = runs[m.held_out_runs[i]];
       m.held_out_solver_errors.push_back(solver_errors(r, o.cases[o.used[i]]));
-      m.held_out_curves.push_back(runs.curves_for(r, o.cases[o.used[i]].row));
+      m.held_out_curves.push_back(r.curves);
     }
   }
 }
@@ -417,8 +417,8 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& out, std::o
     // Everything is parsed: from here on, files are written.
     fs::create_directories(job.cache);
     out << job.set.title << ": " << job.rows.size() << " cases, " << job.o.models.size() - 1
-        << " candidate effects, " << runs.size() << " solver runs (cache " << job.cache.string()
-        << "), " << job.jobs << " at a time\n";
+        << " candidate effects, " << runs.solver_runs() << " solver runs (cache "
+        << job.cache.string() << "), " << job.jobs << " at a time\n";
     const RunTally& first = run_pending(job, runs, out);
     out << "runs: " << first.cached << " from the cache, " << first.ran << " run, " << first.failed
         << " failed";

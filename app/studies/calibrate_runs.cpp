@@ -6,7 +6,9 @@
 
 #include <chrono>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 
 namespace blunt {
 
@@ -25,7 +27,7 @@ size_t CalibrationRuns::add(size_t row, const std::vector<CaseOverride>& overrid
       case_content_digest(parse_case_text(r.text, set_.validation.template_path, overrides),
                           file_hashes_));
   for (size_t k = 0; k < runs_.size(); ++k)
-    if (runs_[k].key == r.key) return k;
+    if (runs_[k].key == r.key && runs_[k].row == row) return k;
   runs_.push_back(std::move(r));
   return runs_.size() - 1;
 }
@@ -83,22 +85,27 @@ void CalibrationRuns::read_result(CalibrationRun& r) const {
   r.curves = rate_run_curves(v, r.row, histories);
 }
 
-std::vector<RunCurve> CalibrationRuns::curves_for(const CalibrationRun& r, size_t row) const {
-  if (row == r.row || !r.finished) return r.curves;
-  const fs::path histories = folder(r) / "out" / "histories.csv";
-  if (!fs::exists(histories)) return {};
-  return rate_run_curves(set_.validation, row, read_csv(histories.string()));
+size_t CalibrationRuns::solver_runs() const {
+  std::set<std::string> keys;
+  for (const CalibrationRun& r : runs_)
+    keys.insert(r.key);
+  return keys.size();
 }
 
 RunTally CalibrationRuns::run(const std::string& executable, int jobs, std::ostream& out) {
   RunTally tally;
   std::vector<CaseRun> pending;
-  std::vector<size_t> index_of;
+  std::map<std::string, size_t> pending_of_key;   // a case that several rows share runs once
+  std::vector<std::pair<size_t, size_t>> waiting; // (entry, its pending run)
   for (size_t k = read_up_to_; k < runs_.size(); ++k) {
     CalibrationRun& r = runs_[k];
     read_result(r);
     if (r.finished) {
       r.cached = true;
+      continue;
+    }
+    if (const auto same = pending_of_key.find(r.key); same != pending_of_key.end()) {
+      waiting.emplace_back(k, same->second);
       continue;
     }
     const fs::path dir = folder(r);
@@ -116,15 +123,16 @@ RunTally CalibrationRuns::run(const std::string& executable, int jobs, std::ostr
       c.extra_args.push_back(o.key + "=" + o.value);
     }
     std::ofstream(c.input) << r.text;
+    pending_of_key.emplace(r.key, pending.size());
+    waiting.emplace_back(k, pending.size());
     pending.push_back(std::move(c));
-    index_of.push_back(k);
   }
   const auto start = std::chrono::steady_clock::now();
   if (!pending.empty()) run_all(executable, pending, jobs, out);
   tally.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (size_t p = 0; p < pending.size(); ++p) {
-    CalibrationRun& r = runs_[index_of[p]];
+  for (const auto& [k, p] : waiting) {
+    CalibrationRun& r = runs_[k];
     r.wall_seconds = pending[p].wall_seconds;
     read_result(r);
     if (!r.finished) {
@@ -137,12 +145,18 @@ RunTally CalibrationRuns::run(const std::string& executable, int jobs, std::ostr
                (error.empty() ? "" : ": " + error) + " (" + pending[p].log.string() + ")";
     }
   }
+  std::map<std::string, const CalibrationRun*> first_of_key;
+  std::set<std::string> failed;
   for (size_t k = read_up_to_; k < runs_.size(); ++k) {
-    ++tally.total;
-    tally.cached += runs_[k].cached;
-    tally.damaged += runs_[k].damaged;
-    tally.failed += !runs_[k].ok;
+    first_of_key.emplace(runs_[k].key, &runs_[k]);
+    if (!runs_[k].ok) failed.insert(runs_[k].key);
   }
+  for (const auto& [key, r] : first_of_key) {
+    ++tally.total;
+    tally.cached += r->cached;
+    tally.damaged += r->damaged;
+  }
+  tally.failed = failed.size();
   tally.ran = pending.size();
   read_up_to_ = runs_.size();
   return tally;

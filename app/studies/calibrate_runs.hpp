@@ -6,6 +6,10 @@
 // another of the same commit, finds every run in the cache and starts none; a new blunt runs
 // them again.
 //
+// Rows whose cases are the same case (the runs of one test group) are separate entries that share
+// one cached run: the solver runs once, and each entry rates it against its own row (its measured
+// curve, its strain for an at_strain target).
+//
 // Cache layout: <cache>/<first 16 hex digits of the hash>/{input.toml, run.log, out/}; out/ is
 // written by `blunt run` through its staged output directory, so a killed run leaves no result
 // that could be taken for a finished one.
@@ -39,6 +43,8 @@ struct CalibrationRun {
   double wall_seconds = 0;
 };
 
+// Counted in solver runs (a case that several rows share counts once; it fails if any row's
+// targets cannot be evaluated).
 struct RunTally {
   size_t total = 0, cached = 0, ran = 0, failed = 0;
   size_t damaged = 0; // cached runs whose tables failed their checksums, run again
@@ -50,8 +56,8 @@ public:
   // `program`: the program_identity() of the blunt that runs the cases (program_identity_of).
   CalibrationRuns(const CalibrationSet& set, std::filesystem::path cache_dir, std::string program);
 
-  // Registers the run of `row` with `overrides` (or finds the same case registered before) and
-  // returns its index. Parses the case: a bad override or value is an InputError here, before
+  // Registers the run of `row` with `overrides` (or finds the same row's case registered before)
+  // and returns its index. Parses the case: a bad override or value is an InputError here, before
   // anything runs.
   size_t add(size_t row, const std::vector<CaseOverride>& overrides);
 
@@ -60,12 +66,9 @@ public:
   RunTally run(const std::string& executable, int jobs, std::ostream& out);
 
   const CalibrationRun& operator[](size_t index) const { return runs_[index]; }
-  size_t size() const { return runs_.size(); }
+  // Solver runs: registered cases, each counted once however many rows share it.
+  size_t solver_runs() const;
   const std::filesystem::path& cache_dir() const { return cache_; }
-
-  // The run's curves rated against `row`'s measured curves: rows whose cases are the same case
-  // (the runs of one test group) share one run, and each has its own curve to be rated against.
-  std::vector<RunCurve> curves_for(const CalibrationRun& r, size_t row) const;
 
 private:
   std::filesystem::path folder(const CalibrationRun& r) const;
