@@ -24,6 +24,8 @@ bool matches(const std::string& name, const std::string& pattern) {
          name.ends_with(after);
 }
 
+constexpr int hidden_grey = 110;
+
 } // namespace
 
 std::vector<SceneMarker> erosion_markers(const FrameTopology& topology, const Frame& frame,
@@ -50,9 +52,13 @@ std::vector<SceneMarker> erosion_markers(const FrameTopology& topology, const Fr
   std::vector<SceneMarker> out;
   for (std::size_t p = 0; p < parts; ++p) {
     if (first[p] < 0) continue;
+    const auto& nodes = topology.tets[static_cast<std::size_t>(first[p])];
     Vec3 centroid = Vec3::Zero();
-    for (const index_t n : topology.tets[static_cast<std::size_t>(first[p])])
+    for (const index_t n : nodes)
       centroid += 0.25 * frame.positions[static_cast<std::size_t>(n)];
+    double reach = 0;
+    for (const index_t n : nodes)
+      reach = std::max(reach, (frame.positions[static_cast<std::size_t>(n)] - centroid).norm());
     const std::string name =
         p < labels.size() && !labels[p].empty() ? labels[p] : topology.part_names[p];
     std::string text = name + " eroded";
@@ -61,7 +67,7 @@ std::vector<SceneMarker> erosion_markers(const FrameTopology& topology, const Fr
       std::snprintf(when, sizeof when, " at %.1f ms", first_time[p] * 1e3);
       text = name + " broke" + when;
     }
-    out.push_back({centroid, text, true});
+    out.push_back({centroid, text, true, reach});
   }
   return out;
 }
@@ -90,15 +96,39 @@ std::vector<SceneMarker> part_name_markers(const FrameTopology& topology, const 
       if (d > distance[p]) distance[p] = d, nearest[p] = n;
     }
   }
+  // Reach: the longest edge at the node, so that the part's own faces about it do not hide it.
+  std::vector<double> reach(parts, 0);
+  for (std::size_t t = 0; t < topology.tets.size(); ++t) {
+    const auto p = static_cast<std::size_t>(topology.tet_part[t]);
+    const auto& nodes = topology.tets[t];
+    if (nearest[p] < 0 || std::find(nodes.begin(), nodes.end(), nearest[p]) == nodes.end())
+      continue;
+    const Vec3& at = frame.positions[static_cast<std::size_t>(nearest[p])];
+    for (const index_t n : nodes)
+      reach[p] = std::max(reach[p], (frame.positions[static_cast<std::size_t>(n)] - at).norm());
+  }
   std::vector<SceneMarker> out;
   for (std::size_t p = 0; p < parts; ++p)
     if (nearest[p] >= 0)
       out.push_back({frame.positions[static_cast<std::size_t>(nearest[p])],
-                     short_part_name(topology.part_names[p], pattern), false});
+                     short_part_name(topology.part_names[p], pattern), false, reach[p]});
   return out;
 }
 
-void draw_markers(cv::Mat& view, const Camera& camera, const std::vector<SceneMarker>& markers) {
+namespace {
+
+bool marker_hidden(const SceneMarker& m, const Camera& camera, const OffscreenRenderer* depth,
+                   const cv::Point& pixel) {
+  if (!depth) return false;
+  const std::optional<double> surface = depth->surface_depth(pixel.x, pixel.y);
+  const double tolerance = 1e-3; // m: depth-buffer and faceting slack
+  return surface && *surface < (m.where - camera.eye).dot(camera.forward()) - m.reach - tolerance;
+}
+
+} // namespace
+
+void draw_markers(cv::Mat& view, const Camera& camera, const std::vector<SceneMarker>& markers,
+                  const OffscreenRenderer* depth) {
   const double text_height = std::max(8.0, view.rows * 0.022);
   const int radius = std::max(4, int(view.rows * 0.018));
   std::vector<cv::Rect> taken;
@@ -106,13 +136,19 @@ void draw_markers(cv::Mat& view, const Camera& camera, const std::vector<SceneMa
     const cv::Point2d at = project_to_pixel(camera, view.cols, view.rows, m.where);
     if (!(at.x >= 0 && at.y >= 0 && at.x < view.cols && at.y < view.rows)) continue;
     const cv::Point centre(int(at.x), int(at.y));
-    if (m.ring) {
+    const bool hidden = marker_hidden(m, camera, depth, centre);
+    if (hidden && !m.ring) continue; // a name floating over whatever covers its part misleads
+    if (m.ring && !hidden) {
       cv::circle(view, centre, radius + 2, cv::Scalar(255, 255, 255), 3, cv::LINE_AA);
       cv::circle(view, centre, radius, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
+    } else if (m.ring) { // thin and grey: where it lies, under what is drawn over it
+      cv::circle(view, centre, radius, cv::Scalar(hidden_grey, hidden_grey, hidden_grey), 1,
+                 cv::LINE_AA);
     }
     if (m.text.empty()) continue;
+    const std::string text = hidden ? m.text + " (under the surface)" : m.text;
     int baseline = 0;
-    const cv::Size size = text_size(m.text, text_height, &baseline);
+    const cv::Size size = text_size(text, text_height, &baseline);
     const int dx = m.ring ? radius + 4 : -size.width / 2;
     cv::Rect box(centre.x + dx - 2, centre.y - size.height / 2 - 2, size.width + 4,
                  size.height + baseline + 4);
@@ -122,7 +158,7 @@ void draw_markers(cv::Mat& view, const Camera& camera, const std::vector<SceneMa
     if (overlaps || box.area() == 0) continue;
     taken.push_back(box);
     cv::rectangle(view, box, cv::Scalar(255, 255, 255), cv::FILLED);
-    put_text(view, m.text, {box.x + 2, box.y + 2 + size.height}, text_height);
+    put_text(view, text, {box.x + 2, box.y + 2 + size.height}, text_height);
   }
 }
 

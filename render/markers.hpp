@@ -5,6 +5,7 @@
 
 #include "model/data/frame.hpp"
 #include "render/camera.hpp"
+#include "render/offscreen_gl.hpp"
 #include "render/scene.hpp"
 
 #include <opencv2/core.hpp>
@@ -35,7 +36,11 @@ std::vector<SceneMarker> part_name_markers(const FrameTopology& topology, const 
 
 // Draws `markers` on `view` (the part of an image the camera's picture fills): a black ring
 // with a white halo, and the text beside it on a white box. Texts that would overlap an
-// earlier one are left out; marks outside the view are skipped.
-void draw_markers(cv::Mat& view, const Camera& camera, const std::vector<SceneMarker>& markers);
+// earlier one are left out; marks outside the view are skipped. With `depth` (the renderer
+// that drew the view), a mark under an opaque surface (farther from the eye than the surface
+// at its pixel by more than its reach) is drawn as a thin grey ring with "(under the surface)"
+// after its text; a hidden name is left out.
+void draw_markers(cv::Mat& view, const Camera& camera, const std::vector<SceneMarker>& markers,
+                  const OffscreenRenderer* depth = nullptr);
 
 } // namespace blunt

@@ -151,6 +151,11 @@ cv::Mat OffscreenRenderer::draw(const Camera& camera, double scene_radius,
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_COLOR_ARRAY);
   glFinish();
+  depth_.assign(static_cast<std::size_t>(width_) * height_, 1.f);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, depth_.data());
+  near_ = near;
+  far_ = far;
 
   cv::Mat image(height_, width_, CV_8UC3);
   for (int row = 0; row < height_; ++row) { // OpenGL's first row is the bottom one
@@ -164,6 +169,16 @@ cv::Mat OffscreenRenderer::draw(const Camera& camera, double scene_radius,
     }
   }
   return image;
+}
+
+std::optional<double> OffscreenRenderer::surface_depth(int col, int row) const {
+  if (depth_.empty() || col < 0 || row < 0 || col >= width_ || row >= height_) return std::nullopt;
+  const float d = depth_[static_cast<std::size_t>(height_ - 1 - row) * width_ + col];
+  if (!(d < 1.f)) return std::nullopt; // the cleared value: nothing opaque
+  // Window depth back to eye distance through the perspective projection above:
+  // z_ndc = 2 d - 1 = ((f + n) z_e + 2 f n) / ((n - f) z_e) with the distance -z_e.
+  const double z_ndc = 2.0 * d - 1.0;
+  return 2.0 * far_ * near_ / ((far_ + near_) - z_ndc * (far_ - near_));
 }
 
 cv::Point2d project_to_pixel(const Camera& camera, int width, int height, const Vec3& x) {

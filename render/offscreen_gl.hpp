@@ -43,10 +43,17 @@ public:
   int width() const { return width_; }
   int height() const { return height_; }
 
+  // Distance along the view axis from the eye of the last draw to the nearest opaque surface at
+  // pixel (col, row from the top); none where no opaque triangle was drawn there (translucent
+  // ones write no depth, so what they cover counts as seen) or before any draw.
+  std::optional<double> surface_depth(int col, int row) const;
+
 private:
   struct Context;
   int width_, height_;
   std::vector<unsigned char> buffer_; // RGBA, bottom row first (OpenGL's origin)
+  std::vector<float> depth_;          // window depth 0..1 of the last draw, bottom row first
+  double near_ = 0, far_ = 0;         // of the last draw's projection, m
   std::unique_ptr<Context> context_;
 };
 

@@ -28,6 +28,9 @@ struct SceneMarker {
   Vec3 where = Vec3::Zero(); // m
   std::string text;
   bool ring = true;
+  // How far the marked thing (an element about its centroid, the elements at a node) reaches
+  // from `where`, m: an opaque surface nearer the eye than that, at the mark's pixel, hides it.
+  double reach = 0;
 };
 
 struct SceneRequest {

@@ -249,7 +249,7 @@ cv::Mat strain_map_figure(const FrameTopology& topology, const Frame& frame,
     cv::Mat view = image(layout.view);
     draw_markers(view,
                  scene_camera(topology, frame, request, layout.view.width, layout.view.height),
-                 request.markers);
+                 request.markers, &renderer);
   }
   const FieldInfo& field = field_info(request.field);
   draw_colorbar(image, layout, scale, field);

@@ -105,5 +105,69 @@ TEST(Markers, ARingAndANameAreDrawnWhereTheCameraPutsTheirPoints) {
   EXPECT_GT(changed_dark, 20);
 }
 
+// Looking down -z at the two ribs with an opaque plate over R6 only (a layer of skin): R6's ring
+// is drawn thin and grey, with no black pixel on it, and R5's stays black; its name, under the
+// plate, is left out. Without the plate, R6's ring is black as R5's.
+TEST(Markers, AMarkUnderAnOpaqueSurfaceIsDrawnAsHidden) {
+  BoxScene s = two_ribs();
+  add_box(s, Vec3(0.015, -0.025, 0.03), Vec3(0.065, 0.025, 0.035), 1, 2, 0.0, "plastic_strain");
+  s.topology.part_names.push_back("skin");
+  s.frame.element_fields["erosion_time"].resize(s.topology.tets.size(), -1);
+  SceneRequest request;
+  request.field = "plastic_strain";
+  request.camera.view = CameraView::along_punch;
+  request.camera.punch_direction = Vec3(0, 0, -1);
+  const ColorScale scale{0.0, 0.02, std::nullopt, ColormapKind::viridis};
+  const int width = 900, height = 600;
+  const FigureLayout layout = figure_layout(width, height);
+  const Camera camera =
+      scene_camera(s.topology, s.frame, request, layout.view.width, layout.view.height);
+  std::vector<SceneMarker> marks = erosion_markers(s.topology, s.frame, {}, {"R5", "R6"});
+  // R5 has no eroded element: give it one, so that both ribs have a ring.
+  ASSERT_EQ(marks.size(), 1u);
+  SceneMarker r5 = marks[0];
+  r5.where.x() -= 0.08;
+  r5.text = "R5 broke";
+  marks.push_back(r5);
+  const std::vector<SceneMarker> names =
+      part_name_markers(s.topology, s.frame, {}, "rib_*_cortical", camera);
+  ASSERT_EQ(names.size(), 2u);
+  request.markers = marks;
+  request.markers.push_back(names[1]); // R6's name, under the plate
+  SceneRequest bare = request;
+  bare.markers.clear();
+  const cv::Mat plain = strain_map_figure(s.topology, s.frame, bare, scale, width, height, "t");
+  const cv::Mat marked = strain_map_figure(s.topology, s.frame, request, scale, width, height, "t");
+
+  const int radius = std::max(4, int(layout.view.height * 0.018));
+  auto ring = [&](const Vec3& where, int& black, int& grey) {
+    const cv::Point2d at = project_to_pixel(camera, layout.view.width, layout.view.height, where);
+    const cv::Point centre(layout.view.x + int(at.x), layout.view.y + int(at.y));
+    black = grey = 0;
+    for (int k = 0; k < 16; ++k) {
+      const double a = 2 * 3.14159265358979 * k / 16;
+      const cv::Vec3b p = marked.at<cv::Vec3b>(centre.y + int(std::lround(radius * std::sin(a))),
+                                               centre.x + int(std::lround(radius * std::cos(a))));
+      black += p[0] < 60 && p[1] < 60 && p[2] < 60;
+      grey += std::abs(p[0] - p[2]) < 30 && p[0] > 70 && p[0] < 200;
+    }
+  };
+  int black = 0, grey = 0;
+  ring(marks[0].where, black, grey); // R6, under the plate
+  EXPECT_EQ(black, 0);
+  EXPECT_GE(grey, 8);
+  ring(marks[1].where, black, grey); // R5, in the open
+  EXPECT_GE(black, 12);
+  // R6's name under the plate: nothing drawn about its anchor.
+  const cv::Point2d name =
+      project_to_pixel(camera, layout.view.width, layout.view.height, names[1].where);
+  const cv::Rect around(layout.view.x + int(name.x) - 10, layout.view.y + int(name.y) - 6, 20, 12);
+  int changed = 0;
+  for (int r = around.y; r < around.y + around.height; ++r)
+    for (int c = around.x; c < around.x + around.width; ++c)
+      changed += marked.at<cv::Vec3b>(r, c) != plain.at<cv::Vec3b>(r, c);
+  EXPECT_EQ(changed, 0);
+}
+
 } // namespace
 } // namespace blunt
