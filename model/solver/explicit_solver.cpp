@@ -164,8 +164,10 @@ public:
       if (std::string stop = contacts_.track(m_, s_); !stop.empty()) failure_ = std::move(stop);
       clock_.lap(&PhaseSeconds::contact_forces);
     }
-    if (failure_.empty() && (dt_prev_ > 0 || dt > 0))
+    if (failure_.empty() && (dt_prev_ > 0 || dt > 0)) {
       update_velocities(m_, 0.5 * dt_prev_, 0.5 * dt, s_);
+      contact_impulse_.add(s_, 0.5 * (dt_prev_ + dt));
+    }
     clock_.lap(&PhaseSeconds::gather_update);
   }
 
@@ -294,7 +296,7 @@ private:
     const real err = energy_error(e, energy0_);
     stats_.energy_error = err;
     if (history_clock_.due(s_.time, end_) || at_end) {
-      observer_.on_history(history_row(m_, s_, dt, e, err));
+      observer_.on_history(history_row(m_, s_, dt, e, err, contact_impulse_.take(s_)));
       history_clock_.advance(s_.time);
     }
     if (!in_step) return;
@@ -323,7 +325,8 @@ private:
   real dt_prev_ = 0, first_dt_ = 0;
   double last_progress_ = 0;
   ContactOutcome contacts_;
-  std::vector<real> part_energy_; // part_energies at the last energy check
+  ContactImpulse contact_impulse_; // the contact forces' means over each history interval
+  std::vector<real> part_energy_;  // part_energies at the last energy check
   real part_energy_time_ = 0;
 };
 

@@ -85,8 +85,26 @@ std::vector<std::string> history_columns(const Model& model) {
   return cols;
 }
 
+void ContactImpulse::add(const SolverState& s, real weight) {
+  impulse_.resize(s.contact.pairs.size(), Vec3::Zero());
+  for (size_t p = 0; p < s.contact.pairs.size(); ++p)
+    impulse_[p] += weight * s.contact.pairs[p].force_on_a;
+  time_ += weight;
+}
+
+std::vector<Vec3> ContactImpulse::take(const SolverState& s) {
+  std::vector<Vec3> mean;
+  for (size_t p = 0; p < s.contact.pairs.size(); ++p)
+    mean.push_back(time_ > 0 && p < impulse_.size() ? Vec3(impulse_[p] / time_)
+                                                    : s.contact.pairs[p].force_on_a);
+  impulse_.assign(s.contact.pairs.size(), Vec3::Zero());
+  time_ = 0;
+  return mean;
+}
+
 std::vector<real> history_row(const Model& model, const SolverState& s, real dt,
-                              const EnergyReport& e, real energy_error) {
+                              const EnergyReport& e, real energy_error,
+                              std::span<const Vec3> contact_force) {
   std::vector<real> row{s.time,         dt,           e.kinetic,       e.internal,  e.dissipated,
                         e.bulk_viscous, e.eroded,     e.external_work, e.contact,   e.friction,
                         e.damping,      e.added_mass, e.eroded_mass,   energy_error};
@@ -137,8 +155,9 @@ std::vector<real> history_row(const Model& model, const SolverState& s, real dt,
     }
     }
   }
-  for (const ContactPairState& pair : s.contact.pairs) {
-    push(pair.force_on_a);
+  for (size_t p = 0; p < s.contact.pairs.size(); ++p) {
+    const ContactPairState& pair = s.contact.pairs[p];
+    push(p < contact_force.size() ? contact_force[p] : pair.force_on_a);
     row.push_back(pair.max_penetration);
     row.push_back(static_cast<real>(pair.active_nodes));
     row.push_back(static_cast<real>(pair.released_nodes));

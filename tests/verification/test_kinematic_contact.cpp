@@ -126,6 +126,44 @@ TEST(KinematicContact, FreeImpactConservesMomentumToRoundOff) {
   EXPECT_LT(max_abs(rec.series("energy_error")), 0.02);
 }
 
+// A contact force as a sampled channel: each history row gives the mean force over its interval
+// (the impulse delivered since the row before, over the time), so the rows of a run sampled every
+// dozen steps still add up to the momentum the plate took. The force of the one step a row falls
+// on would not: a kinematic contact delivers each caught node's momentum in one step.
+TEST(KinematicContact, SparseHistoryRowsAddUpToTheImpulseTheContactDelivered) {
+  Case c;
+  c.run.end_time = 6e-3;
+  c.run.history_interval = 1e-3;
+  c.materials.push_back(material("rubber", "elastic", 1000, {{"E", 2e6}, {"nu", 0.3}}));
+  c.materials.push_back(material("steel", "rigid", 7800, {}));
+  c.parts.push_back(
+      block_part("block", "rubber", Vec3(0, 0, 0.001), Vec3(0.02, 0.02, 0.02), {4, 4, 4}));
+  c.parts.push_back(
+      block_part("plate", "steel", Vec3(-0.01, -0.01, -0.005), Vec3(0.04, 0.04, 0.005), {2, 2, 1}));
+  c.initial_velocities.push_back(
+      velocity("throw", part_nodes("block"), Vec3(0.5, 0.2, -2), {true, true, true}));
+  c.contacts.push_back(kinematic("plate", "block", 0.3));
+  c.histories.push_back(target_history(HistoryCase::Kind::part, "plate"));
+  const auto model = build_model(c);
+  RecordingObserver rec;
+  const RunStatistics stats = run_model(*model, rec);
+  ASSERT_TRUE(stats.completed) << stats.stop_reason;
+  const auto time = rec.series("time");
+  ASSERT_GT(stats.steps, 10 * static_cast<long>(time.size())); // rows a dozen steps apart
+
+  const real plate_mass = model->rigid_bodies[0].mass;
+  const real took_z = plate_mass * (rec.series("plate.vz").back() - rec.series("plate.vz").front());
+  ASSERT_LT(took_z, -1e-3); // the impact happened
+  for (const char axis : {'x', 'z'}) {
+    const auto force = rec.series(std::string("plate_block.f") + axis);
+    const auto v = rec.series(std::string("plate.v") + axis);
+    real impulse = 0;
+    for (size_t r = 1; r < time.size(); ++r)
+      impulse += force[r] * (time[r] - time[r - 1]);
+    EXPECT_NEAR(impulse, plate_mass * (v.back() - v.front()), 0.01 * std::abs(took_z)) << axis;
+  }
+}
+
 // A gel block flies at 30 m/s into a fixed 10 mm rigid plate with a weak penalty: its nodes sink
 // past the plate's depth limit (half its thickness, a few steps of travel), are released and fly
 // on through. That is counted (histories, run statistics), warned about, and stops the run when
