@@ -11,7 +11,10 @@ RunCase read_run_section(TableReader& t) {
   run.end_time = t.number("end_time");
   run.frame_interval = t.number("frame_interval");
   run.history_interval = t.number("history_interval");
-  run.write_frames = t.choice("frames", "frame output") == "all";
+  const std::string frames = t.choice("frames", "frame output");
+  run.frames = frames == "all"      ? RunCase::FrameOutput::all
+               : frames == "injury" ? RunCase::FrameOutput::injury
+                                    : RunCase::FrameOutput::none;
   run.frame_stress = t.flag("frame_stress");
   run.dt_safety = t.number("dt_safety");
   run.mass_scaling_dt = t.number("mass_scaling_dt");

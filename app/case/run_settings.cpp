@@ -12,7 +12,7 @@ using namespace key_builders;
 namespace d = case_defaults;
 
 constexpr std::string_view collapse_choices[] = {"stop", "erode"};
-constexpr std::string_view frames_choices[] = {"all", "none"};
+constexpr std::string_view frames_choices[] = {"all", "injury", "none"};
 
 constexpr ParamSpec run_specs[] = {
     number("end_time", dim::time, positive, no_default, "simulated time at which the run ends"),
@@ -21,9 +21,11 @@ constexpr ParamSpec run_specs[] = {
     number("history_interval", dim::time, non_negative, d::history_interval,
            "time between history rows (0: every step)"),
     choice("frames", frames_choices, "all",
-           "all: a frame file (.vtu) every frame_interval; none: no frame files (a sweep's or "
-           "calibration's runs that need only their numbers; the injury criteria still see every "
-           "frame, the figures are left out)"),
+           "all: a frame file (.vtu) every frame_interval; injury: every frame while the run goes "
+           "(the figures are drawn from them), then only the first and last and those at the "
+           "injury answer's times (peaks, injury, fractures; report.json outputs.frames_kept); "
+           "none: no frame files (a sweep's or calibration's runs that need only their numbers; "
+           "the injury criteria still see every frame, the figures are left out)"),
     boolean("frame_stress", d::frame_stress,
             "write the Cauchy stress tensor of every element into the frames (6 values each, "
             "the largest part of a frame; pressure and von Mises stress are always written)"),

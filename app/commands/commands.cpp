@@ -7,6 +7,7 @@
 #include "app/figures/run_figures.hpp"
 #include "app/output/composite_observer.hpp"
 #include "app/output/exit_codes.hpp"
+#include "app/output/frame_pruning.hpp"
 #include "app/output/frame_writer.hpp"
 #include "app/output/history_writer.hpp"
 #include "app/output/injury_report.hpp"
@@ -20,7 +21,9 @@
 #include "model/solver/run.hpp"
 
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
+#include <utility>
 
 namespace blunt {
 namespace {
@@ -68,7 +71,7 @@ RunOutcome run_with_writers(const Model& model, const std::optional<InjuryCase>&
                                                                : ProgressStyle::log);
   CompositeObserver observers;
   observers.add(histories);
-  if (model.run.write_frames) observers.add(frames);
+  if (model.run.write_frames()) observers.add(frames);
   if (!options.quiet) observers.add(progress_line);
   std::optional<InjuryObserver> injury;
   if (injury_case) observers.add(injury.emplace(*injury_case));
@@ -82,7 +85,7 @@ RunOutcome run_with_writers(const Model& model, const std::optional<InjuryCase>&
   }
   progress_line.finish();
   histories.finish();
-  outcome.files = {"histories.csv", model.run.write_frames ? "frames/frames.pvd" : "",
+  outcome.files = {"histories.csv", model.run.write_frames() ? "frames/frames.pvd" : "",
                    frames.frames(), histories.rows()};
   if (injury) {
     outcome.injury = injury->outcome();
@@ -96,6 +99,20 @@ RunOutcome run_with_writers(const Model& model, const std::optional<InjuryCase>&
   return outcome;
 }
 
+// [run] frames = "injury", once the figures are drawn: the frames the answer rests on stay, and
+// report.json says which and why. Returns the frames kept.
+int keep_injury_frames(const fs::path& stage, const std::optional<InjuryOutcome>& injury) {
+  const KeptFrames kept = prune_frames(stage / "frames", injury ? injury_frame_marks(*injury)
+                                                                : std::vector<FrameMark>{});
+  std::ifstream in(stage / "report.json");
+  nlohmann::ordered_json report = nlohmann::ordered_json::parse(in);
+  in.close();
+  report["outputs"]["frame_count"] = kept.kept.size();
+  report["outputs"]["frames_kept"] = kept.json();
+  write_json_file((stage / "report.json").string(), report);
+  return static_cast<int>(kept.kept.size());
+}
+
 void print_summary(const fs::path& dir, const ModelSummary& model, const RunOutcome& r,
                    std::ostream& out) {
   out << (r.stats.completed ? "done" : "stopped") << ": " << r.stats.steps
@@ -105,7 +122,11 @@ void print_summary(const fs::path& dir, const ModelSummary& model, const RunOutc
       << "results: " << dir.string() << "/ (report.json, histories.csv, "
       << (r.files.frames_pvd.empty()
               ? std::string("no frames: [run] frames = \"none\"")
-              : std::to_string(r.files.frame_count) + " frames in frames/frames.pvd")
+              : std::to_string(r.files.frame_count) + " frames in frames/frames.pvd" +
+                    (r.files.frames_written > 0
+                         ? " (kept of " + std::to_string(r.files.frames_written) +
+                               ": [run] frames = \"injury\")"
+                         : std::string()))
       << (fs::is_regular_file(dir / "report.html") ? ", figures/, report.html" : "") << ")\n";
   if (const SubcyclingSummary& sc = r.stats.subcycling; sc.on) {
     long long updates = 0;
@@ -200,16 +221,19 @@ int run_command(const RunOptions& options, std::ostream& out, std::ostream& err)
         outcome.stats.warnings.push_back(
             "took over the lock of an earlier run into " + dir.final_dir().string() +
             " whose process is gone (killed or crashed); its partial results were replaced");
-      if (options.figures && !model->run.write_frames)
+      if (options.figures && !model->run.write_frames())
         outcome.stats.warnings.push_back("no figures: they are drawn from the frames, and [run] "
                                          "frames = \"none\" wrote none");
       nlohmann::ordered_json report = make_report(c, summary, outcome.stats, outcome.files);
       if (outcome.injury) report["injury"] = injury_json(*outcome.injury);
       if (settled) report["settle"] = settle_report(*settled);
       write_json_file((stage / "report.json").string(), report);
-      if (options.figures && model->run.write_frames)
+      if (options.figures && model->run.write_frames())
         for (const std::string& w : write_figures_and_report(stage, FigureSettings{}))
           outcome.stats.warnings.push_back(w);
+      if (model->run.frames == RunCase::FrameOutput::injury && outcome.files.frame_count > 0)
+        outcome.files.frames_written =
+            std::exchange(outcome.files.frame_count, keep_injury_frames(stage, outcome.injury));
       dir.commit();
     } catch (const std::exception& e) { // e.g. the disk filled up: nothing half-written stays
       const bool removed = dir.abandon();

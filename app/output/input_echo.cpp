@@ -452,7 +452,9 @@ json run_echo(const RunCase& r) {
       .set("threads", r.threads)
       .set("max_elements", r.max_elements)
       .set("max_steps", r.max_steps)
-      .set("frames", r.write_frames ? "all" : "none")
+      .set("frames", r.frames == RunCase::FrameOutput::all      ? "all"
+                     : r.frames == RunCase::FrameOutput::injury ? "injury"
+                                                                : "none")
       .set("frame_stress", r.frame_stress)
       .done();
 }

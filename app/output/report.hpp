@@ -17,6 +17,7 @@ struct OutputFiles {
   int frame_count = 0;
   long history_rows = 0;
   nlohmann::ordered_json sha256 = nlohmann::ordered_json::object(); // table -> checksum
+  int frames_written = 0; // with [run] frames = "injury": before the pruning (frame_pruning.hpp)
 };
 
 nlohmann::ordered_json model_summary_json(const ModelSummary& s);

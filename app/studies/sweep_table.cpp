@@ -46,6 +46,15 @@ std::vector<std::string> contact_pairs(const std::vector<SweepRow>& rows) {
   return pairs;
 }
 
+// What the case kept of its frames ([run] frames): "all 101", "4 of 101", "none".
+std::string frames_kept(const json& report) {
+  const json* count = at(report, {"outputs", "frame_count"});
+  if (!count || !count->is_number()) return "-";
+  if (const json* written = at(report, {"outputs", "frames_kept", "written"}))
+    return std::to_string(count->get<long>()) + " of " + std::to_string(written->get<long>());
+  return count->get<long>() == 0 ? "none" : "all " + std::to_string(count->get<long>());
+}
+
 struct Table {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> cells;
@@ -62,7 +71,7 @@ Table make_table(const Sweep& sweep, const std::vector<SweepRow>& rows) {
     t.header.push_back(h);
   for (const std::string& p : pairs)
     t.header.push_back(p + " peak force (N)");
-  for (const char* h : {"fracture", "status", "wall (s)"})
+  for (const char* h : {"fracture", "frames kept", "status", "wall (s)"})
     t.header.push_back(h);
   for (const SweepRow& r : rows) {
     std::vector<std::string> c = r.sweep_case->labels;
@@ -91,6 +100,7 @@ Table make_table(const Sweep& sweep, const std::vector<SweepRow>& rows) {
                     ? "no"
                     : (*fractures)[0]["part"].get<std::string>() + " at " +
                           fixed((*fractures)[0]["time_s"].get<double>() * 1e3, 2) + " ms");
+    c.push_back(frames_kept(j));
     c.push_back(r.status);
     c.push_back(fixed(r.wall_seconds, 1));
     t.cells.push_back(std::move(c));

@@ -34,7 +34,6 @@ inline constexpr real bulk_viscosity_linear = 0.06;   // LS-DYNA Q2
 inline constexpr real mass_scaling_dt = 0;            // s; off
 inline constexpr bool assembled_step = true;          // with mass scaling: check the step (Lanczos)
 inline constexpr int threads = 0;                     // OpenMP default
-inline constexpr bool write_frames = true;
 inline constexpr bool frame_stress = false;
 inline constexpr long max_steps = 10000000;   // refused above this estimate, before running
 inline constexpr long max_elements = 4000000; // refused above this estimate, before meshing
@@ -261,9 +260,13 @@ struct RunCase {
   real end_time = 0;                                       // s
   real frame_interval = case_defaults::frame_interval;     // s; 0: first and last frame only
   real history_interval = case_defaults::history_interval; // s; 0: every step
-  // frames = "all": one .vtu per frame_interval; "none": no frame files (the injury criteria
-  // still evaluate every frame in memory; the figures, drawn from frames, are left out).
-  bool write_frames = case_defaults::write_frames;
+  // frames = "all": one .vtu per frame_interval; "injury": all while the run goes (the figures
+  // are drawn from them), then only those the injury answer rests on are kept
+  // (app/output/frame_pruning.hpp); "none": no frame files (the injury criteria still evaluate
+  // every frame in memory; the figures, drawn from frames, are left out).
+  enum class FrameOutput { all, injury, none };
+  FrameOutput frames = FrameOutput::all;
+  bool write_frames() const { return frames != FrameOutput::none; }
   bool frame_stress = case_defaults::frame_stress; // the Cauchy stress tensor in each frame file
   real dt_safety = case_defaults::dt_safety;
   real bulk_viscosity_quadratic = case_defaults::bulk_viscosity_quadratic;

@@ -4,12 +4,14 @@
 #include "../support/pulled_bar_case.hpp"
 #include "../support/scratch_folder.hpp"
 #include "app/commands/cli.hpp"
+#include "model/io/vtu_reader.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 namespace blunt {
@@ -88,6 +90,72 @@ TEST(InjuryRun, AnUnknownOrganOrAPatternMatchingNothingIsRefusedBeforeAnythingIs
     EXPECT_NE(r.err.find("case.toml"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(r.dir / "out")) << injury;
   }
+}
+
+// [run] frames = "injury": the run writes all 181 frames, then keeps the first, the last and the
+// two the injury criterion interpolated between; the injury answer is the one of the run that
+// keeps them all, every kept frame is on disk and no other, and report.json says what was kept.
+TEST(InjuryRun, InjuryFramesKeepTheFramesTheAnswerRestsOn) {
+  const testing::ScratchFolder all_folder("injury_frames_all"), kept_folder("injury_frames_kept");
+  const std::string injury = "[injury]\norgan = \"bar\"\n";
+  std::string kept_case = pulled_bar(injury);
+  kept_case.replace(kept_case.find("[run]\n"), 6, "[run]\nframes = \"injury\"\n");
+  const BarRun all = run_text(pulled_bar(injury), all_folder);
+  const BarRun kept = run_text(kept_case, kept_folder);
+  ASSERT_EQ(all.code, exit_code::ok) << all.err;
+  ASSERT_EQ(kept.code, exit_code::ok) << kept.err;
+  auto report = [](const BarRun& r) {
+    std::ifstream f(r.dir / "out" / "report.json");
+    return nlohmann::json::parse(f);
+  };
+  const nlohmann::json a = report(all), k = report(kept);
+  EXPECT_EQ(a["injury"], k["injury"]); // the criteria saw every frame either way
+  const double injury_time = k["injury"]["organ"]["injury_time_s"].get<double>();
+  ASSERT_GT(injury_time, 0);
+
+  const std::vector<PvdEntry> every = read_pvd((all.dir / "out/frames/frames.pvd").string());
+  const std::vector<PvdEntry> left = read_pvd((kept.dir / "out/frames/frames.pvd").string());
+  ASSERT_EQ(every.size(), 181u);
+  // The frames just before and at or after the injury time.
+  size_t after = 0;
+  while (after < every.size() && every[after].time < injury_time)
+    ++after;
+  ASSERT_TRUE(after > 0 && after < every.size());
+  // Kept: those four, and the frames of the peaks (strain, element strain, pressure) where
+  // they lie elsewhere, each with its reason.
+  const std::set<double> must{every.front().time, every[after - 1].time, every[after].time,
+                              every.back().time};
+  std::set<double> times;
+  for (const PvdEntry& e : left)
+    times.insert(e.time);
+  for (const double t : must)
+    EXPECT_TRUE(times.count(t)) << t;
+  EXPECT_LE(left.size(), must.size() + 3);
+  for (const auto& f : k["outputs"]["frames_kept"]["frames"])
+    if (!must.count(f["time_s"].get<double>())) {
+      EXPECT_NE(f["why"][0].get<std::string>().find("peak"), std::string::npos) << f;
+    }
+  // On disk: the kept frames and the collection, nothing else.
+  std::set<std::string> files;
+  for (const auto& f : fs::directory_iterator(kept.dir / "out/frames"))
+    files.insert(f.path().filename().string());
+  std::set<std::string> listed{"frames.pvd"};
+  for (const PvdEntry& e : left)
+    listed.insert(e.file);
+  EXPECT_EQ(files, listed);
+  EXPECT_EQ(k["outputs"]["frame_count"], left.size());
+  EXPECT_EQ(k["outputs"]["frames_kept"]["written"], 181);
+  ASSERT_EQ(k["outputs"]["frames_kept"]["frames"].size(), left.size());
+  bool injury_named = false;
+  for (const auto& f : k["outputs"]["frames_kept"]["frames"])
+    for (const auto& why : f["why"])
+      injury_named |= why == "bar injured";
+  EXPECT_TRUE(injury_named);
+  EXPECT_EQ(k["input"]["run"]["frames"]["value"], "injury");
+  EXPECT_NE(
+      kept.out.find(std::to_string(left.size()) + " frames in frames/frames.pvd (kept of 181"),
+      std::string::npos)
+      << kept.out;
 }
 
 } // namespace

@@ -179,5 +179,26 @@ TEST(CaseOverride, ChangesExactlyTheNamedKeyOfTheNamedEntry) {
   EXPECT_THROW(parse_case_text(bar_case, "bar.toml", {{"title.x", "1"}}), InputError);
 }
 
+// Each case keeps of its frames what its [run] frames asks, and the sweep's table says so.
+TEST(Sweep, TheTableSaysWhatEachCaseKeptOfItsFrames) {
+  const testing::ScratchFolder f("sweep_frames");
+  f.write("bar.toml", bar_case);
+  f.write("sweep.toml", R"(title = "bar frames"
+case = "bar.toml"
+[[axis]]
+key = "run.frames"
+values = ["all", "injury", "none"]
+)");
+  std::string out, err;
+  ASSERT_EQ(sweep(f, "sweep.toml", &out, &err), exit_code::ok) << out << err;
+  std::ifstream md(f.path / "out" / "sweep.md");
+  std::stringstream table;
+  table << md.rdbuf();
+  // 17 ms at 0.5 ms: 35 frames; "injury" keeps the first, the last and those of its answer.
+  EXPECT_NE(table.str().find("| all 35 |"), std::string::npos) << table.str();
+  EXPECT_NE(table.str().find(" of 35 |"), std::string::npos) << table.str();
+  EXPECT_NE(table.str().find("| none |"), std::string::npos) << table.str();
+}
+
 } // namespace
 } // namespace blunt
