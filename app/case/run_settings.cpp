@@ -23,7 +23,8 @@ constexpr ParamSpec run_specs[] = {
     choice("frames", frames_choices, "all",
            "all: a frame file (.vtu) every frame_interval; injury: every frame while the run goes "
            "(the figures are drawn from them), then only the first and last and those at the "
-           "injury answer's times (peaks, injury, fractures; report.json outputs.frames_kept); "
+           "injury answer's times (peaks, injury, fractures, the blow's peak force; report.json "
+           "outputs.frames_kept); "
            "none: no frame files (a sweep's or calibration's runs that need only their numbers; "
            "the injury criteria still see every frame, the figures are left out)"),
     boolean("frame_stress", d::frame_stress,

@@ -25,9 +25,15 @@ std::vector<FrameMark> injury_frame_marks(const InjuryOutcome& o) {
   }
   for (const FractureEvent& f : o.fractures)
     marks.push_back({f.time, true, f.part + " broke"});
-  for (const ContactPeak& c : o.contacts) {
-    marks.push_back({c.time, false, c.pair + " peak force"});
-    if (c.filter_cfc > 0) marks.push_back({c.filtered_time, false, c.pair + " peak force (CFC)"});
+  // The blow's peak: the pair with the largest force (a torso has dozens of inner pairs, each
+  // with its own peak; keeping them all would keep a third of the frames).
+  const auto blow = std::max_element(
+      o.contacts.begin(), o.contacts.end(),
+      [](const ContactPeak& a, const ContactPeak& b) { return a.force < b.force; });
+  if (blow != o.contacts.end()) {
+    marks.push_back({blow->time, false, blow->pair + " peak force"});
+    if (blow->filter_cfc > 0)
+      marks.push_back({blow->filtered_time, false, blow->pair + " peak force (CFC)"});
   }
   return marks;
 }

@@ -3,8 +3,9 @@
 // calibration of hundreds of runs keeps a few frames a case instead of a hundred. Kept: the
 // first and the last frame; the frames of the organ's peak strain (averaged and by element) and
 // peak pressure; the two frames around each injury time (the frames the criterion interpolated
-// between) and around each fracture's erosion time; the frame of each contact pair's peak force
-// (raw and filtered). report.json's outputs.frames_kept lists each kept frame and why.
+// between) and around each fracture's erosion time; the frames of the peak force (raw and
+// filtered) of the contact pair that carries the most (the blow's). report.json's
+// outputs.frames_kept lists each kept frame and why.
 #pragma once
 
 #include "injury/injury_outcome.hpp"
