@@ -31,18 +31,9 @@ std::string shared_template() {
   return t;
 }
 
-constexpr const char* validation = R"(title = "crushed block, force at the measured strain"
-data = "data.csv"
-template = "block.case.toml"
-id = "id"
-[parameters]
-velocity = { column = "velocity_m_s", unit = "m/s", scale = -1 }
-[[compare]]
-name = "peak_force"
-kind = "peak"
-measured = "peak_force_N"
-value = "plate_block.fz"
-[[compare]]
+// The crushed block's validation set with a force-at-strain comparison added.
+std::string validation() {
+  return std::string(testing::crushed_block_validation) + R"([[compare]]
 name = "force_at_strain"
 kind = "at_strain"
 measured = "force_at_strain_N"
@@ -52,14 +43,16 @@ strain = "strain_pct"
 strain_scale = 0.01
 height_part = "block"
 )";
+}
 
 // Measured values are placeholders (the test compares simulated values only); the strains differ
 // within each pair of rows at one speed.
-constexpr const char* data = R"(id,velocity_m_s,peak_force_N,force_at_strain_N,strain_pct
-A1,1.0,50,20,4
-A2,1.0,50,20,9
-B1,0.7,30,10,3
-B2,0.7,30,10,7
+constexpr const char* data =
+    R"(id,velocity_m_s,peak_force_N,peak_strain_pct,force_at_strain_N,strain_pct
+A1,1.0,50,20,20,4
+A2,1.0,50,20,20,9
+B1,0.7,30,15,10,3
+B2,0.7,30,15,10,7
 )";
 
 constexpr const char* calibration = R"(title = "crushed block, shared runs"
@@ -82,7 +75,7 @@ std::map<std::string, std::map<std::string, double>> validated(const fs::path& c
 TEST(CalibrateSharedRuns, EachRowOfASharedRunIsRatedAgainstItsOwnStrain) {
   testing::ScratchFolder f("calibrate_shared");
   f.write("block.case.toml", shared_template());
-  f.write("block.toml", validation);
+  f.write("block.toml", validation());
   f.write("data.csv", data);
   f.write("set.toml", calibration);
 

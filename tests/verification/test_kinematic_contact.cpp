@@ -88,13 +88,12 @@ TEST(KinematicContact, BallPunchPeakForceIsFreeOfStiffnessAndStepAndConvergesWit
   EXPECT_EQ(fine.released, 0);
 }
 
-// A soft block thrown obliquely at a free rigid plate, with friction: no external force acts on
-// the two, and the impulses on the block's nodes and the plate are equal and opposite, so the
-// total momentum stays what it was to round-off.
-TEST(KinematicContact, FreeImpactConservesMomentumToRoundOff) {
+// A 20 mm rubber cube thrown obliquely at 2 m/s onto a free rigid plate, kinematic contact with
+// friction 0.3, for 6 ms; history rows `history_interval` apart.
+Case block_thrown_at_free_plate(real history_interval) {
   Case c;
+  c.run.history_interval = history_interval;
   c.run.end_time = 6e-3;
-  c.run.history_interval = 5e-5;
   c.materials.push_back(material("rubber", "elastic", 1000, {{"E", 2e6}, {"nu", 0.3}}));
   c.materials.push_back(material("steel", "rigid", 7800, {}));
   c.parts.push_back(
@@ -104,6 +103,14 @@ TEST(KinematicContact, FreeImpactConservesMomentumToRoundOff) {
   c.initial_velocities.push_back(
       velocity("throw", part_nodes("block"), Vec3(0.5, 0.2, -2), {true, true, true}));
   c.contacts.push_back(kinematic("plate", "block", 0.3));
+  return c;
+}
+
+// A soft block thrown obliquely at a free rigid plate, with friction: no external force acts on
+// the two, and the impulses on the block's nodes and the plate are equal and opposite, so the
+// total momentum stays what it was to round-off.
+TEST(KinematicContact, FreeImpactConservesMomentumToRoundOff) {
+  Case c = block_thrown_at_free_plate(5e-5);
   c.histories.push_back(target_history(HistoryCase::Kind::part, "block"));
   c.histories.push_back(target_history(HistoryCase::Kind::part, "plate"));
   const auto model = build_model(c);
@@ -131,18 +138,7 @@ TEST(KinematicContact, FreeImpactConservesMomentumToRoundOff) {
 // dozen steps still add up to the momentum the plate took. The force of the one step a row falls
 // on would not: a kinematic contact delivers each caught node's momentum in one step.
 TEST(KinematicContact, SparseHistoryRowsAddUpToTheImpulseTheContactDelivered) {
-  Case c;
-  c.run.end_time = 6e-3;
-  c.run.history_interval = 1e-3;
-  c.materials.push_back(material("rubber", "elastic", 1000, {{"E", 2e6}, {"nu", 0.3}}));
-  c.materials.push_back(material("steel", "rigid", 7800, {}));
-  c.parts.push_back(
-      block_part("block", "rubber", Vec3(0, 0, 0.001), Vec3(0.02, 0.02, 0.02), {4, 4, 4}));
-  c.parts.push_back(
-      block_part("plate", "steel", Vec3(-0.01, -0.01, -0.005), Vec3(0.04, 0.04, 0.005), {2, 2, 1}));
-  c.initial_velocities.push_back(
-      velocity("throw", part_nodes("block"), Vec3(0.5, 0.2, -2), {true, true, true}));
-  c.contacts.push_back(kinematic("plate", "block", 0.3));
+  Case c = block_thrown_at_free_plate(1e-3);
   c.histories.push_back(target_history(HistoryCase::Kind::part, "plate"));
   const auto model = build_model(c);
   RecordingObserver rec;
