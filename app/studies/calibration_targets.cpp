@@ -17,6 +17,7 @@ constexpr CurveFeature features[] = {CurveFeature::peak, CurveFeature::x_of_peak
 std::string known_targets(const ValidationSet& v) {
   std::string names;
   for (const Comparison& c : v.comparisons) {
+    if (c.kind == Comparison::Kind::fractures) continue;
     if (c.kind != Comparison::Kind::curve) {
       names += (names.empty() ? "" : ", ") + c.name;
       continue;
@@ -61,7 +62,8 @@ std::vector<CalibrationTarget> read_targets(TableReader& root, const ValidationS
   const std::optional<std::vector<std::string>> names = root.string_list("targets");
   if (!names) {
     for (size_t k = 0; k < v.comparisons.size(); ++k)
-      if (v.comparisons[k].kind != Comparison::Kind::curve)
+      if (v.comparisons[k].kind != Comparison::Kind::curve &&
+          v.comparisons[k].kind != Comparison::Kind::fractures)
         targets.push_back({v.comparisons[k].name, k, CurveFeature::none});
     return targets;
   }
@@ -74,6 +76,12 @@ std::vector<CalibrationTarget> read_targets(TableReader& root, const ValidationS
     };
     CalibrationTarget t{name, 0, CurveFeature::none};
     auto it = find(name);
+    if (it != v.comparisons.end() && it->kind == Comparison::Kind::fractures)
+      root.fail("targets",
+                "'" + name +
+                    "' is a fracture comparison: a count placed among the tests' "
+                    "subjects, not a value a fit can match",
+                "leave it out of targets; blunt validate reports it");
     if (it != v.comparisons.end() && it->kind == Comparison::Kind::curve)
       root.fail("targets",
                 "'" + name + "' is a curve comparison: a curve gives scalar targets, its features",

@@ -1,6 +1,7 @@
 #include "app/studies/validation_compare.hpp"
 
 #include "app/studies/validation_metrics.hpp"
+#include "model/core/number_text.hpp"
 
 #include <fstream>
 
@@ -46,12 +47,36 @@ ComparisonRow compare_curve(const Comparison& c, const CaseRun& r, const RunResu
   return row;
 }
 
+ComparisonRow compare_fractures(const ValidationSet& set, const Comparison& c, const CaseRun& r,
+                                const RunResults& results) {
+  ComparisonRow row;
+  row.id = r.id;
+  row.comparison = c.name;
+  const std::vector<double> shares = at_least_shares(c.fractures, set.data, r.row);
+  if (r.exit_status != 0 || results.report.is_null()) {
+    row.note = r.exit_status != 0 ? "run failed (exit " + std::to_string(r.exit_status) +
+                                        ", see cases/" + r.id + ".log)"
+                                  : "the run wrote no report.json";
+    return row;
+  }
+  const FractureOutcome o = evaluate_fractures(c.fractures, shares, results.report);
+  row.fractures = o;
+  row.measured = o.share_of_run_class;
+  row.simulated = o.count;
+  row.note = std::to_string(o.count) + " fractured (" +
+             count_class_name(o.run_class, o.class_shares.size()) + "); " +
+             number_text("%.1f", 100 * o.share_of_run_class) +
+             " % of the tests' subjects had as many";
+  return row;
+}
+
 ComparisonRow compare(const ValidationSet& set, const CaseRun& r, const RunResults& results,
                       const Comparison& c) {
   ComparisonRow row;
   row.id = r.id;
   row.comparison = c.name;
   if (c.kind == Comparison::Kind::curve) return compare_curve(c, r, results);
+  if (c.kind == Comparison::Kind::fractures) return compare_fractures(set, c, r, results);
   row.measured = c.measured_scale * *cell(set, r.row, c.measured_column);
   if (!c.seed_column.empty()) row.seed = cell(set, r.row, c.seed_column);
   if (r.exit_status != 0) {

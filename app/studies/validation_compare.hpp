@@ -3,6 +3,7 @@
 #pragma once
 
 #include "app/studies/validation_curves.hpp"
+#include "app/studies/validation_fractures.hpp"
 #include "app/studies/validation_runner.hpp"
 #include "app/studies/validation_set.hpp"
 
@@ -19,6 +20,9 @@ struct ComparisonRow {
   // A curve comparison: the rating and what its plot needs (measured and simulated above are
   // the peaks of the test mean and of the simulated curve).
   std::optional<CurveOutcome> curve = std::nullopt;
+  // A fracture comparison: the ribs broken and the tests' shares (measured above is the tests'
+  // share of subjects in the run's count class, simulated the count).
+  std::optional<FractureOutcome> fractures = std::nullopt;
 };
 
 // Per run (in order), one row per comparison of the set. A failed run gets rows without a

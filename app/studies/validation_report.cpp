@@ -4,6 +4,7 @@
 #include "blunt_version.hpp"
 #include "calibrate/near_replicates.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -115,12 +116,77 @@ nlohmann::ordered_json write_curve_table(const ValidationSet& set,
   return curves;
 }
 
+// summary.md's table of fracture comparisons and report.json's "fractures"; nothing without
+// them. The tests' columns are the share of subjects in each count class.
+nlohmann::ordered_json write_fracture_table(const ValidationSet& set,
+                                            const std::vector<ComparisonRow>& rows,
+                                            std::ostream& md) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const Comparison& c : set.comparisons) {
+    if (c.kind != Comparison::Kind::fractures) continue;
+    const size_t classes = c.fractures.at_least.size() + 1;
+    md << "\n## Fractures (" << c.name << ", parts " << c.fractures.parts
+       << ")\n\nA run is one subject: its count of fractured parts is placed among the tests' "
+          "subjects, by the share of them with as many (the tests' count classes).\n\n"
+          "| case | fractured | tests with as many |";
+    for (size_t k = 0; k < classes; ++k)
+      md << " tests " << count_class_name(k, classes) << " |";
+    md << " where (part, time, region of the part) |\n|---|---:|---:|";
+    for (size_t k = 0; k < classes; ++k)
+      md << "---:|";
+    md << "---|\n";
+    for (const ComparisonRow& row : rows) {
+      if (row.comparison != c.name) continue;
+      nlohmann::ordered_json j{{"id", row.id}, {"comparison", c.name}, {"note", row.note}};
+      if (!row.fractures) {
+        md << "| " << row.id << " | - | - |";
+        for (size_t k = 0; k < classes; ++k)
+          md << " - |";
+        md << " " << row.note << " |\n";
+        out.push_back(j);
+        continue;
+      }
+      const FractureOutcome& o = *row.fractures;
+      md << "| " << row.id << " | " << o.count << " | " << fixed(100 * o.share_of_run_class, 1)
+         << " % |";
+      for (const double share : o.class_shares)
+        md << " " << fixed(100 * share, 1) << " % |";
+      std::string where;
+      nlohmann::ordered_json sites = nlohmann::ordered_json::array();
+      for (const FractureSite& f : o.sites) {
+        where +=
+            (where.empty() ? "" : "; ") + f.part + " " + fixed(1e3 * f.time, 1) + " ms " + f.region;
+        sites.push_back({{"part", f.part}, {"time_s", f.time}, {"region", f.region}});
+      }
+      md << " " << (where.empty() ? std::string("none") : where) << " |\n";
+      j["fractured"] = o.count;
+      j["count_class"] = count_class_name(o.run_class, classes);
+      j["tests_share_of_count_class"] = o.share_of_run_class;
+      j["tests_modal_class"] = count_class_name(o.tests_modal_class, classes);
+      nlohmann::ordered_json shares = nlohmann::ordered_json::object();
+      for (size_t k = 0; k < classes; ++k)
+        shares[count_class_name(k, classes)] = o.class_shares[k];
+      j["tests_class_shares"] = shares;
+      j["sites"] = sites;
+      out.push_back(j);
+    }
+  }
+  return out;
+}
+
 // The rows of every comparison in the CSV and the markdown table; returns the statistics per
 // comparison (ours and the seed's) as report.json's "summary".
 nlohmann::ordered_json write_rows(const ValidationSet& set, const std::vector<ComparisonRow>& rows,
                                   std::ostream& csv, std::ostream& md) {
   nlohmann::ordered_json summary = nlohmann::ordered_json::array();
   for (const Comparison& c : set.comparisons) {
+    if (c.kind == Comparison::Kind::fractures) { // a count in a population: no error
+      for (const ComparisonRow& row : rows)
+        if (row.comparison == c.name)
+          csv << row.id << ',' << c.name << ',' << row.measured << ',' << fixed(row.simulated, 0)
+              << ",,,,\"" << row.note << "\"" << curve_csv(row) << "\n";
+      continue;
+    }
     std::vector<double> ours, seeds;
     for (const ComparisonRow& row : rows) {
       if (row.comparison != c.name) continue;
@@ -170,6 +236,7 @@ std::string write_replicates(const ValidationSet& set, const std::vector<Compari
   std::ostringstream md;
   const size_t id_col = set.data.column(set.id_column);
   for (size_t k = 0; k < set.comparisons.size(); ++k) {
+    if (set.comparisons[k].kind == Comparison::Kind::fractures) continue; // not in `summary`
     std::vector<std::vector<double>> inputs, measured;
     std::vector<std::string> ids;
     for (const ComparisonRow& row : rows) {
@@ -186,7 +253,10 @@ std::string write_replicates(const ValidationSet& set, const std::vector<Compari
     if (inputs.size() != measured.size()) continue; // an id twice in the table: not checked
     const calibrate::ReplicateFloor r =
         calibrate::near_replicate_floor(inputs, measured, replicate_tolerance);
-    summary[k]["near_replicate_floor_pct"] = r.pairs.empty() ? 0.0 : 100 * r.mean_absolute[0];
+    nlohmann::ordered_json& entry = *std::find_if(summary.begin(), summary.end(), [&](auto& e) {
+      return e["comparison"] == set.comparisons[k].name;
+    });
+    entry["near_replicate_floor_pct"] = r.pairs.empty() ? 0.0 : 100 * r.mean_absolute[0];
     if (r.pairs.empty()) continue;
     md << "\nNear-replicates in " << set.comparisons[k].name
        << " (every template parameter within 5 %):";
@@ -259,6 +329,7 @@ std::string write_validation_results(const std::filesystem::path& dir, const Val
   write_summary_table(summary, md);
   md << write_replicates(set, rows, summary);
   const nlohmann::ordered_json curves = write_curve_table(set, rows, md);
+  const nlohmann::ordered_json fractures = write_fracture_table(set, rows, md);
   if (!set.seed_reported.empty()) {
     md << "\nThe seed study's own figures, as published:\n\n";
     for (const std::string& line : set.seed_reported)
@@ -276,6 +347,7 @@ std::string write_validation_results(const std::filesystem::path& dir, const Val
   std::ofstream(dir / "summary.md") << md.str();
   nlohmann::ordered_json report = set_report(set, runs, summary, timing);
   if (!curves.empty()) report["curves"] = curves;
+  if (!fractures.empty()) report["fractures"] = fractures;
   write_json_file((dir / "report.json").string(), report);
   return md.str();
 }

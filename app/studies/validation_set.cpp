@@ -39,6 +39,11 @@ Comparison read_comparison(TableReader& t, const CsvTable& data) {
     c.curve = read_curve_comparison(t, data);
     return c;
   }
+  if (t.string("kind").value_or("") == "fractures") {
+    c.kind = Comparison::Kind::fractures;
+    c.fractures = read_fracture_comparison(t, data);
+    return c;
+  }
   c.measured_column = t.required_string("measured", "peak_force_N");
   c.seed_column = t.string("seed").value_or("");
   c.value = t.required_string("value", "impactor_kidney.fz");
@@ -69,8 +74,9 @@ Comparison read_comparison(TableReader& t, const CsvTable& data) {
     t.fail("kind", "unknown comparison kind '" + kind + "'",
            "use \"peak\" (largest value over the run), \"at_strain\" (value at the measured "
            "strain), \"peak_strain\" (the largest compression), \"at_peak_compression\" "
-           "(value at the largest compression) or \"curve\" (a force curve rated by ISO/TS "
-           "18571)");
+           "(value at the largest compression), \"curve\" (a force curve rated by ISO/TS "
+           "18571) or \"fractures\" (the ribs broken against the tests' shares of subjects "
+           "with fractures)");
   }
   t.check_unknown_keys();
   return c;

@@ -4,6 +4,7 @@
 
 #include "app/case/csv_table.hpp"
 #include "app/studies/validation_curve_set.hpp"
+#include "app/studies/validation_fractures.hpp"
 
 #include <string>
 #include <vector>
@@ -30,7 +31,10 @@ struct Comparison {
     // a whole curve (force against time or deflection) against the test mean and its corridor,
     // rated by ISO/TS 18571 (`curve`, app/studies/validation_curve_set.hpp); its row's measured and
     // simulated values are the two curves' peaks
-    curve
+    curve,
+    // the ribs a run broke against the tests' shares of subjects with at least 1, 2, ...
+    // fractures (`fractures`, app/studies/validation_fractures.hpp); not a calibration target
+    fractures
   } kind = Kind::peak;
   std::string name;
   std::string measured_column; // measured value in the data table
@@ -44,7 +48,8 @@ struct Comparison {
   // strain_column times strain_scale (0.01 for a column in per cent).
   std::string travel, strain_column, height_part;
   double strain_scale = 1;
-  CurveComparison curve; // kind == curve
+  CurveComparison curve;        // kind == curve
+  FractureComparison fractures; // kind == fractures
 };
 
 struct ValidationSet {

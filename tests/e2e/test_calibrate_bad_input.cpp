@@ -2,7 +2,8 @@
 // cell, a case without data or a duplicate id; a unit that does not fit its quantity; an
 // unknown effect or parameter; bounds that are empty or exclude the start; an effect parameter
 // without its neutral value; a near-replicate tolerance out of range; an unknown surrogate; a
-// [design] key with a parameter, a design key the case does not have, an unknown correction. Each
+// [design] key with a parameter, a design key the case does not have, an unknown correction; a
+// fracture comparison named as a target. Each
 // is an error naming the file, the row or key and the column, exit 2, and nothing written (no
 // output folder, no cache).
 #include "../support/crushed_block_set.hpp"
@@ -188,6 +189,17 @@ INSTANTIATE_TEST_SUITE_P(
                  {"set.toml", "targets", "'force' is a curve comparison", "force.peak",
                   "force.time_of_peak", "force.impulse"},
                  curve_files},
+        BadInput{"fracture_target",
+                 "id,velocity_m_s,peak_force_N,peak_strain_pct,broken_pct\n"
+                 "B1,0.5,10,20,0\nB2,1.0,20,30,10\nB3,1.5,30,40,50\n",
+                 with("validation = \"block.toml\"\n",
+                      "validation = \"fractures.toml\"\ntargets = [\"broken\"]\n"),
+                 {},
+                 {"set.toml", "targets", "'broken' is a fracture comparison", "leave it out"},
+                 {{"fractures.toml",
+                   std::string(testing::crushed_block_validation) +
+                       "[[compare]]\nkind = \"fractures\"\nname = \"broken\"\nparts = "
+                       "\"block\"\nat_least = [\"broken_pct\"]\nshare_scale = 0.01\n"}}},
         BadInput{
             "unknown_curve_feature",
             curve_table,
