@@ -163,6 +163,21 @@ json subcycling_json(const SubcyclingSummary& s) {
                           "step their bin took (docs/time_loop.md)"}};
 }
 
+json kinematic_solves_json(const RunStatistics& s) {
+  const KinematicSolveStats& k = s.kinematic_solves;
+  if (k.solves == 0) return nullptr;
+  return {{"solves", k.solves},
+          {"mean_sweeps", double(k.sweeps) / double(k.solves)},
+          {"most_sweeps", k.most_sweeps},
+          {"sweep_cap", s.kinematic_sweep_cap},
+          {"at_cap", k.at_cap},
+          {"first_at_cap_time", k.first_cap_time < 0 ? json(nullptr) : json(k.first_cap_time)},
+          {"mean_constraints", double(k.constraints) / double(k.solves)},
+          {"description", "projected Gauss-Seidel solves of the kinematic pairs between deformable "
+                          "parts, one per step with a constraint: sweeps to the tolerance, and "
+                          "the solves that stopped unconverged at the cap (docs/contact.md)"}};
+}
+
 json run_statistics_json(const RunStatistics& s) {
   return {{"completed", s.completed},
           {"stop_reason", s.stop_reason},
@@ -184,6 +199,7 @@ json run_statistics_json(const RunStatistics& s) {
             {"gather_update", s.phases.gather_update},
             {"outputs", s.phases.outputs}}},
           {"contacts", contacts_json(s)},
+          {"kinematic_contact_solves", kinematic_solves_json(s)},
           {"subcycling", subcycling_json(s.subcycling)},
           {"warnings", s.warnings}};
 }

@@ -29,8 +29,13 @@ struct Constraint {              // a slave node behind a master face at t_{n+1}
   real slip_work = 0; // the relative kinetic energy the tangential impulse removed, J
 };
 
-constexpr int max_sweeps = 500;
+constexpr int max_sweeps = kinematic_sweep_cap;
 constexpr real relative_residual = 1e-6;
+// And never below this velocity, m/s: where every closing is round-off (surfaces touching at
+// rest, closings of 1e-13 m/s), a relative tolerance of 1e-18 m/s cannot be met and two nodes
+// that each lie behind a face of the other (where three surfaces meet) kept the torso's solves
+// at the sweep cap. 1e-9 m/s moves a node by 1e-15 m in a microsecond step.
+constexpr real absolute_residual = 1e-9;
 // A penetration a node already had at t_n (one that came in where no face held it, at a concave
 // edge or between searches) is taken out by at most this fraction of the face's size per step,
 // as a penalty would; pushed out at once, a 0.2 mm one threw a node of the coarse torso's
@@ -41,14 +46,30 @@ real inverse_mass(const SolverState& s, index_t n) {
   return s.mass[n] > 0 ? 1 / s.mass[n] : 0; // an orphan node left by erosion does not move
 }
 
-// Projected Gauss-Seidel on the normal impulses, in constraint order; dv (by node) holds the
-// velocity changes. Returns the sweeps made.
+// Adds the velocity change of normal impulse `change` on constraint c to dv.
+void apply_normal_impulse(const Constraint& c, real change, const SolverState& s,
+                          std::vector<Vec3>& dv) {
+  dv[c.node] += change * inverse_mass(s, c.node) * c.normal;
+  for (int a = 0; a < 3; ++a)
+    dv[c.face[a]] -= change * c.weights[a] * inverse_mass(s, c.face[a]) * c.normal;
+}
+
+// The velocity changes of the impulses the constraints start from (the warm start: the force
+// each node carried last step) into dv, before the first sweep.
+void apply_initial_impulses(const std::vector<Constraint>& cs, const SolverState& s,
+                            std::vector<Vec3>& dv) {
+  for (const Constraint& c : cs)
+    if (c.lambda > 0) apply_normal_impulse(c, c.lambda, s, dv);
+}
+
+// Projected Gauss-Seidel on the normal impulses, in constraint order, from the impulses the
+// constraints hold, whose velocity changes dv (by node) holds. Returns the sweeps made.
 int solve_normal_impulses(std::vector<Constraint>& cs, const SolverState& s,
                           std::vector<Vec3>& dv) {
   real scale = 0;
   for (const Constraint& c : cs)
     scale = std::max(scale, c.closing);
-  const real tolerance = relative_residual * scale;
+  const real tolerance = std::max(relative_residual * scale, absolute_residual);
   for (int sweep = 1; sweep <= max_sweeps; ++sweep) {
     real worst = 0;
     for (Constraint& c : cs) {
@@ -61,13 +82,11 @@ int solve_normal_impulses(std::vector<Constraint>& cs, const SolverState& s,
       if (c.lambda > 0 || residual > 0) worst = std::max(worst, std::abs(residual));
       if (change == 0) continue;
       c.lambda = lambda;
-      dv[c.node] += change * inverse_mass(s, c.node) * c.normal;
-      for (int a = 0; a < 3; ++a)
-        dv[c.face[a]] -= change * c.weights[a] * inverse_mass(s, c.face[a]) * c.normal;
+      apply_normal_impulse(c, change, s, dv);
     }
     if (worst <= tolerance) return sweep;
   }
-  return max_sweeps;
+  return max_sweeps + 1; // not converged
 }
 
 bool frictional(const FrictionCase& f) {
@@ -98,7 +117,7 @@ void solve_friction_impulses(const Model& m, const SolverState& s, std::vector<C
     scale = std::max(scale, slip_before[i].norm());
   }
   if (!(scale > 0)) return;
-  const real tolerance = relative_residual * scale;
+  const real tolerance = std::max(relative_residual * scale, absolute_residual);
   for (int sweep = 1; sweep <= max_sweeps; ++sweep) {
     real worst = 0;
     for (Constraint& c : cs) {
@@ -199,6 +218,10 @@ void apply_deformable_kinematic_pairs(const Model& m, SolverState& s, real dt_be
       const real approach = std::max(0.0, -(xp[c.node] - s.x[c.node] - face_motion).dot(c.normal));
       c.closing =
           std::min(hit.penetration, approach + recovery_per_step * master.face_size[hit.face]) / dt;
+      // Warm start: the normal force the node carried last step, as this step's impulse. A
+      // contact held over many steps then converges in a few sweeps instead of hundreds (the
+      // sliding soft tissue of the torso hit the 500-sweep cap from 1 to 10 ms without it).
+      c.lambda = std::max(0.0, last.force[i].dot(c.normal)) * dt_v;
       c.diagonal = inverse_mass(s, c.node);
       for (int a = 0; a < 3; ++a)
         c.diagonal += c.weights[a] * c.weights[a] * inverse_mass(s, c.face[a]);
@@ -216,7 +239,19 @@ void apply_deformable_kinematic_pairs(const Model& m, SolverState& s, real dt_be
   // other surface) takes both constraints at once, not one correction after the other.
   std::vector<Vec3>& dv = cs.velocity_change;
   dv.resize(s.x.size(), Vec3::Zero());
-  solve_normal_impulses(constraints, s, dv);
+  apply_initial_impulses(constraints, s, dv);
+  if (!constraints.empty()) {
+    const int sweeps = solve_normal_impulses(constraints, s, dv);
+    KinematicSolveStats& k = cs.kinematic_solves;
+    ++k.solves;
+    k.sweeps += std::min(sweeps, max_sweeps);
+    k.constraints += static_cast<long>(constraints.size());
+    k.most_sweeps = std::max(k.most_sweeps, std::min(sweeps, max_sweeps));
+    if (sweeps > max_sweeps) {
+      if (k.at_cap == 0) k.first_cap_time = s.time;
+      ++k.at_cap;
+    }
+  }
   solve_friction_impulses(m, s, constraints, dv);
   for (const Constraint& c : constraints) {
     dv[c.node] = Vec3::Zero(); // left zero for the next step

@@ -13,6 +13,7 @@ LastHits take_last_hits(ContactSide& side) {
   for (const index_t k : side.active) {
     last.face.push_back(side.hits[k].face);
     last.nearest.push_back(side.hits[k].nearest);
+    last.force.push_back(side.hits[k].face >= 0 ? side.hits[k].force : Vec3::Zero());
     side.hits[k] = ContactHit{};
   }
   return last;

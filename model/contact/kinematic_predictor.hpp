@@ -15,6 +15,7 @@ namespace blunt {
 // (-1: none) and the nearest candidate face (the search's hint). The slots' hits are reset.
 struct LastHits {
   std::vector<index_t> face, nearest;
+  std::vector<Vec3> force; // the contact force the slot carried last step (zero if none), N
 };
 LastHits take_last_hits(ContactSide& side);
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "model/data/contact_surface.hpp"
+#include "model/data/summary.hpp"
 
 #include <array>
 #include <vector>
@@ -81,6 +82,7 @@ struct ContactState {
   real work = 0;              // energy taken by contact forces so far (stored + friction), J
   real friction_work = 0;     // the part dissipated by friction, J
   long searches = 0;
+  KinematicSolveStats kinematic_solves;
 };
 
 } // namespace blunt

@@ -119,6 +119,17 @@ struct SubcyclingSummary {
   long late_elements = 0; // found at a cycle's end with a stable step below their bin's step
 };
 
+// The projected Gauss-Seidel solves of the kinematic pairs between deformable parts, over the
+// run: how hard they were and how many stopped at the sweep cap unconverged.
+struct KinematicSolveStats {
+  long solves = 0;          // steps that solved at least one constraint
+  long sweeps = 0;          // summed over the solves (normal impulses)
+  long at_cap = 0;          // solves that reached the cap before the tolerance
+  int most_sweeps = 0;      // in one solve
+  long constraints = 0;     // summed over the solves
+  real first_cap_time = -1; // s; -1: none
+};
+
 struct RunStatistics {
   bool completed = false; // false: stopped early, `stop_reason` says why
   std::string stop_reason;
@@ -139,6 +150,8 @@ struct RunStatistics {
   real step_factor = 1;
   double assembled_step_seconds = 0;
   std::vector<ContactPairSummary> contacts;
+  KinematicSolveStats kinematic_solves; // the deformable kinematic pairs' impulse solves
+  int kinematic_sweep_cap = 0;          // the sweeps a solve may take
   SubcyclingSummary subcycling;
   std::vector<std::string> warnings; // things a user must read before trusting the result
 };

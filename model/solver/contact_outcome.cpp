@@ -1,5 +1,7 @@
 #include "model/solver/contact_outcome.hpp"
 
+#include "model/contact/kinematic_deformable.hpp"
+
 #include <algorithm>
 #include <iomanip>
 #include <sstream>
@@ -83,6 +85,20 @@ void ContactOutcome::summarize(const Model& m, const SolverState& s, RunStatisti
       stats.warnings.push_back(o.str());
     }
     stats.contacts.push_back(c);
+  }
+  const KinematicSolveStats& k = s.contact.kinematic_solves;
+  stats.kinematic_solves = k;
+  stats.kinematic_sweep_cap = kinematic_sweep_cap;
+  // A solve at the cap leaves its residual in the contact forces of that step; a few are harmless
+  // (the next step starts from them), many mean the forces are not those of the constraints.
+  if (k.solves > 0 && k.at_cap > k.solves / 100) {
+    std::ostringstream o;
+    o << "the kinematic contact impulses stopped unconverged at the " << kinematic_sweep_cap
+      << "-sweep cap in " << k.at_cap << " of " << k.solves
+      << " steps (first at t = " << k.first_cap_time
+      << " s): contact forces there carry the residual (report.json "
+         "run.kinematic_contact_solves; docs/contact.md)";
+    stats.warnings.push_back(o.str());
   }
 }
 

@@ -129,5 +129,22 @@ TEST(KinematicDeformable, FrictionOnAHeadOnImpactKeepsTheWaveTheory) {
   expect_wave_theory(impact(c));
 }
 
+// The finer striker's contact is held for two wave transits, its master nodes shared by several
+// constraints. Each step's Gauss-Seidel starts from the force of the step before, so a held
+// contact converges in a few sweeps; run.kinematic_contact_solves counts them.
+TEST(KinematicDeformable, AHeldContactConvergesInAFewSweepsFromTheStepBefore) {
+  RunStatistics stats;
+  run_to_end(bars(4), &stats);
+  const KinematicSolveStats& k = stats.kinematic_solves;
+  ASSERT_GT(k.solves, 50); // the steps in contact
+  EXPECT_EQ(k.at_cap, 0);
+  EXPECT_EQ(stats.kinematic_sweep_cap, 500);
+  // 7.1 sweeps a step on average, at most 10; started from zero every step, the same solves
+  // take 9.3 (measured with the warm start taken out).
+  EXPECT_LT(double(k.sweeps) / double(k.solves), 8.0);
+  EXPECT_LE(k.most_sweeps, 10);
+  EXPECT_EQ(k.constraints / k.solves, 25); // the striker's 5 x 5 end nodes
+}
+
 } // namespace
 } // namespace blunt
