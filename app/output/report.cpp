@@ -163,6 +163,18 @@ json subcycling_json(const SubcyclingSummary& s) {
                           "step their bin took (docs/time_loop.md)"}};
 }
 
+json most_crushed_json(const CrushedElement& c) {
+  if (c.element < 0) return nullptr;
+  return {{"element", c.element},
+          {"part", c.part},
+          {"position_m", {c.position.x(), c.position.y(), c.position.z()}},
+          {"altitude", value_with_unit(c.altitude, dim::length)},
+          {"initial_altitude", value_with_unit(c.initial_altitude, dim::length)},
+          {"description", "at the end of the run, the alive element whose smallest altitude fell "
+                          "most against its initial one: where a falling step comes from (the "
+                          "stable step of a tetrahedron scales with its altitude)"}};
+}
+
 json kinematic_solves_json(const RunStatistics& s) {
   const KinematicSolveStats& k = s.kinematic_solves;
   if (k.solves == 0) return nullptr;
@@ -184,6 +196,9 @@ json run_statistics_json(const RunStatistics& s) {
           {"steps", s.steps},
           {"end_time", value_with_unit(s.end_time, dim::time)},
           {"min_dt", value_with_unit(s.min_dt, dim::time)},
+          {"min_stable_dt", value_with_unit(s.min_stable_dt, dim::time)},
+          {"min_stable_dt_time", value_with_unit(s.min_stable_dt_time, dim::time)},
+          {"most_crushed_element", most_crushed_json(s.most_crushed)},
           {"max_dt", value_with_unit(s.max_dt, dim::time)},
           {"wall_seconds", s.wall_seconds},
           {"output_seconds", s.output_seconds},

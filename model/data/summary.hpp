@@ -130,12 +130,25 @@ struct KinematicSolveStats {
   real first_cap_time = -1; // s; -1: none
 };
 
+// The alive element flattened most, by its smallest altitude against the one it started with:
+// the one a falling time step points at (tet4 stable step ~ altitude / wave speed).
+struct CrushedElement {
+  index_t element = -1; // topology id; -1: none
+  std::string part;
+  Vec3 position = Vec3::Zero();            // its centroid, m
+  real altitude = 0, initial_altitude = 0; // m
+};
+
 struct RunStatistics {
   bool completed = false; // false: stopped early, `stop_reason` says why
   std::string stop_reason;
   long steps = 0;
   real end_time = 0; // simulated time reached, s
   real min_dt = 0, max_dt = 0;
+  // The smallest stable step (dt_safety and the assembled factor included) and when; min_dt
+  // may be a last step cut to the end time. 0 when no element set one.
+  real min_stable_dt = 0, min_stable_dt_time = 0;
+  CrushedElement most_crushed; // at the end of the run
   double wall_seconds = 0;
   double output_seconds = 0;      // part of wall_seconds spent on outputs (= phases.outputs)
   double ns_per_element_step = 0; // solver wall time (without outputs) / (elements * steps)

@@ -83,6 +83,7 @@ public:
     stats_.threads = omp_get_max_threads();
     stats_.wait_policy = omp_wait_policy();
     stats_.min_dt = std::numeric_limits<real>::infinity();
+    stats_.min_stable_dt = std::numeric_limits<real>::infinity();
     if (m.run.mass_scaling_dt > 0 && m.run.assembled_step) {
       // Mass scaling lifts many elements to the same step, where the element estimate's
       // margin is thinnest: check it against the assembled model once (docs/time_loop.md).
@@ -129,6 +130,9 @@ public:
     const real dt_stable = m_.run.dt_safety * pass_.min_dt * stats_.step_factor;
     const real ratio = m_.run.step_collapse_ratio;
     const bool erode = m_.run.step_collapse == RunCase::StepCollapse::erode;
+    // The smallest stable step and when (min_dt also counts a last step cut to the end time).
+    if (std::isfinite(dt_stable) && !(dt_stable >= stats_.min_stable_dt))
+      stats_.min_stable_dt = dt_stable, stats_.min_stable_dt_time = s_.time;
     if (s_.step == 0) {
       first_dt_ = dt_stable;
       // Erosion acts on each element's own step, before the safety and assembled factors.
@@ -228,6 +232,7 @@ public:
 
   RunStatistics finish(bool completed) {
     contacts_.summarize(m_, s_, stats_);
+    stats_.most_crushed = most_crushed_element(m_, s_);
     if (inverted_eroded_ > 0)
       stats_.warnings.push_back(
           std::to_string(inverted_eroded_) +
@@ -248,6 +253,7 @@ public:
       stats_.ns_per_element_step = 1e9 * (stats_.wall_seconds - stats_.output_seconds) /
                                    (double(elements) * double(s_.step));
     if (!std::isfinite(stats_.min_dt)) stats_.min_dt = 0;
+    if (!std::isfinite(stats_.min_stable_dt)) stats_.min_stable_dt = 0;
     if (s_.subcycle.on()) summarize_bins(elements);
     return stats_;
   }

@@ -28,13 +28,10 @@ std::string describe_inversion(const Model& m, const SolverState& s, index_t glo
   return "an element inverted";
 }
 
-// The element crushed most, its smallest altitude against the one it started with: the one a
-// collapsing time step points at.
-std::string describe_collapse(const Model& m, const SolverState& s, real first_dt, real dt) {
-  real worst = std::numeric_limits<real>::infinity(), smallest = 0, initial = 0;
-  index_t which = 0, topo = 0;
-  int part = -1;
-  Vec3 place = Vec3::Zero();
+CrushedElement most_crushed_element(const Model& m, const SolverState& s) {
+  CrushedElement out;
+  real worst = std::numeric_limits<real>::infinity();
+  index_t topo = 0;
   const std::vector<Vec3>& x0 = m.topology.reference_positions;
   for (size_t b = 0; b < m.blocks.size(); ++b) {
     const TetBlock& block = m.blocks[b];
@@ -46,15 +43,24 @@ std::string describe_collapse(const Model& m, const SolverState& s, real first_d
       const real h = tet4::min_altitude(x, std::abs(tet4::signed_volume(x[0], x[1], x[2], x[3])));
       const real h0 = tet4::min_altitude(r, std::abs(tet4::signed_volume(r[0], r[1], r[2], r[3])));
       if (!(h0 > 0) || !(h / h0 < worst)) continue;
-      worst = h / h0, smallest = h, initial = h0, which = topo, part = block.part;
-      place = 0.25 * (x[0] + x[1] + x[2] + x[3]);
+      worst = h / h0;
+      out.element = topo;
+      out.part = m.parts[block.part].name;
+      out.position = 0.25 * (x[0] + x[1] + x[2] + x[3]);
+      out.altitude = h, out.initial_altitude = h0;
     }
   }
+  return out;
+}
+
+std::string describe_collapse(const Model& m, const SolverState& s, real first_dt, real dt) {
+  const CrushedElement c = most_crushed_element(m, s);
   std::ostringstream msg;
   msg << "the time step collapsed from " << first_dt << " s to " << dt << " s at t = " << s.time
-      << " s: element " << which << " of part '" << (part >= 0 ? m.parts[part].name : "?")
-      << "' at (" << place.x() << ", " << place.y() << ", " << place.z()
-      << ") m is crushed to an altitude of " << smallest << " m from " << initial
+      << " s: element " << (c.element >= 0 ? c.element : 0) << " of part '"
+      << (c.element >= 0 ? c.part : "?") << "' at (" << c.position.x() << ", " << c.position.y()
+      << ", " << c.position.z() << ") m is crushed to an altitude of " << c.altitude << " m from "
+      << c.initial_altitude
       << " m; refine the mesh there, use formulation = \"tet4_anp\", reduce the loading rate, "
          "or erode such elements with [run] step_collapse = \"erode\"";
   return msg.str();

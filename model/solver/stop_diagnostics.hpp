@@ -11,6 +11,9 @@ namespace blunt {
 // J <= 0 in element `topology_id` (as the element pass reports it).
 std::string describe_inversion(const Model& m, const SolverState& s, index_t topology_id);
 
+// The alive element flattened most now (element -1 when there is none).
+CrushedElement most_crushed_element(const Model& m, const SolverState& s);
+
 // The step fell from first_dt to dt: names the most crushed alive element.
 std::string describe_collapse(const Model& m, const SolverState& s, real first_dt, real dt);
 

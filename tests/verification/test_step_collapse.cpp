@@ -50,6 +50,15 @@ TEST(StepCollapse, ACrushedBarStopsAtTheFirstStepBelowATenthOfTheFirstNamingPart
   // needs the altitude down by more than half at least, whatever the wave speed does).
   EXPECT_LT(st.end_time, 0.95 / kRate);
   EXPECT_GT(st.end_time, 0.5 / kRate);
+  // report.json's run.min_stable_dt and most_crushed_element: the stable step that stopped it,
+  // at the stop, and an element of the bar flattened along z as the whole bar is: a tetrahedron
+  // in a layer of the bar's 5 has an altitude at most the layer's height, (1 - rate t) H / 5.
+  EXPECT_LT(st.min_stable_dt, 0.1 * dt.front());
+  EXPECT_NEAR(st.min_stable_dt_time, st.end_time, 2 * dt.front());
+  ASSERT_GE(st.most_crushed.element, 0);
+  EXPECT_EQ(st.most_crushed.part, "bar");
+  EXPECT_LE(st.most_crushed.altitude, (1 - kRate * st.end_time) * kHeight / 5 * (1 + 1e-6));
+  EXPECT_LT(st.most_crushed.altitude / st.most_crushed.initial_altitude, 0.5);
 }
 
 TEST(StepCollapse, WithErosionTheCrushedElementsGoTheirEnergyBookedAndTheRunCompletesBalanced) {
@@ -64,6 +73,7 @@ TEST(StepCollapse, WithErosionTheCrushedElementsGoTheirEnergyBookedAndTheRunComp
   // has fallen to a tenth: the eroded energy is the strain energy they held.
   EXPECT_NEAR(eroded_mass.back(), total_mass, 1e-9 * total_mass);
   EXPECT_GT(eroded_energy.back(), 0);
+  EXPECT_EQ(st.most_crushed.element, -1); // none left alive to name
   for (const real e : err)
     EXPECT_LT(std::abs(e), 1e-3);
 }
